@@ -29,9 +29,10 @@ from common import dhc6
 from pyicing import conditions, lti
 from pyicing.errors import TrimError
 from pyicing.icing import Icing
+from pyicing.lti import WING_AREA_FT2
 from pyicing.model import C208B
 from pyicing.sweep import grid, run_sweep
-from pyicing.trim import trim
+from pyicing.trim import max_trimmed_lift_coefficient, trim
 
 STEPS_700S = 700 * 120
 
@@ -89,13 +90,23 @@ def bench_trim() -> None:
                         )
                     except TrimError as exc:
                         reason = str(exc).split("}", 2)[-1].lstrip("; ") or "no steady state"
-                        failures.append((h, v, w, s, reason, m.get("aero/wf/alpha-stall-rad")))
+                        cl_max = max_trimmed_lift_coefficient(
+                            m, altitude_ft=h, airspeed_kts=v, airspeed_type="calibrated"
+                        )
+                        cl_needed = w / (m.get("aero/qbar-psf") * WING_AREA_FT2)
+                        failures.append((h, v, w, s, reason, cl_needed, cl_max))
     ok = total - len(failures)
+    impossible = sum(1 for *_, needed, cl_max in failures if needed > cl_max)
     print(f"   trim success: {ok}/{total} = {100.0 * ok / total:.1f} % at power lever 0.8, CG 0.30 (target >= 98 %)")
-    for h, v, w, s, reason, stall in failures:
+    print(
+        f"   of the {len(failures)} failures, {impossible} need more lift than the airplane has (below its "
+        f"stall speed: no trim exists); where a trim exists: {ok}/{total - impossible} = "
+        f"{100.0 * ok / (total - impossible):.1f} %"
+    )
+    for h, v, w, s, reason, needed, cl_max in failures:
         print(
-            f"   failed: {h:.0f} ft, {v:.0f} KCAS, {w:.0f} lb, severity {s:g}: {reason} "
-            f"(iced stall alpha {np.degrees(stall):.1f} deg)"
+            f"   failed: {h:.0f} ft, {v:.0f} KCAS, {w:.0f} lb, severity {s:g}: {reason}; level flight needs "
+            f"CL {needed:.3f}, the largest CL at which the moment balances is {cl_max:.3f}"
         )
 
 

@@ -323,68 +323,42 @@ def simulate_open_loop(a: np.ndarray, b: np.ndarray, inputs: np.ndarray, dt_s: f
     """States of x_(k+1) = Phi x_k + Gamma u_k from x_0 = 0 for a known input history
     (``inputs``: steps x m); returns (steps + 1) x n.
 
-    In modal coordinates. While the input acts, each real mode is a first-order
-    recursion and each complex pair a real second-order one, run by scipy's lfilter in
-    compiled code. After the last nonzero input the response is the free one,
-    x_(L+j) = sum 2 Re(v z_L lambda^j), evaluated at once with real exponentials and
-    sines; a mode is dropped once lambda^j falls below 1e-200 (so nothing enters the
-    slow subnormal range)."""
+    In modal coordinates, Phi = V diag(lambda) V^-1: each mode is the first-order
+    recursion z_(k+1) = lambda z_k + (V^-1 Gamma u)_k, run by scipy's lfilter in compiled
+    code (complex for an oscillatory mode; of a conjugate pair only one is run, the pair
+    adds 2 Re(v z)). A mode's recursion stops once lambda^j, counted from the last
+    nonzero input, is below 1e-200: what is left is zero to double precision, and
+    stopping keeps the arithmetic out of the slow subnormal range."""
     phi, gamma = discretize(a, b, dt_s)
     eigenvalues, vectors = np.linalg.eig(phi)
     u = np.asarray(inputs, dtype=float)
     steps, n_states = u.shape[0], a.shape[0]
     nonzero = np.flatnonzero(np.any(u != 0.0, axis=1))
     support = int(nonzero[-1]) + 1 if nonzero.size else 0  # x_support: the last forced state
-    out = np.zeros((n_states, steps + 1))  # states x time; returned transposed
     if support == 0:
-        return out.T
+        return np.zeros((steps + 1, n_states))
     modal_input = np.linalg.solve(vectors, gamma)  # modes x m, complex
-    f_re = np.concatenate([modal_input.real @ u[:support].T, np.zeros((len(eigenvalues), 1))], axis=1)
-    f_im = np.concatenate([modal_input.imag @ u[:support].T, np.zeros((len(eigenvalues), 1))], axis=1)
-    pairs = _mode_pairs(eigenvalues)
-    rows, basis = [], []
-    for i, paired in pairs:
-        lam, v = eigenvalues[i], vectors[:, i]
-        if paired is None:  # real mode: z_(k+1) = lam z_k + f_k
-            rows.append(lfilter([0.0, 1.0], [1.0, -lam.real], f_re[i]))
-            basis.append(v.real)
-            continue
-        # Complex pair: z = q^-1 (1 - conj(lam) q^-1) f / (1 - 2 Re(lam) q^-1 + |lam|^2 q^-2)
-        # with real filters on the real and imaginary parts of f; the pair adds 2 Re(v z).
-        den = [1.0, -2.0 * lam.real, abs(lam) ** 2]
-        parts = np.vstack([f_re[i], f_im[i]])
-        by_real = lfilter([0.0, 1.0, -lam.real], den, parts, axis=-1)
-        by_imag = lfilter([0.0, 0.0, lam.imag], den, parts, axis=-1)
-        rows += [by_real[0] - by_imag[1], by_real[1] + by_imag[0]]  # Re z, Im z
-        basis += [2.0 * v.real, -2.0 * v.imag]
-    out[:, : support + 1] = np.column_stack(basis) @ np.vstack(rows)
-    remaining = steps - support
-    if remaining == 0:
-        return out.T
-    z = np.linalg.solve(vectors, out[:, support])  # modal state after the last input
-    j = np.arange(1, remaining + 1, dtype=float)
-    series = np.zeros((n_states, remaining))
-    weights = np.zeros((n_states, n_states))
+    forcing = np.zeros((len(eigenvalues), steps + 1), dtype=complex)
+    forcing[:, :support] = modal_input @ u[:support].T
+    series = np.zeros((n_states, steps + 1))  # real modal coordinates: Re z, Im z of a pair
+    weights = np.zeros((n_states, n_states))  # x = weights @ series
     row = 0
-    for i, paired in pairs:
+    for i, paired in _mode_pairs(eigenvalues):
         lam = eigenvalues[i]
-        w = vectors[:, i] * z[i]
         log_r = math.log(abs(lam))
-        n = remaining if log_r >= 0 else min(remaining, math.ceil(math.log(1e-200) / log_r))
-        decay = np.exp(log_r * j[:n])
-        if paired is None:
-            series[row, :n] = decay if lam.real > 0 else decay * np.where(j[:n] % 2 == 1, -1.0, 1.0)
-            weights[:, row] = w.real
+        horizon = steps + 1 if log_r >= 0 else min(steps + 1, support + 1 + math.ceil(math.log(1e-200) / log_r))
+        if paired is None:  # real mode
+            series[row, :horizon] = lfilter([0.0, 1.0], [1.0, -lam.real], forcing[i, :horizon].real)
+            weights[:, row] = vectors[:, i].real
             row += 1
             continue
-        angle = math.atan2(lam.imag, lam.real) * j[:n]
-        np.multiply(decay, np.cos(angle), out=series[row, :n])
-        np.multiply(decay, np.sin(angle), out=series[row + 1, :n])
-        weights[:, row], weights[:, row + 1] = 2.0 * w.real, -2.0 * w.imag
+        z = lfilter([0.0, 1.0], [1.0, -lam], forcing[i, :horizon])
+        series[row, :horizon], series[row + 1, :horizon] = z.real, z.imag
+        weights[:, row], weights[:, row + 1] = 2.0 * vectors[:, i].real, -2.0 * vectors[:, i].imag
         row += 2
-    # One product for every mode: x = sum of weight * series.
-    out[:, support + 1 :] = weights @ series
-    return out.T
+    # einsum, not BLAS: a threaded BLAS product this size leaves OpenBLAS's threads
+    # spinning, which slows the next small matrix operations several times over.
+    return np.einsum("ij,jk->ki", weights, series)
 
 
 def _mode_pairs(eigenvalues: np.ndarray) -> list[tuple[int, int | None]]:

@@ -14,7 +14,7 @@ from dataclasses import asdict, dataclass
 from typing import Literal
 
 import numpy as np
-from scipy.optimize import least_squares
+from scipy.optimize import brentq, least_squares
 
 from . import properties as P
 from .errors import TrimError
@@ -110,6 +110,43 @@ def true_airspeed_fps(model: C208B, airspeed_kts: float, airspeed_type: Airspeed
     else:
         raise ValueError(f"airspeed_type must be 'true', 'calibrated' or 'equivalent', got {airspeed_type!r}")
     return model.get(P.IC_TRUE_AIRSPEED)
+
+
+def max_trimmed_lift_coefficient(
+    model: C208B,
+    *,
+    altitude_ft: float,
+    airspeed_kts: float,
+    airspeed_type: AirspeedType = "true",
+    step_deg: float = 0.1,
+) -> float:
+    """The largest airplane CL at which the model balances its pitching moment within
+    trim's search box (alpha in ALPHA_BOUNDS_RAD, elevator in ELEVATOR_BOUNDS), at the
+    given altitude and airspeed, for the loading and ice already set on ``model``; NaN
+    if the moment balances nowhere.
+
+    Read from JSBSim (q-dot and CL at each alpha, the elevator that zeroes q-dot found by
+    Brent's method), not computed here: it tells a trim that cannot exist, because the
+    weight needs more lift than the iced airplane gives, from a solver failure."""
+    vt = true_airspeed_fps(model, airspeed_kts, airspeed_type, altitude_ft)
+    model.set(P.PITCH_TRIM_CMD, 0.0)
+
+    def pitch_acceleration(elevator: float, alpha: float) -> float:
+        model.set(P.ELEVATOR_CMD, elevator)
+        _set_state(model, vt, altitude_ft, alpha, 0.0)
+        model.evaluate()
+        return model.get(P.QDOT)
+
+    best = math.nan
+    for alpha in np.arange(ALPHA_BOUNDS_RAD[0], ALPHA_BOUNDS_RAD[1] + 1e-12, math.radians(step_deg)):
+        lo, hi = (pitch_acceleration(e, float(alpha)) for e in ELEVATOR_BOUNDS)
+        if lo * hi > 0.0:
+            continue
+        elevator = brentq(pitch_acceleration, *ELEVATOR_BOUNDS, args=(float(alpha),), xtol=1e-6)
+        pitch_acceleration(elevator, float(alpha))
+        cl = model.get(P.CL)
+        best = cl if math.isnan(best) else max(best, cl)
+    return best
 
 
 def trim(

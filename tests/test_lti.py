@@ -124,6 +124,27 @@ def test_open_loop_modal_simulation_equals_the_plain_recursion():
     assert np.allclose(ours, np.array(expected), rtol=0, atol=1e-9 * np.abs(expected).max())
 
 
+def test_open_loop_modal_simulation_with_real_fast_and_unstable_modes():
+    """Real modes (a fast one that decays past 1e-200 and is cut off, a slowly divergent
+    one) and an oscillatory pair, over 70,000 steps: the modal recursion against the
+    plain recursion. The tolerance is rounding in 70,000 steps (about 1e-11 of the
+    largest state)."""
+    a = np.array([[-40.0, 1.0, 0.0, 0.0], [0.0, 0.002, 0.0, 0.0], [0.0, 0.0, -0.3, 2.0], [0.0, 0.5, -2.0, -0.3]])
+    b = np.array([[1.0], [0.1], [0.0], [1.0]])
+    h = 0.01
+    inputs = np.zeros((70000, 1))
+    inputs[:300, 0] = 1.0
+    phi, gamma = lti.discretize(a, b, h)
+    x = np.zeros(4)
+    expected = [x]
+    for k in range(len(inputs)):
+        x = phi @ x + gamma @ inputs[k]
+        expected.append(x)
+    expected = np.array(expected)
+    ours = lti.simulate_open_loop(a, b, inputs, h)
+    assert np.allclose(ours, expected, rtol=0, atol=1e-11 * np.abs(expected).max())
+
+
 @pytest.mark.parametrize(("case", "paper_loss"), [("case1-iced", 50.0), ("case2-iced", 30.0)])
 def test_lti_reproduces_the_papers_rate_of_climb_loss(case, paper_loss):
     """The paper's method (drag increase in X_u and CD, not as a constant force)

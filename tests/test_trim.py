@@ -10,7 +10,8 @@ from pyicing import conditions
 from pyicing import properties as P
 from pyicing.cli import format_trim
 from pyicing.errors import TrimError
-from pyicing.trim import trim
+from pyicing.icing import Icing
+from pyicing.trim import max_trimmed_lift_coefficient, trim
 
 G = 32.174
 
@@ -69,6 +70,29 @@ def test_trim_at_40_kts_raises_trim_error(model):
     assert set(err.residuals) == {"vdot_g", "alphadot_rad_sec", "qdot_rad_sec2"}
     assert max(abs(v) for v in err.residuals.values()) > 1e-7
     assert "40.0" in str(err)
+
+
+@pytest.mark.parametrize("severity", [0.0, 1.0])
+def test_trim_exists_just_below_the_largest_trimmed_lift_and_not_above(model, severity):
+    """Two independent computations on the model agree: the moment-balanced CL sweep
+    (Brent's method per alpha) and the least-squares trim. Level flight needing 5 % less
+    lift than the sweep's largest CL trims; 5 % more fails. The 5 % covers the thrust's
+    share of the lift (T sin alpha, about 1 % of the weight near the stall)."""
+    Icing(wing=severity, tail=severity).apply(model)
+    model.set_loading(8750.0, 0.30)
+    cl_max = max_trimmed_lift_coefficient(model, altitude_ft=10000.0, airspeed_kts=100.0, airspeed_type="equivalent")
+    # Plausibility: flaps-up CLmax of a light airplane's wing is 1.4-1.6; the iced wing
+    # stalls 4 deg earlier (docs/model.md), which costs about 0.4 of it.
+    assert (1.4 < cl_max < 1.6) if severity == 0.0 else (1.0 < cl_max < 1.15)
+
+    def equivalent_airspeed_kts(cl: float) -> float:
+        return math.sqrt(2.0 * 8750.0 / (cl * 279.4 * 0.0023769)) / 1.6878099
+
+    request = {"altitude_ft": 10000.0, "airspeed_type": "equivalent", "weight_lbs": 8750.0, "cg_fraction": 0.30}
+    ok = trim(model, airspeed_kts=equivalent_airspeed_kts(0.95 * cl_max), gamma_deg=0.0, **request)
+    assert ok.max_residual < 1e-7
+    with pytest.raises(TrimError, match="below the stall speed"):
+        trim(model, airspeed_kts=equivalent_airspeed_kts(1.05 * cl_max), gamma_deg=0.0, **request)
 
 
 @pytest.mark.parametrize(
