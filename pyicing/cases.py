@@ -84,6 +84,9 @@ class Case:
     icing: Icing = field(default_factory=Icing)
     duration_sec: float = 700.0
     climb_pilot: bool = True
+    # When the climb pilot starts holding airspeed. Case 3's pilot overcontrols first and
+    # holds airspeed only after the overshoot (else the hold would cancel the overshoot).
+    climb_pilot_start_sec: float = 0.0
     elevator_input: ElevatorInput = field(default_factory=ElevatorInput)
     # Iced cases start from the iced trim at the clean trim's power lever (the paper's
     # clean and iced airplanes fly the same power).
@@ -117,6 +120,7 @@ CASES: dict[str, Case] = {
             "Case 3, clean: 1.5 deg nose-up elevator overshoot for 4 s at the start of the climb, 100 s",
             "table3",
             duration_sec=100.0,
+            climb_pilot_start_sec=4.0,
             elevator_input=ElevatorInput("singlet", -1.5, 0.0, 4.0),
         ),
         Case(
@@ -125,6 +129,7 @@ CASES: dict[str, Case] = {
             "table3",
             Icing(wing=1, tail=1),
             duration_sec=100.0,
+            climb_pilot_start_sec=4.0,
             elevator_input=ElevatorInput("singlet", -1.5, 0.0, 4.0),
         ),
     )
@@ -186,6 +191,7 @@ def _script_text(c: Case, t: TrimResult) -> str:
         "fcs/throttle-cmd-norm": t.throttle_norm,
         **c.icing.properties(),
         "pilot/climb/engage": 1.0 if c.climb_pilot else 0.0,
+        "pilot/climb/start-time-sec": c.climb_pilot_start_sec,
         "pilot/input/shape": float(SHAPES[c.elevator_input.shape]),
         "pilot/input/amplitude-deg": c.elevator_input.amplitude_deg,
         "pilot/input/start-time-sec": c.elevator_input.start_time_sec,

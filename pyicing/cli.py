@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -313,6 +314,8 @@ def _cmd_derive(args: argparse.Namespace) -> int:
             continue
         text = ", ".join(f"{v:.5g}" for v in value) if isinstance(value, tuple) else f"{value:.5g}"
         print(f"{key:<26}{text:>24}")
+    print(f"{'CL0_wf at zero wing angle':<26}{m.CL0_wf_wing_angle:>24.5g}")
+    print(f"{'wing incidence i_W, rad':<26}{math.radians(m.geometry.wing_incidence_deg):>24.5g}")
     print(f"{'cm_tail factor -l_H/cbar':<26}{-m.geometry.tail_arm_chords:>24.5g}")
     print(f"{'eta_H S_H / S':<26}{m.geometry.tail_volume_area_ratio:>24.5g}")
     print(f"{'downwash gradient':<26}{m.geometry.downwash_gradient:>24.5g}")

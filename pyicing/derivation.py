@@ -68,6 +68,10 @@ class Geometry:
     # Wing-fuselage pitching moment at zero lift: NACA 230-series sections (the
     # 208's wing) have cm_ac ~ -0.01 (Abbott & von Doenhoff, Theory of Wing Sections).
     cm0_wf: float = -0.01
+    # Wing incidence to the fuselage reference line, paper Eq. (19): the wing-fuselage
+    # lift is CL0 + CLalpha_WF (alpha + i_W), so the lift-curve slope, and its icing
+    # factor, acts on the wing's own angle.
+    wing_incidence_deg: float = 2.62
 
     @property
     def chord_ft(self) -> float:
@@ -241,9 +245,14 @@ class AdoptedModel:
     CD0: float
     CD0_from_Xu: tuple[float, float]
     CDde_h: float
-    CL0_wf: float
+    CL0_wf: float  # at zero body alpha
     CL0_h: float
     tail_setting_rad: float  # i_H - eps0
+
+    @property
+    def CL0_wf_wing_angle(self) -> float:
+        """Wing-fuselage lift at zero wing angle (alpha = -i_W), the Eq. (19) form's CL0."""
+        return self.CL0_wf - self.CLalpha_wf * math.radians(self.geometry.wing_incidence_deg)
 
     def cm_tail(self, cl_tail: float) -> float:
         """Pitching moment about the reference point of a tail lift coefficient."""
@@ -264,20 +273,49 @@ MEASURED_THRUST_SPEED_EXPONENT = (0.698, 0.668)
 ADOPTED_CD0 = 0.036
 
 
+@dataclass(frozen=True)
+class TrimAnchor:
+    """A trim of the paper that fixes the model's zero-angle lift and tail setting: at
+    ``alpha_deg`` with the elevator faired, lift is ``CL`` and the moment about the CG
+    (at ``cg_fraction``) vanishes. Thrust's share of the lift is neglected."""
+
+    name: str
+    alpha_deg: float
+    CL: float
+    cg_fraction: float
+
+
+def table3_anchor() -> TrimAnchor:
+    """Table 3: alpha = 4.66 deg climbing at gamma = theta - alpha = 0.82 deg, 8704 lb,
+    0.340 cbar, 113 KCAS at 15,000 ft (calibrated taken as equivalent, 0.4 % in qbar)."""
+    ref = load_paper_reference()["table3"]
+    qbar = 0.5 * 0.0023769 * (ref["airspeed_kts"] * KTS_TO_FPS) ** 2
+    gamma = math.radians(ref["theta_deg"] - ref["alpha_deg"])
+    cl = ref["weight_lbs"] * math.cos(gamma) / (qbar * Geometry().wing_area_ft2)
+    return TrimAnchor("table3", ref["alpha_deg"], cl, ref["cg_fraction_mac"])
+
+
+def fc1_anchor() -> TrimAnchor:
+    """Table 2 / FC1: alpha = 5.14 deg in level flight at 7591 lb, 0.291 cbar (the
+    alternative; the paper's three trims do not share one lift curve, README "Choices")."""
+    fc1, _ = appendix_conditions()
+    return TrimAnchor("fc1", 5.14, fc1.weight_lbs / (fc1.qbar_psf * Geometry().wing_area_ft2), fc1.cg_fraction)
+
+
 def adopt(
     geo: Geometry | None = None,
     thrust_speed_exponent: tuple[float, float] = MEASURED_THRUST_SPEED_EXPONENT,
     cd0: float = ADOPTED_CD0,
-    fc1_trim_alpha_deg: float = 5.14,
-    fc1_trim_elevator_rad: float = 0.0,
+    anchor: TrimAnchor | None = None,
 ) -> AdoptedModel:
     """Adopt one set of derivatives for both Appendix conditions (mean of FC1 and FC2).
 
-    The zero-angle terms are fixed by the FC1 trim of Table 2: alpha = 5.14 deg in level
-    flight at 7591 lb, 0.291 cbar, with the elevator faired (a choice: the paper gives no
-    trim elevator) and Cm0_WF of the NACA 230 sections.
+    The zero-angle terms are fixed by a trim of the paper (``anchor``, by default
+    Table 3's, the condition of every climb case), with the elevator faired there (a
+    choice: the paper gives no trim elevator) and Cm0_WF of the NACA 230 sections.
     """
     geo = geo or Geometry()
+    anchor = anchor or table3_anchor()
     fc1, fc2 = appendix_conditions()
     imp = (
         implied_derivatives(fc1, geo, thrust_speed_exponent[0]),
@@ -301,14 +339,13 @@ def adopt(
     CD0 = cd0
     CDde_h = _mean([d.CDde for d in imp])
 
-    # FC1 trim (level, Table 2): moments about the CG vanish and lift equals weight.
-    alpha1 = math.radians(fc1_trim_alpha_deg)
-    de1 = fc1_trim_elevator_rad
-    CL1 = imp[0].CL1
-    dh = fc1.cg_fraction - geo.aero_reference_fraction
+    # The anchor trim: moments about the CG vanish and lift equals weight.
+    alpha1 = math.radians(anchor.alpha_deg)
+    CL1 = anchor.CL
+    dh = anchor.cg_fraction - geo.aero_reference_fraction
     # Cm_cg = Cm0_WF + Cmalpha_WF a - (l/c) CL_H + CL1 dh = 0  ->  tail lift at trim
     CL_h_trim = (geo.cm0_wf + Cmalpha_wf * alpha1 + CL1 * dh) / lc
-    CL0_h = CL_h_trim - CLalpha_h * alpha1 - CLde_h * de1
+    CL0_h = CL_h_trim - CLalpha_h * alpha1
     tail_setting = CL0_h / (vr * a_h)
     CL0_wf = CL1 - CL_h_trim - CLalpha_wf * alpha1
     return AdoptedModel(

@@ -126,6 +126,8 @@ def table3_condition(adopted: AdoptedModel | None = None, iyy_slugft2: float = 1
     geo = m_model.geometry
     lc = geo.tail_arm_chords
     cl_alpha = m_model.CLalpha_wf + m_model.CLalpha_h
+    i_w = math.radians(geo.wing_incidence_deg)
+    dh = ref["cg_fraction_mac"] - geo.aero_reference_fraction
     cd1 = m_model.CD0 + m_model.induced_drag_factor * cl1**2
     nd = {
         "CL1": cl1,
@@ -141,6 +143,11 @@ def table3_condition(adopted: AdoptedModel | None = None, iyy_slugft2: float = 1
         "CDalpha": 2 * m_model.induced_drag_factor * cl1 * m_model.CLalpha_wf,
         "CDde": m_model.CDde_h,
         "thrust_speed_exponent": 0.67,  # derivation.MEASURED_THRUST_SPEED_EXPONENT at 15,000 ft
+        # Lift and moment (about the CG) at zero body alpha that the surfaces' lift-curve
+        # slopes act on, as in the JSBSim model: the wing's CLalpha_WF i_W (Eq. 19) and
+        # the tail's incidence lift. Ice scales them with CZalpha's and Cmalpha's factors.
+        "CL_slope_offset": m_model.CLalpha_wf * i_w + m_model.CL0_h,
+        "Cm_slope_offset": m_model.CLalpha_wf * i_w * dh + m_model.CL0_h * (dh - lc),
     }
     d = _dimensional(nd, u, qbar, mass, iyy_slugft2, geo.chord_ft)
     a, b = _assemble(d, u, gamma1)
@@ -213,10 +220,12 @@ def iced_model(cond: LinearCondition, icing: Icing, tail_share: float = PAPER_TA
     # Changes of the total forces at the clean trim: lift of the iced lift-curve slope
     # at alpha1 and of the iced elevator at de1, the moment likewise, and the drag.
     d_lift = eta * (
-        F_ICE["CZalpha"] * nd["CLalpha"] * cond.alpha1_rad + F_ICE["CZde"] * nd["CLde"] * cond.elevator1_rad
+        F_ICE["CZalpha"] * (nd["CLalpha"] * cond.alpha1_rad + nd["CL_slope_offset"])
+        + F_ICE["CZde"] * nd["CLde"] * cond.elevator1_rad
     )
     d_moment = eta * (
-        F_ICE["Cmalpha"] * nd["Cmalpha"] * cond.alpha1_rad + F_ICE["Cmde"] * nd["Cmde"] * cond.elevator1_rad
+        F_ICE["Cmalpha"] * (nd["Cmalpha"] * cond.alpha1_rad + nd["Cm_slope_offset"])
+        + F_ICE["Cmde"] * nd["Cmde"] * cond.elevator1_rad
     )
     d_drag = eta * DRAG_INCREASE * nd["CD1"] if drag_force else 0.0
     c = 5.3566
@@ -260,6 +269,7 @@ def simulate(
     x = np.zeros(4)
     integral = 0.0
     previous_error = 0.0
+    pilot_started = False
     h = 0.0
     u1 = cond.true_airspeed_fps
     nd = cond.nondimensional
@@ -278,8 +288,10 @@ def simulate(
                 pilot = inp.amplitude_deg * (1.0 if 2 * tin < inp.duration_sec else -1.0)
             elif inp.shape == "ramp":
                 pilot = inp.amplitude_deg * min(1.0, tin / inp.duration_sec)
-        if case.climb_pilot:
+        if case.climb_pilot and t >= case.climb_pilot_start_sec - 1e-9:
             error_kts = x[0] / KTS_TO_FPS * math.sqrt(cond.sigma)  # calibrated-airspeed deviation
+            if not pilot_started:  # the speed trend starts from the first sample, no jump
+                previous_error, pilot_started = error_kts, True
             pid = kp * error_kts + ki * integral + kd * (error_kts - previous_error) / dt_s
             previous_error = error_kts
             if abs(pid) < authority_deg:

@@ -14,8 +14,8 @@
     <!-- from pyicing trim, condition table3 -->
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
-    <property value="0.1544953859480709">fcs/elevator-cmd-norm</property>
-    <property value="0.7729574812811626">fcs/throttle-cmd-norm</property>
+    <property value="0.002793523664967732">fcs/elevator-cmd-norm</property>
+    <property value="0.765975975040441">fcs/throttle-cmd-norm</property>
   </run>
   <output name="c208b-table3-60s.csv" type="CSV" rate="10">
     <property caption="altitude_ft">position/h-sl-ft</property>

@@ -4,8 +4,8 @@
   the paper's 210 ft/min climb): +0.05 elevator command (about 1 deg, trailing edge
   down) for 2 s from t = 5 s, then -0.05 for 2 s, then back to trim; 60 s.
   Trim (reset-table3.xml and the controls below): pyicing trim, condition table3.
-  tests/data/c208b-table3-doublet-reference.csv is this script's output before the
-  icing system existed: with zero severity the model must still reproduce it bit for bit.
+  tests/test_regression.py flies it on the model and on an ice-free copy of the model:
+  with zero severity the two must agree bit for bit.
 -->
 <runscript xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
            xsi:noNamespaceSchemaLocation="http://jsbsim.sf.net/JSBSimScript.xsd"
@@ -16,8 +16,8 @@
     <!-- from pyicing trim, condition table3 -->
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
-    <property value="0.1544953859480709">fcs/elevator-cmd-norm</property>
-    <property value="0.7729574812811626">fcs/throttle-cmd-norm</property>
+    <property value="0.002793523664967732">fcs/elevator-cmd-norm</property>
+    <property value="0.765975975040441">fcs/throttle-cmd-norm</property>
     <event name="doublet up">
       <condition> simulation/sim-time-sec ge 5.0 </condition>
       <set name="fcs/pitch-trim-cmd-norm" value="0.05"/>

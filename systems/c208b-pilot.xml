@@ -18,7 +18,9 @@
   the short period; the speed-trend term is what a pilot watching the airspeed trend
   does, and it damps the phugoid (without it the loop leaves the phugoid undamped
   after case 3's overshoot). The authority of 2 deg keeps the inputs "small" (the
-  paper's 700 s climb uses at most 0.2 deg).
+  paper's 700 s climb uses at most 0.2 deg). The pilot starts at
+  pilot/climb/start-time-sec: case 3 sets it to the end of the overshoot, so that the
+  speed hold does not cancel, while it is flown, the overcontrol the case is about.
 -->
 <system name="C208B pilot">
   <property value="0">pilot/input/shape</property>
@@ -30,6 +32,8 @@
   <property value="0.0">pilot/replay/elevator-deg</property>
 
   <property value="0">pilot/climb/engage</property>
+  <!-- The pilot starts holding airspeed at this time (case 3: after the overshoot). -->
+  <property value="0.0">pilot/climb/start-time-sec</property>
   <property value="113.0">pilot/climb/target-kcas</property>
   <property value="0.05">pilot/climb/kp-deg_per_kt</property>
   <property value="0.005">pilot/climb/ki-deg_per_kt_sec</property>
@@ -121,9 +125,9 @@
   </channel>
 
   <channel name="Climb pilot" execute="pilot/climb/engage">
-    <!-- The pilot acts from the first time step: in the initialization pass (frame 0)
-         JSBSim's airspeed and accelerations are not yet the airplane's. -->
-    <fcs_function name="pilot/climb/speed-deviation-kts">
+    <!-- The pilot acts from the first time step at the earliest: in the initialization
+         pass (frame 0) JSBSim's airspeed and accelerations are not yet the airplane's. -->
+    <fcs_function name="pilot/climb/active">
       <function>
         <product>
           <property>pilot/climb/engage</property>
@@ -131,6 +135,17 @@
             <property>simulation/frame</property>
             <value> 1 </value>
           </ge>
+          <ge>
+            <property>simulation/sim-time-sec</property>
+            <property>pilot/climb/start-time-sec</property>
+          </ge>
+        </product>
+      </function>
+    </fcs_function>
+    <fcs_function name="pilot/climb/speed-deviation-kts">
+      <function>
+        <product>
+          <property>pilot/climb/active</property>
           <difference>
             <property>velocities/vc-kts</property>
             <property>pilot/climb/target-kcas</property>
@@ -151,11 +166,7 @@
     <fcs_function name="pilot/climb/speed-trend-kts_sec">
       <function>
         <product>
-          <property>pilot/climb/engage</property>
-          <ge>
-            <property>simulation/frame</property>
-            <value> 1 </value>
-          </ge>
+          <property>pilot/climb/active</property>
           <quotient>
             <sum>
               <product>
@@ -183,7 +194,7 @@
     <fcs_function name="pilot/climb/elevator-deg">
       <function>
         <product>
-          <property>pilot/climb/engage</property>
+          <property>pilot/climb/active</property>
           <max>
             <product>
               <value> -1.0 </value>

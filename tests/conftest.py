@@ -3,8 +3,13 @@
 from __future__ import annotations
 
 import pathlib
+import shutil
 
+import jsbsim
+import numpy as np
+import pandas as pd
 import pytest
+from lxml import etree
 
 from pyicing import conditions
 from pyicing.model import C208B
@@ -13,6 +18,7 @@ from pyicing.trim import trim
 REPO = pathlib.Path(__file__).resolve().parent.parent
 SHARED = REPO.parent / "shared"
 XSD_DIR = SHARED / "jsbsim-xsd"
+DOUBLET_SCRIPT = "scripts/c208b-table3-doublet.xml"
 
 
 @pytest.fixture
@@ -28,3 +34,72 @@ def trimmed_fc():
         m = C208B()
         out[name] = (m, trim(m, **conditions.condition(name)))
     return out
+
+
+def run_script(out_dir, script: str, properties: dict[str, float] | None = None, root=REPO) -> pd.DataFrame:
+    """Run a JSBSim script below ``root`` (with optional property overrides after
+    loading; each must exist) and read its CSV."""
+    jsbsim.FGJSBBase().debug_lvl = 0
+    fdm = jsbsim.FGFDMExec(str(root))
+    fdm.set_output_path(str(out_dir))
+    fdm.load_script(script)
+    for name, value in (properties or {}).items():
+        assert fdm.get_property_manager().hasNode(name), name
+        fdm[name] = value
+    fdm.run_ic()
+    while fdm.run():
+        pass
+    name = fdm.get_output_filename(0)
+    del fdm  # closes the CSV
+    return pd.read_csv(pathlib.Path(out_dir) / name.split("/")[-1])
+
+
+def ice_free_root(directory):
+    """A JSBSim root holding the C208B with every icing term taken out of its XML."""
+    for sub in ("aircraft", "engine", "systems"):
+        shutil.copytree(REPO / sub, directory / sub)
+    (directory / "scripts").mkdir()
+    shutil.copy(REPO / DOUBLET_SCRIPT, directory / DOUBLET_SCRIPT)
+    path = directory / "aircraft" / "c208b" / "c208b.xml"
+    tree = etree.parse(str(path))
+    removed = replaced = 0
+    for node in tree.iter("property"):
+        name = (node.text or "").strip()
+        if not name.startswith("icing/"):
+            continue
+        if "/k-" in name:  # a factor 1 + severity f_ice of a product
+            assert node.getparent().tag == "product", name
+            node.getparent().remove(node)
+            removed += 1
+        else:  # a severity or a stall-angle decrement: an increment times it is 0
+            assert name.endswith(("/severity", "/delta-alpha-stall-deg")), name
+            node.tag, node.text = "value", " 0 "
+            replaced += 1
+    (system,) = tree.xpath("//system[@file='c208b-icing']")
+    system.getparent().remove(system)
+    assert removed > 20 and replaced == 4  # every aerodynamic term of Table 1 had its factor
+    tree.write(str(path))
+    return directory
+
+
+@pytest.fixture(scope="session")
+def ice_free_run(tmp_path_factory) -> pd.DataFrame:
+    """The doublet script flown by the ice-free copy of the model (tests/test_regression.py)."""
+    root = ice_free_root(tmp_path_factory.mktemp("ice-free-root"))
+    return run_script(tmp_path_factory.mktemp("ice-free-out"), DOUBLET_SCRIPT, root=root)
+
+
+def _report(reference: pd.DataFrame, result: pd.DataFrame) -> str:
+    diff = (result - reference).abs()
+    rows = diff.to_numpy().max(axis=1).nonzero()[0][:10]
+    lines = ["time, column, reference, value"]
+    for i in rows:
+        col = diff.columns[diff.iloc[i].to_numpy().argmax()]
+        lines.append(f"{reference['Time'].iloc[i]:8.3f} {col:>18} {reference[col].iloc[i]!r} {result[col].iloc[i]!r}")
+    return "\n".join(lines)
+
+
+def assert_identical(reference: pd.DataFrame, result: pd.DataFrame) -> None:
+    assert list(result.columns) == list(reference.columns)
+    assert result.shape == reference.shape
+    assert np.array_equal(result.to_numpy(), reference.to_numpy()), _report(reference, result)

@@ -9,7 +9,10 @@ import pytest
 from conftest import REPO
 from lxml import etree
 
+from pyicing import conditions
 from pyicing.derivation import Geometry, adopt, appendix_conditions, empty_inertias, implied_derivatives
+from pyicing.model import C208B
+from pyicing.trim import trim
 
 AIRCRAFT = REPO / "aircraft" / "c208b" / "c208b.xml"
 
@@ -37,7 +40,7 @@ def _sig4(x: float) -> float:
 @pytest.mark.parametrize(
     ("function", "attribute"),
     [
-        ("aero/coefficient/CL0_wf", "CL0_wf"),
+        ("aero/coefficient/CL0_wf", "CL0_wf_wing_angle"),
         ("aero/coefficient/CLalpha_wf", "CLalpha_wf"),
         ("aero/coefficient/CLq_wf", "CLq_wf"),
         ("aero/coefficient/CL0_ht", "CL0_h"),
@@ -68,6 +71,28 @@ def test_tail_moments_are_tail_lift_times_tail_arm(xml, adopted, function, attri
     lift, arm = _values(xml, function)
     assert lift == pytest.approx(_sig4(getattr(adopted, attribute)), rel=1e-9)
     assert arm == pytest.approx(_sig4(-adopted.geometry.tail_arm_chords), rel=1e-9)
+
+
+def test_wing_lift_slope_acts_on_the_wing_angle_of_eq_19(xml, adopted):
+    # Paper Eq. (19): CL_WF = CL0_WF + CLalpha_WF (alpha + i_W), i_W = 2.62 deg.
+    (i_w,) = _values(xml, "aero/wf/alpha-wing-rad")
+    assert i_w == pytest.approx(_sig4(math.radians(2.62)), rel=1e-9)
+    # At zero body alpha the wing-fuselage lift is the derivation's CL0_wf.
+    assert adopted.CL0_wf_wing_angle + adopted.CLalpha_wf * math.radians(2.62) == pytest.approx(adopted.CL0_wf)
+
+
+def test_tail_setting_is_the_derivations(xml, adopted):
+    nodes = xml.xpath("//function[@name='aero/ht/alpha-rad']/sum/value")
+    assert float(nodes[0].text) == pytest.approx(_sig4(adopted.tail_setting_rad), rel=1e-9)
+
+
+def test_zero_angle_terms_fly_table_3_at_the_papers_alpha():
+    """The anchor: the JSBSim model trimmed at Table 3 flies the paper's alpha_1 = 4.66
+    and theta_1 = 5.48 deg. The 0.1 deg covers the thrust's share of the lift, which the
+    derivation neglects (T sin alpha, about 0.8 % of the weight)."""
+    t = trim(C208B(), **conditions.condition("table3"))
+    assert t.alpha_deg == pytest.approx(4.66, abs=0.1)
+    assert t.theta_deg == pytest.approx(5.48, abs=0.1)
 
 
 def test_xml_drag_terms_are_the_derivations(xml, adopted):

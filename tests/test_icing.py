@@ -9,12 +9,9 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-import pandas as pd
 import pytest
-from conftest import REPO
+from conftest import DOUBLET_SCRIPT, REPO, assert_identical, run_script
 from lxml import etree
-from test_regression import REFERENCE, run_script
 
 from pyicing import conditions
 from pyicing import properties as P
@@ -174,8 +171,13 @@ def test_encounter_script_shows_the_ramp_and_the_boot_cycle(tmp_path):
     assert at[105.0, "wing_severity"] == pytest.approx(0.2 + 15.0 / 60.0, abs=1e-9)
     assert at[140.0, "wing_severity"] == 1.0
     assert (data.loc[85.0:150.0, "tail_severity"] == 1.0).all()  # no tail boots
-    # The ice shows in the flight: alpha up and stall margin down as it builds.
-    assert at[70.0, "alpha_deg"] > at[5.0, "alpha_deg"] + 0.3
+    # The ice shows in the flight at fixed controls: drag up, the climb lost (the
+    # 15 % drag alone costs about 180 ft/min at this power), the stall margin down by
+    # about the 4 deg the ice takes off the stall angle.
+    assert at[70.0, "CD"] > at[5.0, "CD"] + 0.003
+    clean_roc = data.loc[:9.95, "rate_of_climb_fps"].mean() * 60.0
+    iced_roc = data.loc[75.0:89.0, "rate_of_climb_fps"].mean() * 60.0
+    assert iced_roc < clean_roc - 100.0
     assert at[70.0, "wing_stall_margin_deg"] < at[5.0, "wing_stall_margin_deg"] - 3.0
 
 
@@ -199,26 +201,27 @@ def _pull_to_stall(icing: Icing) -> tuple[float, float]:
 def test_overcontrolled_iced_airplane_stalls_at_lower_alpha():
     clean_clmax, clean_alpha = _pull_to_stall(Icing())
     iced_clmax, iced_alpha = _pull_to_stall(Icing(wing=1, tail=1))
-    # The lift curve breaks at the stall angle: 12 deg clean, 12 - 4 = 8 deg fully iced.
-    assert clean_alpha == pytest.approx(12.0, abs=0.3)
-    assert iced_alpha == pytest.approx(8.0, abs=0.3)
+    # The lift curve breaks at the model's stall angle, clean and less 4 deg fully iced.
+    stall = C208B().get("aero/wf/alpha-stall-clean-deg")
+    assert clean_alpha == pytest.approx(stall, abs=0.3)
+    assert iced_alpha == pytest.approx(stall - 4.0, abs=0.3)
     assert iced_clmax < clean_clmax
 
 
 def test_stall_margins_are_published(model):
     point = trim(model, **conditions.condition("table3"))
-    assert model.get("aero/wf/stall-margin-deg") == pytest.approx(12.0 - point.alpha_deg, abs=1e-9)
+    stall = model.get("aero/wf/alpha-stall-clean-deg")
+    assert model.get("aero/wf/stall-margin-deg") == pytest.approx(stall - point.alpha_deg, abs=1e-9)
     Icing(wing=0.5, tail=1.0).apply(model)
     model.evaluate()
-    assert model.get("aero/wf/stall-margin-deg") == pytest.approx(12.0 - 2.0 - point.alpha_deg, abs=1e-9)
+    assert model.get("aero/wf/stall-margin-deg") == pytest.approx(stall - 2.0 - point.alpha_deg, abs=1e-9)
     tail_alpha = math.degrees(model.get("aero/ht/alpha-total-rad"))
     assert model.get("aero/ht/stall-margin-deg") == pytest.approx(16.0 - 6.0 - abs(tail_alpha), abs=1e-9)
 
 
-def test_clean_icing_applied_reproduces_the_reference(tmp_path):
-    # Writing an explicitly clean icing changes nothing: bit for bit with the pre-icing run.
-    data = run_script(tmp_path, properties=Icing().properties())
-    assert np.array_equal(data.to_numpy(), pd.read_csv(REFERENCE).to_numpy())
+def test_clean_icing_applied_reproduces_the_ice_free_model(tmp_path, ice_free_run):
+    # Writing an explicitly clean icing changes nothing: bit for bit with the ice-free model.
+    assert_identical(ice_free_run, run_script(tmp_path, DOUBLET_SCRIPT, properties=Icing().properties()))
 
 
 @pytest.mark.parametrize(

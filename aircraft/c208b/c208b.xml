@@ -319,8 +319,8 @@
     -->
 
     <!--
-      Stall. Clean wing: 12 deg body angle of attack, which with the lift curve above
-      gives CLmax = 0.4366 + 4.973 * 0.2094 = 1.48, typical of NACA 230-series sections
+      Stall. Clean wing: 13.5 deg body angle of attack (16.1 deg wing angle), which with the
+      lift curve below gives CLmax = 0.07765 + 4.973 * (0.2356 + 0.04573) = 1.48, typical of NACA 230-series sections
       without flaps (section clmax about 1.5-1.6, Abbott and von Doenhoff); an engineering
       assumption, not a flight-test figure. Clean tail: +/- 16 deg tail angle of attack
       (symmetric section, aspect ratio 6; assumption). Ice lowers both by
@@ -328,7 +328,7 @@
       lift due to alpha falls back at 40 % of the pre-stall slope (assumption), so the lift
       curve breaks and an overcontrolled airplane loses lift.
     -->
-    <property value="12.0">aero/wf/alpha-stall-clean-deg</property>
+    <property value="13.5">aero/wf/alpha-stall-clean-deg</property>
     <property value="16.0">aero/ht/alpha-stall-clean-deg</property>
     <property value="0.4">aero/post-stall-slope-ratio</property>
 
@@ -365,19 +365,31 @@
       </ifthen>
     </function>
 
+    <!-- The wing's own angle, alpha + i_W (i_W = 2.62 deg = 0.04573 rad, paper Eq. 19): the
+         lift-curve slope, and so its icing factor, acts on it as Eq. (19) writes the
+         wing-fuselage lift. -->
+    <function name="aero/wf/alpha-wing-rad">
+      <description>Wing angle of attack from its chord: alpha (with the stall break) + i_W</description>
+      <sum>
+        <property>aero/wf/alpha-eff-rad</property>
+        <value> 0.04573 </value>
+      </sum>
+    </function>
+
     <!-- Wing-fuselage lift of the angle of attack alone: it sets the induced drag. -->
     <function name="aero/wf/CL-static">
       <description>Wing-fuselage lift coefficient from alpha (no pitch rate)</description>
       <sum>
-        <!-- CL0_wf: FC1 trim of Table 2, alpha = 5.14 deg at 7591 lb, 0.291 cbar. -->
+        <!-- CL0_wf at zero wing angle: 0.3050 at zero body alpha (Table 3 trim, alpha =
+             4.66 deg climbing at 8704 lb, 0.340 cbar, elevator faired) less 4.973 i_W. -->
         <product>
-          <value> 0.4366 </value>
+          <value> 0.07765 </value>
           <property>icing/wing/k-CZ0</property>
         </product>
         <product>
           <!-- CLalpha_wf: mean of FC1 and FC2 (Z_alpha less the tail's share). -->
           <value> 4.973 </value>
-          <property>aero/wf/alpha-eff-rad</property>
+          <property>aero/wf/alpha-wing-rad</property>
           <property>icing/wing/k-CZalpha</property>
         </product>
       </sum>
@@ -392,8 +404,8 @@
           <value> 0.6876 </value>
           <property>aero/alpha-rad</property>
         </product>
-        <!-- i_H - eps0: chosen so the elevator is faired at the FC1 trim. -->
-        <value> -0.05715 </value>
+        <!-- i_H - eps0: chosen so the elevator is faired at the Table 3 trim. -->
+        <value> -0.04305 </value>
         <product>
           <!-- 2 l_H / cbar = 8.214 times (q + 0.3124 alphadot) cbar / 2V -->
           <value> 8.214 </value>
@@ -459,18 +471,18 @@
 
     <axis name="LIFT">
       <function name="aero/coefficient/CL0_wf">
-        <description>Lift at zero alpha, wing-fuselage</description>
+        <description>Lift at zero wing angle (alpha = -i_W), wing-fuselage: 0.3050 - 4.973 i_W (Table 3 trim)</description>
         <product>
           <property>aero/qbar-area</property>
-          <value> 0.4366 </value>
+          <value> 0.07765 </value>
           <property>icing/wing/k-CZ0</property>
         </product>
       </function>
       <function name="aero/coefficient/CLalpha_wf">
-        <description>Lift due to alpha, wing-fuselage</description>
+        <description>Lift due to the wing's angle alpha + i_W, wing-fuselage</description>
         <product>
           <property>aero/qbar-area</property>
-          <property>aero/wf/alpha-eff-rad</property>
+          <property>aero/wf/alpha-wing-rad</property>
           <value> 4.973 </value>
           <property>icing/wing/k-CZalpha</property>
         </product>
@@ -504,8 +516,8 @@
         <description>Lift at zero alpha, horizontal tail: 0.2369 * 3.630 * (i_H - eps0)</description>
         <product>
           <property>aero/qbar-area</property>
-          <value> -0.04915 </value>
-          <property>icing/tail/k-CZ0</property>
+          <value> -0.03702 </value>
+          <property>icing/tail/k-CZalpha</property>
           <property>aero/ht/stall-factor</property>
         </product>
       </function>
@@ -768,9 +780,9 @@
         <product>
           <property>aero/qbar-area</property>
           <property>metrics/cbarw-ft</property>
-          <value> -0.04915 </value>
+          <value> -0.03702 </value>
           <value> -4.107 </value>
-          <property>icing/tail/k-Cm0</property>
+          <property>icing/tail/k-Cmalpha</property>
           <property>aero/ht/stall-factor</property>
         </product>
       </function>

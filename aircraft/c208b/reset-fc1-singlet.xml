@@ -2,9 +2,9 @@
 <!-- Trim of case fc1-singlet (Verification elevator singlet at FC1 (Table 2): -2 deg (nose up) for 1 s at t = 5 s, 60 s, level), written by pyicing.cases.write_case_files. -->
 <initialize name="reset-fc1-singlet">
   <altitudeMSL unit="FT"> 4631.0 </altitudeMSL>
-  <vt unit="FT/SEC"> 172.0215893802462 </vt>
-  <gamma unit="DEG"> 5.916568540052646e-16 </gamma>
-  <alpha unit="DEG"> 5.035763697543043 </alpha>
+  <vt unit="FT/SEC"> 172.02158938024604 </vt>
+  <gamma unit="DEG"> 4.496592090440013e-14 </gamma>
+  <alpha unit="DEG"> 6.5392884145118835 </alpha>
   <beta unit="DEG"> 0.0 </beta>
   <phi unit="DEG"> 0.0 </phi>
   <psi unit="DEG"> 0.0 </psi>
