@@ -3,6 +3,7 @@ the LTI reference's, with figures and CSVs."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -16,7 +17,8 @@ import numpy as np
 import pandas as pd
 
 from . import conditions, lti
-from .cases import CASES, run_case
+from .cases import CASES, run_case, trim_case
+from .icing import Icing
 from .linearize import linearize
 from .modal import longitudinal_modes
 from .model import C208B
@@ -24,6 +26,7 @@ from .paper import load_paper_reference
 from .trim import trim
 
 G = 32.174
+KTS_TO_FPS = 1.6878099
 INITIAL_WINDOW_SEC = (30.0, 60.0)  # "initial rate of climb": mean over this window
 
 
@@ -49,6 +52,76 @@ def _initial_roc_fpm(d: pd.DataFrame) -> float:
     if window.empty:  # a shortened run
         window = d.tail(1)
     return float(window["rate_of_climb_fps"].mean() * 60.0)
+
+
+def _final_roc_fpm(d: pd.DataFrame) -> float:
+    return float(d[d["time_sec"] >= 690.0 - 1e-9]["rate_of_climb_fps"].mean() * 60.0)
+
+
+def _elevator_change_deg(d: pd.DataFrame) -> float:
+    e = d["pilot_elevator_deg"]
+    return float((e - e.iloc[0]).abs().max())
+
+
+def _climb_cost_fpm(delta_cd: float, lti_run: pd.DataFrame) -> float:
+    """Rate of climb a drag-coefficient increase costs at Table 3 (the LTI run's speed and
+    dynamic pressure, the paper's weight): dCD qbar S V / W."""
+    table3 = load_paper_reference()["table3"]
+    cond = lti.table3_condition()
+    return delta_cd * cond.qbar_psf * lti.WING_AREA_FT2 * cond.true_airspeed_fps / table3["weight_lbs"] * 60.0
+
+
+def _verification_rows(paper: dict, s_js: pd.DataFrame, s_lti: pd.DataFrame) -> list[Row]:
+    """Fig. 4's simulation-against-flight-test figures. The flight test is not public, so
+    the JSBSim column holds the same measure of JSBSim against the LTI reference."""
+    n = min(len(s_js), len(s_lti))
+    a, b = s_js.iloc[:n], s_lti.iloc[:n]
+    note = "paper: its simulation vs flight test (not public); here JSBSim vs the LTI reference"
+    at = int(np.argmin(np.abs(a["time_sec"].to_numpy() - paper["altitude_difference_time_sec"])))
+    # JSBSim trims FC1 at its own alpha (the zero-lift anchor is Table 3): compare changes.
+    da_js, da_lti = a["alpha_deg"] - a["alpha_deg"].iloc[0], b["alpha_deg"] - b["alpha_deg"].iloc[0]
+    return [
+        Row(
+            "FC1 (Table 2) trim alpha",
+            "deg",
+            load_paper_reference()["fc1"]["alpha_deg"],
+            float(a["alpha_deg"].iloc[0]),
+            float(b["alpha_deg"].iloc[0]),
+            "JSBSim's zero-lift angle is anchored on Table 3, which Table 2 contradicts (README, Choices)",
+        ),
+        Row(
+            "FC1 singlet largest airspeed difference",
+            "%",
+            paper["max_airspeed_difference_percent"],
+            float(((a["true_airspeed_kts"] - b["true_airspeed_kts"]).abs() / b["true_airspeed_kts"]).max() * 100),
+            None,
+            note,
+        ),
+        Row(
+            "FC1 singlet largest angle-of-attack difference",
+            "%",
+            paper["max_alpha_difference_percent"],
+            float((da_js - da_lti).abs().max() / (b["alpha_deg"].iloc[0] + da_lti.abs().max()) * 100),
+            None,
+            note + "; alpha from each one's trim, over Table 2's trim plus the peak change",
+        ),
+        Row(
+            "FC1 singlet altitude difference at 50 s",
+            "%",
+            paper["altitude_difference_percent"],
+            float(abs(a["altitude_ft"].iloc[at] - b["altitude_ft"].iloc[at]) / b["altitude_ft"].iloc[at] * 100),
+            None,
+            note,
+        ),
+        Row(
+            "FC1 singlet (CT - CD) offset from flight test",
+            "-",
+            paper["ct_minus_cd_offset"],
+            None,
+            None,
+            "needs the flight-test record (not public)",
+        ),
+    ]
 
 
 def _nrms(reference: np.ndarray, other: np.ndarray) -> float:
@@ -79,6 +152,10 @@ def run_all(quick: bool = False, progress: Callable[[str], None] | None = None) 
         if not c.icing.is_clean:
             out["lti_derivatives_only"][name] = lti.simulate(cond, c, trim_forces=False, end_time_sec=end)
             out["lti_drag_force"][name] = lti.simulate(cond, c, drag_force=True, end_time_sec=end)
+    say("20 % iced trim (the conclusions' comparison)")
+    mild = dataclasses.replace(CASES["case1-iced"], name="case1-iced-20", icing=Icing(wing=0.2, tail=0.2))
+    out["trim_20_percent"] = {"clean": trim_case(CASES["case1-clean"]), "iced": trim_case(mild)}
+    out["lti"]["case1-iced-20"] = lti.simulate(table3, mild, end_time_sec=end)
     say("iced airplane flown with the clean elevator history")
     out["jsbsim"]["case1-iced-replay"] = run_case(
         "case1-iced", replay_elevator=out["jsbsim"]["case1-clean"], end_time_sec=end
@@ -135,7 +212,68 @@ def metrics(results: dict) -> list[Row]:
                 "target < 0.10 (u: < 0.15)",
             )
         )
+    appendix_fc2 = longitudinal_modes(np.array(ref["fc2"]["A"], dtype=float))
+    for key, label in (("short_period", "short period"), ("phugoid", "phugoid")):
+        for attr, name, unit in (
+            ("natural_frequency_rad_sec", "natural frequency", "rad/s"),
+            ("damping_ratio", "damping", "-"),
+        ):
+            rows.append(
+                Row(
+                    f"FC2 {label} {name}",
+                    unit,
+                    getattr(appendix_fc2[key], attr),
+                    getattr(results["modes"]["FC2"][key], attr),
+                    None,
+                    "paper: eigenvalues of the Appendix FC2 model (the paper prints no FC2 modes)",
+                )
+            )
+    rows += _verification_rows(ref["verification"], s_js, s_lti)
     clean_js, clean_lti = js["case1-clean"], lt["case1-clean"]
+    if not results["quick"]:
+        rows.append(
+            Row(
+                "clean altitude at 700 s",
+                "ft",
+                ref["case1"]["altitude_at_700s_clean_ft"],
+                float(clean_js["altitude_ft"].iloc[-1]),
+                float(clean_lti["altitude_ft"].iloc[-1]),
+                "paper: 15,940 + 310; its climb rate falls to < 10 ft/min by 690 s, ours does not",
+            )
+        )
+        rows.append(
+            Row(
+                "clean rate of climb after 690 s",
+                "ft/min",
+                ref["case1"]["final_climb_rate_below_fpm"],
+                _final_roc_fpm(clean_js),
+                _final_roc_fpm(clean_lti),
+                "paper: below 10; mean over 690-700 s",
+            )
+        )
+    for name in ("case1-clean", "case1-iced", "case2-iced"):
+        deviation = float((js[name]["calibrated_airspeed_kts"] - 113.0).abs().max())
+        rows.append(
+            Row(
+                f"{name} largest airspeed deviation from 113 KCAS",
+                "kn",
+                None,
+                deviation,
+                float((lt[name]["calibrated_airspeed_kts"] - 113.0).abs().max()),
+                "paper: held near 113 kn; target < 5",
+            )
+        )
+    for name in ("case1-clean", "case1-iced"):
+        rows.append(
+            Row(
+                f"{name} largest elevator change in the climb",
+                "deg",
+                ref["case1"]["max_elevator_change_deg"],
+                _elevator_change_deg(js[name]),
+                _elevator_change_deg(lt[name]),
+                "Fig. 5; the LTI's iced airplane starts at the clean trim and retrims",
+            )
+        )
     for case_key, iced_name in (("case1", "case1-iced"), ("case2", "case2-iced")):
         c = ref[case_key]
         ij, il = js[iced_name], lt[iced_name]
@@ -202,6 +340,22 @@ def metrics(results: dict) -> list[Row]:
                     float(clean_lti["altitude_ft"].iloc[-1] - il["altitude_ft"].iloc[-1]),
                 )
             )
+            # The paper's own climb: 210 ft/min at first, 1,250 ft in 700 s, < 10 ft/min at
+            # the end. A loss that shrinks with the climb rate, as the paper's do, costs
+            # (initial loss) x (climb gained / initial rate); a constant one x 700 s.
+            paper_clean_gain = c["altitude_at_700s_clean_ft"] - ref["table3"]["altitude_ft"]
+            scale_min = paper_clean_gain / c["initial_climb_rate_clean_fpm"]
+            rows.append(
+                Row(
+                    f"{label} altitude shortfall, initial loss shrinking like the paper's climb rate",
+                    "ft",
+                    c["altitude_shortfall_ft"],
+                    (_initial_roc_fpm(clean_js) - _initial_roc_fpm(ij)) * scale_min,
+                    (_initial_roc_fpm(clean_lti) - _initial_roc_fpm(il)) * scale_min,
+                    f"initial loss x {scale_min:.2f} min (the paper's climb gain / initial rate): what each model's "
+                    "loss gives in the paper's decaying climb, not a simulation",
+                )
+            )
         rows.append(
             Row(
                 f"{label} drag increase",
@@ -221,6 +375,47 @@ def metrics(results: dict) -> list[Row]:
                 float(il["alpha_deg"].iloc[-1] - clean_lti["alpha_deg"].iloc[-1]),
             )
         )
+        if "iced_trim_alpha_deg" in c:
+            rows.append(
+                Row(
+                    f"{label} iced trim alpha",
+                    "deg",
+                    c["iced_trim_alpha_deg"],
+                    float(ij["alpha_deg"].iloc[0]),
+                    float(il["alpha_deg"].iloc[-1]),
+                    "JSBSim: clean trim 4.61 (Table 3: 4.66)",
+                )
+            )
+        if not results["quick"]:
+            rows.append(
+                Row(
+                    f"{label} iced rate of climb after 690 s",
+                    "ft/min",
+                    c["final_climb_rate_below_fpm"],
+                    _final_roc_fpm(ij),
+                    _final_roc_fpm(il),
+                    "paper: below 10; mean over 690-700 s",
+                )
+            )
+        # Energy balance: the climb a drag increase costs at constant airspeed, dD V / W.
+        paper_cost = _climb_cost_fpm(c["drag_increase"], il)
+        rows.append(
+            Row(
+                f"{label} rate of climb the drag increase costs, dD V / W",
+                "ft/min",
+                paper_cost,
+                float(
+                    (ij["drag_lbs"].iloc[0] - clean_js["drag_lbs"].iloc[0])
+                    * ij["true_airspeed_kts"].iloc[0]
+                    * KTS_TO_FPS
+                    / ij["weight_lbs"].iloc[0]
+                    * 60.0
+                ),
+                _climb_cost_fpm(float(il["CD"].iloc[-1] - clean_lti["CD"].iloc[-1]), il),
+                f"paper column: its own +{c['drag_increase'] * 1e4:.0f} counts at Table 3, against its reported "
+                f"loss of {paper_loss:.0f}; each model's: its drag increase",
+            )
+        )
     if not results["quick"]:
         # The paper's comparison: the iced airplane flown with the clean one's elevator.
         replay = js["case1-iced-replay"]
@@ -234,6 +429,17 @@ def metrics(results: dict) -> list[Row]:
                 "JSBSim; with its own pilot corrections: case 1 altitude shortfall row",
             )
         )
+    t20 = results["trim_20_percent"]
+    rows.append(
+        Row(
+            "drag increase at 20 % ice (wing and tail 0.2)",
+            "counts",
+            ref["case1"]["drag_increase_at_20_percent"] * 1e4,
+            (t20["iced"].CD - t20["clean"].CD) * 1e4,
+            float(lt["case1-iced-20"]["CD"].iloc[-1] - clean_lti["CD"].iloc[-1]) * 1e4,
+            "conclusions: case 1's 320 counts are 300 % more; JSBSim at the iced trim, same power",
+        )
+    )
     c3 = ref["case3"]
     rows.append(
         Row(
@@ -261,6 +467,48 @@ def metrics(results: dict) -> list[Row]:
             c3["iced_alpha_peak_deg"],
             float(js["case3-iced"]["alpha_deg"].max()),
             float(lt["case3-iced"]["alpha_deg"].max()),
+            "read as the peak, 43 % above case 1's iced trim 5.34 (paper_reference.toml)",
+        )
+    )
+    j3, l3 = js["case3-iced"], lt["case3-iced"]
+    lti_iced_trim = lt["case1-iced"]
+    rows.append(
+        Row(
+            "case 3 iced angle-of-attack peak over the iced trim alpha",
+            "-",
+            c3["iced_alpha_peak_over_trim"],
+            float(j3["alpha_deg"].max() / j3["alpha_deg"].iloc[0]),
+            float(l3["alpha_deg"].max() / lti_iced_trim["alpha_deg"].iloc[-1]),
+            "paper: almost 50 % greater",
+        )
+    )
+    rows.append(
+        Row(
+            "case 3 iced pitch attitude peak, iced minus clean",
+            "deg",
+            None,
+            float(j3["theta_deg"].max() - js["case3-clean"]["theta_deg"].max()),
+            float(l3["theta_deg"].max() - lt["case3-clean"]["theta_deg"].max()),
+            "paper: positive (the iced response is the larger)",
+        )
+    )
+    rows.append(
+        Row(
+            "case 3 iced drag peak above the nominal iced climb",
+            "counts",
+            c3["drag_peak_above_nominal_iced"] * 1e4,
+            float(j3["CD"].max() - js["case1-iced"]["CD"].iloc[0]) * 1e4,
+            float(l3["CD"].max() - lti_iced_trim["CD"].iloc[-1]) * 1e4,
+            "nominal: case 1 iced at its trim",
+        )
+    )
+    rows.append(
+        Row(
+            "case 3 iced drag peak above the clean airplane before the input",
+            "counts",
+            c3["drag_peak_above_clean"] * 1e4,
+            float(j3["CD"].max() - js["case3-clean"]["CD"].iloc[0]) * 1e4,
+            float(l3["CD"].max() - lt["case3-clean"]["CD"].iloc[0]) * 1e4,
         )
     )
     # Energy balance in the JSBSim climbs.
