@@ -608,21 +608,37 @@ def write_report(results: dict, out_dir: Path) -> Path:
 
 
 NOTES = """\
-* **Drag and climb cannot both match.** At Table 3, +320 drag counts are about 380 lb of
-  drag, which costs about 640 ft/min of climb in an energy-consistent model; the paper
-  reports -50 ft/min (about 25 counts). The JSBSim model applies the paper's +15 % total
-  drag (about 90 counts) and loses about 180 ft/min at the same power; its energy balance
-  closes (rows above).
+* **Drag and climb cannot both match.** Rows "rate of climb the drag increase costs":
+  at Table 3 the paper's own +320 counts would cost about 640 ft/min of climb in an
+  energy-consistent model; the paper reports -50 ft/min (about 25 counts). The JSBSim
+  model applies the paper's +15 % total drag (about 85 counts) and loses what energy
+  says it must (about 170 ft/min at the same power); its energy balance closes (last
+  rows). 15 % of a drag coefficient is 320 counts only if CD is about 0.21, 3.6 times
+  this airplane's at Table 3.
 * **The LTI reference** is the paper's perturbation model at Table 3, built by the paper's
   procedure from the nondimensional derivatives its Appendix implies, iced by Eq. (16)-(17)
   with the paper's 20 % tail proportion. Applied to the derivatives alone, Eq. (16)-(17)
   change nothing until the airplane is perturbed (an iced LTI model at the clean trim
   stays there); the reference therefore also carries the lift and moment changes the
-  iced derivatives make at the trim point, as constant inputs. The +15 % drag enters X_u
+  iced derivatives make at the trim point, as constant inputs, each lift slope acting on
+  its surface's own angle (the wing's alpha + i_W of Eq. 19). The +15 % drag enters X_u
   and the CD output but not the force balance: with that, the LTI reproduces the paper's
-  rate-of-climb losses (case 1 -50, case 2 -30 ft/min), the strongest hint of what the
-  paper's code did. Carried as a force (rows "with the drag increase as a force"), the
-  same drag costs the LTI about what it costs the JSBSim model.
+  rate-of-climb losses (case 1 -50, case 2 -30 ft/min). Carried as a force (rows "with
+  the drag increase as a force"), the same drag costs the LTI about what it costs the
+  JSBSim model.
+* **Altitude shortfall.** The paper's clean and iced climbs both slow to under 10 ft/min
+  by 690 s (1,250 ft gained from 210 ft/min at first): its losses shrink with its climb
+  rate. Ours do not: the JSBSim airplane's PT6 lapses slowly with height, the LTI has no
+  altitude in its states. Rows "initial loss shrinking like the paper's climb rate"
+  show what each model's initial loss would give in the paper's decaying climb.
+* **Case 3.** Table 1 takes the same 10 % off the elevator's power as off the static
+  stability, so from its own trim the iced airplane answers the same pull with the same
+  alpha and, with 10 % less lift slope, a smaller flight-path change: no reading of
+  Table 1 we tried makes the iced pitch response the larger. The LTI's iced airplane
+  starts at the clean trim, where the ice pitches it down (less tail down-load). The
+  climb pilot holds airspeed only after the 4 s overshoot.
+* **Verification (Fig. 4)**: the paper compares its simulation with a flight test that is
+  not public; the rows hold the same measures of JSBSim against the LTI reference.
 * "Initial rate of climb" is the mean over 30-60 s of each run; the JSBSim iced cases
   start trimmed iced at the clean power lever, the LTI iced cases at the clean trim.
 """

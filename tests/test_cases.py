@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
+from pyicing import lti
 from pyicing.cases import CASES, ElevatorInput, case_files, run_case
 
 G = 32.174
@@ -86,6 +87,25 @@ def test_overshoot_raises_the_pitch_attitude(runs):
     for name in ("case3-clean", "case3-iced"):
         d = runs[name]
         assert d["theta_deg"].max() > d["theta_deg"].iloc[0] + 3.0
+
+
+@pytest.mark.parametrize("name", ["case3-clean", "case3-iced"])
+def test_case3_pilot_overcontrols_first_and_holds_airspeed_after(runs, name):
+    """The overshoot is flown as asked (-1.5 deg for 4 s, nothing taken off by the speed
+    hold); from 4 s the climb pilot holds airspeed again. Same in the LTI reference."""
+    d = runs[name].set_index("time_sec")["pilot_elevator_deg"]
+    assert (d.loc[:3.95] == -1.5).all()
+    assert (d.loc[4.05:] != 0.0).any() and d.loc[4.05:].abs().max() <= 2.0
+    r = lti.simulate(lti.table3_condition(), CASES[name]).set_index("time_sec")["pilot_elevator_deg"]
+    assert np.allclose(r.loc[:3.95], -1.5) and (r.loc[4.05:] != 0.0).any()
+
+
+@pytest.mark.parametrize(("name", "paper_deg"), [("case1-iced", 0.7), ("case2-iced", 0.6)])
+def test_iced_trim_alpha_increase_is_the_papers(runs, name, paper_deg):
+    """Section VI: +0.7 deg (case 1) and +0.6 deg (case 2) at the same power and airspeed;
+    the issue's 0.15 deg."""
+    d_alpha = runs[name]["alpha_deg"].iloc[0] - runs["case1-clean"]["alpha_deg"].iloc[0]
+    assert d_alpha == pytest.approx(paper_deg, abs=0.15)
 
 
 def test_replay_flies_the_recorded_elevator(runs):

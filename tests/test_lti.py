@@ -159,6 +159,17 @@ def test_lti_reproduces_the_papers_rate_of_climb_loss(case, paper_loss):
     assert initial_roc("case1-clean") - initial_roc(case) == pytest.approx(paper_loss, abs=15.0)
 
 
+@pytest.mark.parametrize(("case", "paper_deg"), [("case1-iced", 0.7), ("case2-iced", 0.6)])
+def test_lti_reproduces_the_papers_trim_alpha_increase(case, paper_deg):
+    """Section VI's +0.7 and +0.6 deg, the issue's 0.15 deg: the alpha the LTI settles at
+    (last 60 s of 700) above the clean one."""
+    cond = lti.table3_condition()
+    clean = lti.simulate(cond, CASES["case1-clean"])
+    iced = lti.simulate(cond, CASES[case])
+    d_alpha = iced.alpha_deg.iloc[-600:].mean() - clean.alpha_deg.iloc[-600:].mean()
+    assert d_alpha == pytest.approx(paper_deg, abs=0.15)
+
+
 def test_drag_as_a_force_costs_the_lti_what_energy_says():
     """With the +15 % drag as a force, the LTI's steady climb loss is the energy figure
     dD V / W (physics): dD is 15 % of the drag plus the induced drag of the higher iced
