@@ -191,6 +191,17 @@ def metrics(results: dict) -> list[Row]:
                 "Eq. (11)-(12)",
             )
         )
+        for part, attr in (("real", "real"), ("imaginary", "imag")):
+            rows.append(
+                Row(
+                    f"FC1 {label} eigenvalue, {part} part",
+                    "1/s",
+                    printed[f"{key}_{attr}"],
+                    getattr(m_js[key].eigenvalue, attr),
+                    getattr(m_lti[key].eigenvalue, attr),
+                    "Eq. (11)-(12)",
+                )
+            )
     # Verification singlet: JSBSim against the LTI reference (small perturbation).
     s_js, s_lti = js["fc1-singlet"], lt["fc1-singlet"]
     for col, horizon, label in (

@@ -5,6 +5,8 @@ from __future__ import annotations
 import pytest
 
 from pyicing.cli import main
+from pyicing.paper import load_paper_reference
+from pyicing.reproduce import metrics, run_all
 
 pytestmark = pytest.mark.slow
 
@@ -38,3 +40,30 @@ def test_quick_reproduce_writes_report_figures_and_csvs(tmp_path, capsys):
         assert (tmp_path / fig).stat().st_size > 10_000
     assert (tmp_path / "case1-iced-jsbsim.csv").is_file() and (tmp_path / "case1-iced-lti.csv").is_file()
     assert "JSBSim case3-iced" in capsys.readouterr().err  # progress on the terminal
+
+
+# Inputs of the maneuvers and times, not results: they set up the runs.
+NOT_RESULTS = {
+    "wing_severity",
+    "tail_severity",
+    "elevator_overshoot_deg",
+    "overshoot_duration_sec",
+    "final_climb_rate_after_sec",
+    "altitude_difference_time_sec",
+}
+
+
+def test_full_report_holds_every_published_result():
+    """The issue: the report's table holds every number of READING-NOTES.md's "Published
+    results" (stored in paper_reference.toml) and the modal values, each beside a
+    JSBSim or LTI figure (or a note saying why there is none)."""
+    rows = metrics(run_all())
+    ref = load_paper_reference()
+    for section in ("modes_fc1", "case1", "case2", "case3", "verification"):
+        for key, value in ref[section].items():
+            if key in NOT_RESULTS or not isinstance(value, float):
+                continue
+            scale = 1e4 if "drag" in key else 1.0  # drag in counts in the report
+            matching = [r for r in rows if r.paper is not None and abs(r.paper - value * scale) < 1e-9]
+            assert matching, f"{section}.{key} = {value} has no row"
+            assert any(r.jsbsim is not None or r.lti is not None or r.note for r in matching)
