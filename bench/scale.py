@@ -53,6 +53,8 @@ def _climb_seconds(fdm: jsbsim.FGFDMExec) -> float:
 
 def bench_climb(repeats: int) -> None:
     times = {"c208b": [], "DHC6": []}
+    _climb_seconds(_c208b())  # warm-up pair, not timed: caches and clocks settle
+    _climb_seconds(dhc6())
     for _ in range(repeats):  # interleaved
         times["c208b"].append(_climb_seconds(_c208b()))
         times["DHC6"].append(_climb_seconds(dhc6()))
