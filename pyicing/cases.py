@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -21,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from . import conditions
+from .errors import DivergenceError, UnknownPropertyError
 from .icing import Icing
 from .model import C208B
 from .paths import jsbsim_root
@@ -242,6 +244,60 @@ def write_case_files(root: Path) -> list[Path]:
     return written
 
 
+def run_script(
+    script: str | Path,
+    out_dir: Path | None = None,
+    properties: dict[str, float] | None = None,
+    end_time_sec: float | None = None,
+    each_step: Callable[[jsbsim.FGFDMExec], None] | None = None,
+) -> pd.DataFrame:
+    """Run any JSBSim script (a path below the JSBSim root, as ``jsbsim --script`` takes
+    it, or an absolute path) and return its first output as a DataFrame, time in
+    ``time_sec``; the CSV it writes is the standalone program's, kept in ``out_dir``.
+
+    ``properties`` are set after loading, before the initial condition; each must be a
+    property the model or the script defines (JSBSim would silently create a misspelt
+    one). ``end_time_sec`` stops early; ``each_step(fdm)`` runs before every step.
+    Raises :class:`DivergenceError` if the output holds NaN or infinite values.
+    """
+    root = jsbsim_root()
+    path = Path(script)
+    if not (path if path.is_absolute() else root / path).is_file():
+        raise FileNotFoundError(f"no script {script} (relative paths are below the JSBSim root {root})")
+    with tempfile.TemporaryDirectory() as tmp:
+        directory = Path(out_dir) if out_dir is not None else Path(tmp)
+        directory.mkdir(parents=True, exist_ok=True)
+        jsbsim.FGJSBBase().debug_lvl = 0
+        fdm = jsbsim.FGFDMExec(str(root))
+        fdm.set_output_path(str(directory))
+        if not fdm.load_script(str(path)):
+            raise ValueError(f"JSBSim could not load the script {script}")
+        manager = fdm.get_property_manager()
+        for name, value in (properties or {}).items():
+            if not manager.hasNode(name):
+                raise UnknownPropertyError(f"{name!r} is not a property of this model or script")
+            fdm[name] = float(value)
+        output = Path(fdm.get_output_filename(0)).name  # "" when the script has no <output>
+        if not output:
+            raise ValueError(f"the script {script} writes no output")
+        fdm.run_ic()
+        while True:
+            if each_step is not None:
+                each_step(fdm)
+            if not fdm.run():
+                break
+            if end_time_sec is not None and fdm.get_sim_time() >= end_time_sec - 1e-9:
+                break
+        del fdm  # flushes and closes the CSV
+        data = pd.read_csv(directory / output).rename(columns={"Time": "time_sec"})
+    values = data.to_numpy(dtype=float)
+    bad = ~np.isfinite(values).all(axis=1)
+    if bad.any():
+        t = float(data["time_sec"].iloc[int(np.argmax(bad))])
+        raise DivergenceError(f"the run of {script} diverged: NaN or infinite values from t = {t} s", t)
+    return data
+
+
 def run_case(
     name: str,
     out_dir: Path | None = None,
@@ -257,27 +313,13 @@ def run_case(
     time: the paper's comparison of an iced airplane flown like a clean one.
     """
     c = case(name)
-    with tempfile.TemporaryDirectory() as tmp:
-        directory = Path(out_dir) if out_dir is not None else Path(tmp)
-        directory.mkdir(parents=True, exist_ok=True)
-        jsbsim.FGJSBBase().debug_lvl = 0
-        fdm = jsbsim.FGFDMExec(str(jsbsim_root()))
-        fdm.set_output_path(str(directory))
-        fdm.load_script(c.script)
-        if replay_elevator is not None:
-            times = replay_elevator["time_sec"].to_numpy()
-            history = replay_elevator["pilot_elevator_deg"].to_numpy()
-            fdm["pilot/climb/engage"] = 0.0
-            fdm["pilot/input/shape"] = 0.0
-            fdm["pilot/replay/elevator-deg"] = float(history[0])
-        fdm.run_ic()
-        while True:
-            if replay_elevator is not None:
-                fdm["pilot/replay/elevator-deg"] = float(np.interp(fdm.get_sim_time(), times, history))
-            if not fdm.run():
-                break
-            if end_time_sec is not None and fdm.get_sim_time() >= end_time_sec - 1e-9:
-                break
-        del fdm  # flushes and closes the CSV
-        data = pd.read_csv(directory / f"{c.name}.csv")
-    return data.rename(columns={"Time": "time_sec"})
+    if replay_elevator is None:
+        return run_script(c.script, out_dir, end_time_sec=end_time_sec)
+    times = replay_elevator["time_sec"].to_numpy()
+    history = replay_elevator["pilot_elevator_deg"].to_numpy()
+
+    def replay(fdm: jsbsim.FGFDMExec) -> None:
+        fdm["pilot/replay/elevator-deg"] = float(np.interp(fdm.get_sim_time(), times, history))
+
+    overrides = {"pilot/climb/engage": 0.0, "pilot/input/shape": 0.0, "pilot/replay/elevator-deg": float(history[0])}
+    return run_script(c.script, out_dir, properties=overrides, end_time_sec=end_time_sec, each_step=replay)

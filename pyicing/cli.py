@@ -325,6 +325,22 @@ def _cmd_derive(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_run(args: argparse.Namespace) -> int:
+    from .cases import CASES, run_script
+
+    out = Path(args.out)
+    overrides = {}
+    for item in args.set or []:
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise ValueError(f"--set takes NAME=VALUE, got {item!r}")
+        overrides[name.strip()] = float(value)
+    script = CASES[args.target].script if args.target in CASES else args.target
+    data = run_script(script, out, properties=overrides)
+    print(f"wrote {out} ({len(data)} rows to {data['time_sec'].iloc[-1]:.1f} s: {', '.join(data.columns)})")
+    return 0
+
+
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     import time
 
@@ -463,6 +479,12 @@ def build_parser() -> argparse.ArgumentParser:
     p_ov.add_argument("--scheduler", help="a Dask scheduler address")
     p_ov.set_defaults(func=_cmd_overshoot)
 
+    p_run = sub.add_parser("run", help="run a case or any JSBSim script and write its CSV")
+    p_run.add_argument("target", help="a case (e.g. case1-iced) or a script path below the JSBSim root")
+    p_run.add_argument("--out", default="out", help="directory for the CSV")
+    p_run.add_argument("--set", action="append", metavar="NAME=VALUE", help="set a model property after loading")
+    p_run.set_defaults(func=_cmd_run)
+
     p_der = sub.add_parser("derive", help="print the derivation of the model's longitudinal coefficients")
     p_der.set_defaults(func=_cmd_derive)
     return parser
@@ -472,7 +494,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args))
-    except (PyicingError, ValueError) as exc:
+    except (PyicingError, ValueError, FileNotFoundError) as exc:
         print(f"pyicing {args.command}: {exc}", file=sys.stderr)
         return 2
 

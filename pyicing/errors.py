@@ -33,3 +33,11 @@ class TrimError(PyicingError, RuntimeError):
         super().__init__(message)
         self.condition = dict(condition)
         self.residuals = dict(residuals)
+
+
+class DivergenceError(PyicingError, RuntimeError):
+    """A run produced NaN or infinite values. Carries the first time at which it did."""
+
+    def __init__(self, message: str, time_sec: float):
+        super().__init__(message)
+        self.time_sec = time_sec

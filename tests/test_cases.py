@@ -12,7 +12,8 @@ import pytest
 from conftest import REPO
 
 from pyicing import lti
-from pyicing.cases import CASES, ElevatorInput, case_files, run_case
+from pyicing.cases import CASES, ElevatorInput, case_files, run_case, run_script
+from pyicing.errors import DivergenceError, UnknownPropertyError
 
 G = 32.174
 
@@ -122,3 +123,31 @@ def test_replay_flies_the_recorded_elevator(runs):
 def test_bad_elevator_inputs_raise(kwargs):
     with pytest.raises(ValueError):
         ElevatorInput(**kwargs)
+
+
+def test_run_script_runs_any_script_and_keeps_its_csv(tmp_path):
+    data = run_script("scripts/c208b-table3-60s.xml", tmp_path)
+    assert data["time_sec"].iloc[-1] == pytest.approx(60.0, abs=0.1)
+    written = pd.read_csv(tmp_path / "c208b-table3-60s.csv").rename(columns={"Time": "time_sec"})
+    assert np.array_equal(written.to_numpy(), data.to_numpy())
+    # Physics: 60 s of the paper's 210 ft/min climb is about 210 ft (the PT6 lapses slowly).
+    gain = data["altitude_ft"].iloc[-1] - data["altitude_ft"].iloc[0]
+    assert gain == pytest.approx(210.0, rel=0.1)
+
+
+def test_run_script_refuses_bad_input(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        run_script("scripts/no-such-script.xml")
+    with pytest.raises(UnknownPropertyError, match="elevator-cmd-nrom"):
+        run_script("scripts/c208b-table3-60s.xml", properties={"fcs/elevator-cmd-nrom": 0.1})
+    silent = tmp_path / "silent.xml"  # a script without an <output>
+    text = (REPO / "scripts" / "c208b-table3-60s.xml").read_text(encoding="utf-8")
+    silent.write_text(text[: text.index("<output")] + "</runscript>\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="writes no output"):
+        run_script(silent)
+
+
+def test_a_diverging_run_raises_with_its_time():
+    with pytest.raises(DivergenceError) as info:
+        run_script("scripts/c208b-table3-60s.xml", properties={"fcs/elevator-cmd-norm": float("nan")})
+    assert info.value.time_sec >= 0.0

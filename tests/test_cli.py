@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+import pandas as pd
 import pytest
 from conftest import REPO
 from lxml import etree
@@ -108,3 +109,11 @@ def test_linear_with_icing_prints_derivative_ratios_and_mode_shifts(capsys):
 def test_bad_icing_on_the_command_line_is_reported(args, capsys):
     assert main(["trim", "--condition", "table3", *args]) == 2
     assert capsys.readouterr().err
+
+
+def test_run_writes_a_case_csv_and_refuses_misspelt_properties(tmp_path, capsys):
+    assert main(["run", "fc1-singlet", "--out", str(tmp_path), "--set", "pilot/input/amplitude-deg=-1.0"]) == 0
+    data = pd.read_csv(tmp_path / "fc1-singlet.csv")
+    assert data["pilot_elevator_deg"].min() == -1.0  # the override was flown
+    assert main(["run", "fc1-singlet", "--out", str(tmp_path), "--set", "pilot/input/amplitude-dge=1"]) == 2
+    assert "is not a property" in capsys.readouterr().err
