@@ -46,6 +46,11 @@ def _fmt(v: float | None, digits: int = 3) -> str:
     return f"{v:.{digits}g}" if abs(v) < 1000 else f"{v:.0f}"
 
 
+def _cell(text: str) -> str:
+    """Text for a Markdown table cell: a bar would end the cell."""
+    return text.replace("|", "\\|")
+
+
 def _initial_roc_fpm(d: pd.DataFrame) -> float:
     lo, hi = INITIAL_WINDOW_SEC
     window = d[(d["time_sec"] >= lo) & (d["time_sec"] <= hi)]
@@ -463,6 +468,16 @@ def metrics(results: dict) -> list[Row]:
     )
     rows.append(
         Row(
+            "case 3 iced pitch attitude peak, LTI with Eq. (16)-(17) on the derivatives only",
+            "deg",
+            c3["iced_theta_peak_deg"],
+            None,
+            float(results["lti_derivatives_only"]["case3-iced"]["theta_deg"].max()),
+            "no trim-point lift and moment change: the iced airplane as if trimmed iced",
+        )
+    )
+    rows.append(
+        Row(
             "case 3 clean pitch attitude peak",
             "deg",
             None,
@@ -548,6 +563,73 @@ def metrics(results: dict) -> list[Row]:
     return rows
 
 
+@dataclass(frozen=True)
+class Target:
+    """A target of the reproduction: a report row's figure against a bound."""
+
+    quantity: str  # the report row
+    side: str  # "jsbsim" or "lti"
+    goal: str  # as the issue states it
+    met: bool
+    value: float
+
+
+def _within(value: float, paper: float, tolerance: float, relative: bool) -> bool:
+    return abs(value - paper) <= (tolerance * abs(paper) if relative else tolerance)
+
+
+# (row, side, paper-relative tolerance or None, absolute tolerance or None, upper bound or None)
+_TARGETS: tuple[tuple[str, str, float | None, float | None, float | None], ...] = (
+    ("clean initial rate of climb", "lti", 0.15, None, None),
+    ("case 1 initial rate-of-climb loss", "lti", None, 15.0, None),
+    ("case 2 initial rate-of-climb loss", "lti", None, 15.0, None),
+    ("case 1 altitude shortfall at 700 s", "lti", 0.30, None, None),
+    ("case 2 altitude shortfall at 700 s", "lti", 0.30, None, None),
+    ("case 1 drag increase", "lti", 0.15, None, None),
+    ("case 2 drag increase", "lti", 0.15, None, None),
+    ("case 1 trim alpha increase", "lti", None, 0.15, None),
+    ("case 2 trim alpha increase", "lti", None, 0.15, None),
+    ("case 3 iced pitch attitude peak", "lti", None, 1.5, None),
+    ("clean initial rate of climb", "jsbsim", 0.15, None, None),
+    ("case1-clean largest airspeed deviation from 113 KCAS", "jsbsim", None, None, 5.0),
+    ("case1-iced largest airspeed deviation from 113 KCAS", "jsbsim", None, None, 5.0),
+    ("case2-iced largest airspeed deviation from 113 KCAS", "jsbsim", None, None, 5.0),
+    ("case 1 trim alpha increase", "jsbsim", None, 0.15, None),
+    ("case 2 trim alpha increase", "jsbsim", None, 0.15, None),
+    ("case 3 iced pitch attitude peak", "jsbsim", None, 1.5, None),
+    ("case1-clean energy balance, max |climb - (T-D)V/W| / max", "jsbsim", None, None, 0.05),
+    ("case1-iced energy balance, max |climb - (T-D)V/W| / max", "jsbsim", None, None, 0.05),
+    ("case2-iced energy balance, max |climb - (T-D)V/W| / max", "jsbsim", None, None, 0.05),
+    ("FC1 singlet NRMS difference of alpha, JSBSim vs LTI, 20 s", "jsbsim", None, None, 0.10),
+    ("FC1 singlet NRMS difference of q, JSBSim vs LTI, 20 s", "jsbsim", None, None, 0.10),
+    ("FC1 singlet NRMS difference of theta, JSBSim vs LTI, 20 s", "jsbsim", None, None, 0.10),
+    ("FC1 singlet NRMS difference of u, JSBSim vs LTI, 60 s", "jsbsim", None, None, 0.15),
+)
+
+
+def targets(rows: list[Row]) -> list[Target]:
+    """The issue's targets, each judged on the report's figure (rows a quick run lacks
+    are left out). The iced-larger condition of case 3 is its own target."""
+    by_name = {r.quantity: r for r in rows}
+    out = []
+    for name, side, rel, absolute, upper in _TARGETS:
+        row = by_name.get(name)
+        value = None if row is None else getattr(row, side)
+        if value is None:
+            continue
+        if upper is not None:
+            goal, met = f"< {upper:g}", value < upper
+        elif rel is not None:
+            goal, met = f"{row.paper:g} within {rel * 100:.0f} %", _within(value, row.paper, rel, True)
+        else:
+            goal, met = f"{row.paper:g} within {absolute:g}", _within(value, row.paper, absolute, False)
+        out.append(Target(name, side, goal, met, value))
+    larger = by_name.get("case 3 iced pitch attitude peak, iced minus clean")
+    if larger is not None:
+        out.append(Target(larger.quantity, "jsbsim", "> 0 (iced larger)", larger.jsbsim > 0.0, larger.jsbsim))
+    return out
+
+
 _FIGURE_PANELS = (
     ("true_airspeed_kts", "Airspeed (kn, true)"),
     ("alpha_deg", "Angle of attack (deg)"),
@@ -608,9 +690,24 @@ def write_report(results: dict, out_dir: Path) -> Path:
     for r in rows:
         diff = r.jsbsim - r.paper if (r.jsbsim is not None and r.paper is not None) else None
         lines.append(
-            f"| {r.quantity} | {r.unit} | {_fmt(r.paper)} | {_fmt(r.jsbsim)} | {_fmt(r.lti)} | "
-            f"{_fmt(diff)} | {r.note} |"
+            f"| {_cell(r.quantity)} | {r.unit} | {_fmt(r.paper)} | {_fmt(r.jsbsim)} | {_fmt(r.lti)} | "
+            f"{_fmt(diff)} | {_cell(r.note)} |"
         )
+    judged = targets(rows)
+    lines += [
+        "",
+        "## The issue's targets",
+        "",
+        f"{sum(t.met for t in judged)} of {len(judged)} met. Each missed one is explained in the notes below.",
+        "",
+        "| quantity | model | target | value | met |",
+        "|---|---|---|---|---|",
+    ]
+    lines += [
+        f"| {_cell(t.quantity)} | {'JSBSim' if t.side == 'jsbsim' else 'LTI'} | {t.goal} | {_fmt(t.value)} | "
+        f"{'yes' if t.met else '**no**'} |"
+        for t in judged
+    ]
     lines += ["", "## Figures", ""] + [f"![{title}]({name})" for _, title, name in figs]
     lines += ["", "## Notes", "", NOTES]
     path = out_dir / "report.md"

@@ -6,7 +6,7 @@ import pytest
 
 from pyicing.cli import main
 from pyicing.paper import load_paper_reference
-from pyicing.reproduce import metrics, run_all
+from pyicing.reproduce import Row, metrics, run_all, targets
 
 pytestmark = pytest.mark.slow
 
@@ -67,3 +67,20 @@ def test_full_report_holds_every_published_result():
             matching = [r for r in rows if r.paper is not None and abs(r.paper - value * scale) < 1e-9]
             assert matching, f"{section}.{key} = {value} has no row"
             assert any(r.jsbsim is not None or r.lti is not None or r.note for r in matching)
+
+
+def test_targets_are_judged_against_the_issues_tolerances():
+    rows = [
+        Row("case 1 trim alpha increase", "deg", 0.7, 0.84, 0.86),  # 0.14 off: met; 0.16 off: missed
+        Row("case 1 drag increase", "counts", 320.0, None, 272.5),  # 14.8 % low: met
+        Row("case1-iced largest airspeed deviation from 113 KCAS", "kn", None, 5.0, None),  # not below 5
+        Row("case 3 iced pitch attitude peak, iced minus clean", "deg", None, 0.1, None),
+    ]
+    judged = {(t.quantity, t.side): t.met for t in targets(rows)}
+    assert judged == {
+        ("case 1 trim alpha increase", "jsbsim"): True,
+        ("case 1 trim alpha increase", "lti"): False,
+        ("case 1 drag increase", "lti"): True,
+        ("case1-iced largest airspeed deviation from 113 KCAS", "jsbsim"): False,
+        ("case 3 iced pitch attitude peak, iced minus clean", "jsbsim"): True,
+    }
