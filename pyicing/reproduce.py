@@ -745,6 +745,10 @@ NOTES = """\
   Table 1 we tried makes the iced pitch response the larger. The LTI's iced airplane
   starts at the clean trim, where the ice pitches it down (less tail down-load). The
   climb pilot holds airspeed only after the 4 s overshoot.
+* **Singlet theta and u.** They part from the Appendix model within the phugoid, which
+  the Appendix's M_u = -0.0031 slows by 22 %; no physical source of this airplane gives
+  a tenth of it. With that one entry put into the JSBSim model's linearization, all four
+  NRMS differences fall under 2 % (tests/test_lti.py).
 * **Verification (Fig. 4)**: the paper compares its simulation with a flight test that is
   not public; the rows hold the same measures of JSBSim against the LTI reference.
 * "Initial rate of climb" is the mean over 30-60 s of each run; the JSBSim iced cases

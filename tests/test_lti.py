@@ -182,3 +182,25 @@ def test_drag_as_a_force_costs_the_lti_what_energy_says():
     d_cd = 0.15 * cond.CD1 + cond.nondimensional["CDalpha"] * d_alpha
     energy = d_cd * cond.qbar_psf * 279.4 * cond.true_airspeed_fps / (cond.mass_slug * 32.174) * 60.0
     assert loss == pytest.approx(energy, rel=0.05)
+
+
+def test_singlet_theta_and_u_gap_is_the_appendix_M_u():
+    """The singlet's theta and u miss the issue's 10 % and 15 % (the strict xfail above).
+    Fly the same singlet on the JSBSim model's linearization with the Appendix's single
+    M_u entry substituted: every state then agrees with the Appendix model within 2 %
+    (NRMS). So the gap is that one entry, not the rest of the model."""
+    model = C208B()
+    point = trim(model, **conditions.condition("FC1"))
+    ours = linearize(model, point)
+    appendix = lti.fc1_condition()
+    a = np.array(ours.A)
+    a[2, 0] = appendix.a[2, 0]
+    h = 0.01
+    inputs = np.zeros((6000, 1))
+    inputs[500:600, 0] = np.radians(-2.0)  # the case's singlet: -2 deg for 1 s at 5 s
+    x_ours = lti.simulate_open_loop(a, np.array(ours.B)[:, :1], inputs, h)
+    x_paper = lti.simulate_open_loop(appendix.a, appendix.b, inputs, h)
+    for state, horizon_s in ((1, 20.0), (2, 20.0), (3, 20.0), (0, 60.0)):
+        k = int(horizon_s / h) + 1
+        diff = x_ours[:k, state] - x_paper[:k, state]
+        assert np.sqrt(np.mean(diff**2)) / np.ptp(x_paper[:k, state]) < 0.02
