@@ -111,6 +111,19 @@ def test_static_stability_loss_comes_from_the_tail(linear_by_icing):
     assert (tail - 1.0) + (wing - 1.0) == pytest.approx(full - 1.0, abs=2e-3)
 
 
+def test_full_ice_leaves_the_alpha_per_elevator_and_lowers_the_flight_path_response(linear_by_icing):
+    """Why case 3's iced airplane does not out-pitch the clean one (README): Table 1
+    takes 10 % off M_de and 9.9 % off M_alpha, so the quasi-steady alpha per degree of
+    elevator, M_de / M_alpha, stays within 1 %, while Z_alpha, which turns that alpha
+    into flight-path rate, drops by about 10 %."""
+    alpha_per_elevator = {
+        key: derivative_value(m, "B", (2, 0), "M_de") / derivative_value(m, "A", (2, 1), "M_alpha")
+        for key, m in linear_by_icing.items()
+    }
+    assert alpha_per_elevator["full"] == pytest.approx(alpha_per_elevator["clean"], rel=0.01)
+    assert _ratio(linear_by_icing, "full", "Z_alpha") == pytest.approx(0.90, abs=0.01)
+
+
 @pytest.mark.parametrize(("wing", "tail"), [(1.0, 1.0), (1.0, 0.0), (0.0, 1.0), (0.7, 0.4)])
 def test_drag_rises_15_percent_shared_by_the_components(model, wing, tail):
     """Section VI: +15 % total drag when fully iced, shared by each component's drag.
