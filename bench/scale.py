@@ -118,7 +118,8 @@ def bench_lti(repeats: int) -> None:
     steps = int(700 / h)
     inputs = np.zeros((steps, 1))
     inputs[: int(4 / h), 0] = np.radians(-1.5)  # case 3's overshoot
-    phi, gamma = lti.discretize(cond.a, cond.b, h)
+    b = cond.b[:, :1]  # the elevator
+    phi, gamma = lti.discretize(cond.a, b, h)
 
     def plain() -> np.ndarray:
         x = np.zeros(4)
@@ -135,7 +136,7 @@ def bench_lti(repeats: int) -> None:
         reference = plain()
         t_plain.append(time.perf_counter() - start)
         start = time.perf_counter()
-        ours = lti.simulate_open_loop(cond.a, cond.b, inputs, h)
+        ours = lti.simulate_open_loop(cond.a, b, inputs, h)
         t_modal.append(time.perf_counter() - start)
     p, m = statistics.median(t_plain), statistics.median(t_modal)
     diff = np.max(np.abs(ours - reference))

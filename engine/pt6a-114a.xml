@@ -23,6 +23,8 @@
   <!-- ==================== Inputs (pilot levers) ==================== -->
   <!-- power lever: 0 = flight idle, 1 = maximum power (clipped below) -->
   <property value="0">fcs/throttle-cmd-norm</property>
+  <!-- Added to the power lever by input generators (systems/c208b-pilot.xml); 0 otherwise. -->
+  <property value="0">fcs/throttle-offset-norm</property>
   <!-- propeller lever: 0 = 1600 rpm, 1 = 1900 rpm governed maximum (clipped below) -->
   <property value="1">fcs/advance-cmd-norm</property>
 
@@ -55,9 +57,12 @@
     <!-- ==================== Levers ==================== -->
 
     <fcs_function name="powerplant/throttle-norm">
-      <description>Power lever clipped to 0 (flight idle) .. 1 (maximum power)</description>
+      <description>Power lever (command plus input offset) clipped to 0 (flight idle) .. 1 (maximum power)</description>
       <function>
-        <p>fcs/throttle-cmd-norm</p>
+        <sum>
+          <p>fcs/throttle-cmd-norm</p>
+          <p>fcs/throttle-offset-norm</p>
+        </sum>
       </function>
       <clipto>
         <min>0</min>

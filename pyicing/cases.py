@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import tempfile
+import xml.etree.ElementTree as ElementTree
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,6 +46,7 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("CD", "aero/CD"),
     ("elevator_deg", "fcs/elevator-pos-deg"),
     ("pilot_elevator_deg", "pilot/elevator-offset-deg"),
+    ("pilot_power_lever_norm", "fcs/throttle-offset-norm"),
     ("thrust_lbs", "powerplant/thrust-lbs"),
     ("drag_lbs", "forces/fwx-aero-lbs"),
     ("weight_lbs", "inertia/weight-lbs"),
@@ -54,26 +56,61 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("tail_stall_margin_deg", "aero/ht/stall-margin-deg"),
 )
 
-SHAPES = {"none": 0, "step": 1, "singlet": 2, "doublet": 3, "ramp": 4}
+SHAPES = {"none": 0, "step": 1, "singlet": 2, "doublet": 3, "ramp": 4, "table": 5}
+PILOT_SYSTEM = "systems/c208b-pilot.xml"
 
 
 @dataclass(frozen=True)
-class ElevatorInput:
-    """An elevator input of the pilot system (degrees, trailing edge down positive)."""
+class PilotInput:
+    """An input of the pilot system's generator: the elevator (degrees, trailing edge
+    down positive) and, with the same shape and timing, the power lever (power lever
+    units, added to the commanded lever). ``shape="table"`` flies the time history
+    ``pilot/input/history`` of systems/c208b-pilot.xml, scaled to the duration."""
 
     shape: str = "none"
     amplitude_deg: float = 0.0
     start_time_sec: float = 0.0
     duration_sec: float = 1.0
+    power_amplitude_norm: float = 0.0
 
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
             raise ValueError(f"shape must be one of {list(SHAPES)}, got {self.shape!r}")
-        for name in ("amplitude_deg", "start_time_sec", "duration_sec"):
+        for name in ("amplitude_deg", "start_time_sec", "duration_sec", "power_amplitude_norm"):
             if not math.isfinite(getattr(self, name)):
                 raise ValueError(f"{name} must be finite")
         if self.start_time_sec < 0 or self.duration_sec <= 0:
             raise ValueError("start_time_sec must be >= 0 and duration_sec > 0")
+        if abs(self.power_amplitude_norm) > 1.0:
+            raise ValueError("power_amplitude_norm must be within [-1, 1] (the lever's travel)")
+
+    def unit_shape(self, time_sec: np.ndarray) -> np.ndarray:
+        """The shape of unit amplitude at ``time_sec``, as the pilot system flies it (the
+        table shape read from the system's XML, so the two cannot differ)."""
+        t = np.asarray(time_sec, dtype=float) - self.start_time_sec
+        fraction = t / max(self.duration_sec, 1e-6)
+        started = t >= 0.0
+        if self.shape == "none":
+            return np.zeros_like(t)
+        if self.shape == "step":
+            return started * 1.0
+        if self.shape == "singlet":
+            return (started & (t < self.duration_sec)) * 1.0
+        if self.shape == "doublet":
+            return (started & (t < self.duration_sec)) * np.where(2.0 * t < self.duration_sec, 1.0, -1.0)
+        if self.shape == "ramp":
+            return started * np.minimum(1.0, fraction)
+        times, values = input_history_table()
+        return started * np.interp(fraction, times, values)
+
+
+def input_history_table() -> tuple[np.ndarray, np.ndarray]:
+    """The pilot system's time history ``pilot/input/history`` (fractions of the
+    duration, unit values), read from its XML."""
+    tree = ElementTree.parse(jsbsim_root() / PILOT_SYSTEM)
+    (data,) = tree.getroot().findall(".//table[@name='pilot/input/history']/tableData")
+    rows = np.array([float(v) for v in data.text.split()]).reshape(-1, 2)
+    return rows[:, 0], rows[:, 1]
 
 
 @dataclass(frozen=True)
@@ -89,7 +126,7 @@ class Case:
     # When the climb pilot starts holding airspeed. Case 3's pilot overcontrols first and
     # holds airspeed only after the overshoot (else the hold would cancel the overshoot).
     climb_pilot_start_sec: float = 0.0
-    elevator_input: ElevatorInput = field(default_factory=ElevatorInput)
+    pilot_input: PilotInput = field(default_factory=PilotInput)
     # Iced cases start from the iced trim at the clean trim's power lever (the paper's
     # clean and iced airplanes fly the same power).
     same_power_as_clean: bool = True
@@ -112,7 +149,7 @@ CASES: dict[str, Case] = {
             "FC1",
             duration_sec=60.0,
             climb_pilot=False,
-            elevator_input=ElevatorInput("singlet", -2.0, 5.0, 1.0),
+            pilot_input=PilotInput("singlet", -2.0, 5.0, 1.0),
         ),
         Case("case1-clean", "Cases 1-2, clean: Table 3 climb at the paper's climb power, 700 s", "table3"),
         Case("case1-iced", "Case 1, fully iced: the same climb at the same power", "table3", Icing(wing=1, tail=1)),
@@ -123,7 +160,7 @@ CASES: dict[str, Case] = {
             "table3",
             duration_sec=100.0,
             climb_pilot_start_sec=4.0,
-            elevator_input=ElevatorInput("singlet", -1.5, 0.0, 4.0),
+            pilot_input=PilotInput("singlet", -1.5, 0.0, 4.0),
         ),
         Case(
             "case3-iced",
@@ -132,7 +169,7 @@ CASES: dict[str, Case] = {
             Icing(wing=1, tail=1),
             duration_sec=100.0,
             climb_pilot_start_sec=4.0,
-            elevator_input=ElevatorInput("singlet", -1.5, 0.0, 4.0),
+            pilot_input=PilotInput("singlet", -1.5, 0.0, 4.0),
         ),
     )
 }
@@ -194,10 +231,11 @@ def _script_text(c: Case, t: TrimResult) -> str:
         **c.icing.properties(),
         "pilot/climb/engage": 1.0 if c.climb_pilot else 0.0,
         "pilot/climb/start-time-sec": c.climb_pilot_start_sec,
-        "pilot/input/shape": float(SHAPES[c.elevator_input.shape]),
-        "pilot/input/amplitude-deg": c.elevator_input.amplitude_deg,
-        "pilot/input/start-time-sec": c.elevator_input.start_time_sec,
-        "pilot/input/duration-sec": c.elevator_input.duration_sec,
+        "pilot/input/shape": float(SHAPES[c.pilot_input.shape]),
+        "pilot/input/amplitude-deg": c.pilot_input.amplitude_deg,
+        "pilot/input/start-time-sec": c.pilot_input.start_time_sec,
+        "pilot/input/duration-sec": c.pilot_input.duration_sec,
+        "pilot/input/power-amplitude-norm": c.pilot_input.power_amplitude_norm,
     }
     prop_lines = "\n".join(f'    <property value="{v!r}">{k}</property>' for k, v in props.items())
     out_lines = "\n".join(f'    <property caption="{cap}">{prop}</property>' for cap, prop in COLUMNS)

@@ -29,10 +29,14 @@ import pandas as pd
 from scipy.linalg import expm
 from scipy.signal import lfilter
 
+from . import conditions
+from . import properties as P
 from .cases import Case
 from .derivation import G_FTPS2, KTS_TO_FPS, AdoptedModel, Geometry, adopt, isa_troposphere
 from .icing import Icing
+from .model import C208B
 from .paper import load_paper_reference
+from .trim import trim
 
 PAPER_TAIL_SHARE = 0.20  # Eq. (18)-(21): the 20 % proportion the paper selects
 F_ICE = {"CZalpha": -0.10, "CZq": -0.014, "CZde": -0.095, "Cmalpha": -0.099, "Cmq": -0.035, "Cmde": -0.10}
@@ -105,14 +109,35 @@ def _assemble(d: dict[str, float], u: float, gamma: float) -> tuple[np.ndarray, 
         ]
     )
     b = np.array([[d["X_de"]], [d["Z_de"] / u], [d["M_de"]], [0.0]])
+    if "X_T" in d:  # the power lever, a second input
+        b = np.column_stack([b, [d["X_T"], d["Z_T"] / u, d["M_T"], 0.0]])
     e_inv = np.linalg.inv(e)
     return e_inv @ a, e_inv @ b
 
 
-def table3_condition(adopted: AdoptedModel | None = None, iyy_slugft2: float = 14694.5) -> LinearCondition:
+def thrust_per_lever_lbs(condition: str = "table3") -> float:
+    """dT/d(power lever) of the JSBSim model's powerplant at the trim of ``condition``,
+    by a central difference of +/- 0.01 read from JSBSim. The paper's thrust model is
+    a table lookup it does not publish; this is the same derivative of ours."""
+    model = C208B()
+    point = trim(model, **conditions.condition(condition))
+    thrust = []
+    for lever in (point.throttle_norm + 0.01, point.throttle_norm - 0.01):
+        model.set(P.THROTTLE_CMD, lever)
+        model.evaluate()
+        thrust.append(model.get(P.THRUST))
+    return (thrust[0] - thrust[1]) / 0.02
+
+
+def table3_condition(
+    adopted: AdoptedModel | None = None, iyy_slugft2: float = 14694.5, thrust_per_lever: float | None = None
+) -> LinearCondition:
     """Table 3 (15,000 ft, 113 KCAS, 8704 lb, 0.340 cbar, alpha 4.66 deg, theta 5.48 deg)
     with the paper's procedure. ``iyy_slugft2`` is the model's pitch inertia at that
-    loading (c208b.xml's mass model; the paper does not state it)."""
+    loading (c208b.xml's mass model; the paper does not state it). The second input is
+    the power lever: ``thrust_per_lever`` lb per unit lever (by default measured on the
+    model, :func:`thrust_per_lever_lbs`), along the body axis through the CG (the
+    model's thrust line), so X_T = dT cos(alpha)/m, Z_T = -dT sin(alpha)/m, M_T = 0."""
     m_model = adopted or adopt()
     ref = load_paper_reference()["table3"]
     rho, _ = isa_troposphere(ref["altitude_ft"])
@@ -150,6 +175,8 @@ def table3_condition(adopted: AdoptedModel | None = None, iyy_slugft2: float = 1
         "Cm_slope_offset": m_model.CLalpha_wf * i_w * dh + m_model.CL0_h * (dh - lc),
     }
     d = _dimensional(nd, u, qbar, mass, iyy_slugft2, geo.chord_ft)
+    d_thrust = thrust_per_lever if thrust_per_lever is not None else thrust_per_lever_lbs()
+    d.update(X_T=d_thrust * math.cos(alpha1) / mass, Z_T=-d_thrust * math.sin(alpha1) / mass, M_T=0.0)
     a, b = _assemble(d, u, gamma1)
     # Trim elevator: the moment balance of the clean model at alpha1 (Cm0 terms of the buildup).
     cm0 = geo.cm0_wf - lc * m_model.CL0_h + (m_model.CL0_wf + m_model.CL0_h) * (ref["cg_fraction_mac"] - 0.25)
@@ -276,18 +303,17 @@ def simulate(
     rows = []
     duration = case.duration_sec if end_time_sec is None else min(case.duration_sec, end_time_sec)
     steps = round(duration / dt_s)
-    inp = case.elevator_input
+    inp = case.pilot_input
+    if inp.power_amplitude_norm != 0.0 and b.shape[1] < 2:
+        raise ValueError(
+            f"{cond.name} has no power-lever input (the Appendix's throttle column has no stated unit); "
+            "power-lever inputs are flown at Table 3"
+        )
+    shape = inp.unit_shape(np.arange(steps + 1) * dt_s)
     for k in range(steps + 1):
         t = k * dt_s
-        pilot = 0.0
-        tin = t - inp.start_time_sec
-        if inp.shape != "none" and tin >= 0.0:
-            if inp.shape == "step" or (inp.shape == "singlet" and tin < inp.duration_sec):
-                pilot = inp.amplitude_deg
-            elif inp.shape == "doublet" and tin < inp.duration_sec:
-                pilot = inp.amplitude_deg * (1.0 if 2 * tin < inp.duration_sec else -1.0)
-            elif inp.shape == "ramp":
-                pilot = inp.amplitude_deg * min(1.0, tin / inp.duration_sec)
+        pilot = inp.amplitude_deg * shape[k]
+        power = inp.power_amplitude_norm * shape[k]
         if case.climb_pilot and t >= case.climb_pilot_start_sec - 1e-9:
             error_kts = x[0] / KTS_TO_FPS * math.sqrt(cond.sigma)  # calibrated-airspeed deviation
             if not pilot_started:  # the speed trend starts from the first sample, no jump
@@ -312,6 +338,7 @@ def simulate(
                 "gamma_deg": math.degrees(gamma),
                 "rate_of_climb_fps": roc,
                 "pilot_elevator_deg": pilot,
+                "pilot_power_lever_norm": power,
             }
             if nd:
                 qhat = x[2] * CHORD_FT / (2 * u1)
@@ -324,7 +351,7 @@ def simulate(
                 )
                 row["CD"] = cond.CD1 * (1 + DRAG_INCREASE * eta) + nd["CDalpha"] * x[1] + nd["CDde"] * de
             rows.append(row)
-        x = phi @ x + gamma_d @ np.array([de, 1.0])
+        x = phi @ x + gamma_d @ (np.array([de, power, 1.0]) if b.shape[1] == 2 else np.array([de, 1.0]))
         h += roc * dt_s
     out = pd.DataFrame(rows)
     out["altitude_ft"] += load_paper_reference()["table3"]["altitude_ft"] if cond.name == "table3" else 4631.0

@@ -32,6 +32,7 @@
     <property value="-1.5">pilot/input/amplitude-deg</property>
     <property value="0.0">pilot/input/start-time-sec</property>
     <property value="4.0">pilot/input/duration-sec</property>
+    <property value="0.0">pilot/input/power-amplitude-norm</property>
   </run>
   <output name="case3-iced.csv" type="CSV" rate="10">
     <property caption="altitude_ft">position/h-sl-ft</property>
@@ -46,6 +47,7 @@
     <property caption="CD">aero/CD</property>
     <property caption="elevator_deg">fcs/elevator-pos-deg</property>
     <property caption="pilot_elevator_deg">pilot/elevator-offset-deg</property>
+    <property caption="pilot_power_lever_norm">fcs/throttle-offset-norm</property>
     <property caption="thrust_lbs">powerplant/thrust-lbs</property>
     <property caption="drag_lbs">forces/fwx-aero-lbs</property>
     <property caption="weight_lbs">inertia/weight-lbs</property>

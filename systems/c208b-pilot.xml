@@ -9,7 +9,11 @@
   Elevator input (pilot/input/*), angle in degrees, trailing edge down positive:
     shape 0 none, 1 step, 2 singlet (a pulse of duration-sec), 3 doublet (+amplitude for
     half the duration, then -amplitude), 4 ramp (0 to amplitude over duration-sec, then
-    held); it starts at start-time-sec.
+    held), 5 table (the time history pilot/input/history below, its time scaled to
+    duration-sec, linear between its points; shipped: a 3-2-1-1 multistep); it starts
+    at start-time-sec. The same input can move the power lever: power-amplitude-norm
+    (power lever units, default 0) times the same shape is added to the power lever the
+    script commands (fcs/throttle-offset-norm, read by engine/pt6a-114a.xml).
   Climb pilot (pilot/climb/*): holds calibrated airspeed with small elevator inputs, as
   the paper's pilot holds 113 kn in the climb with the autopilot disengaged:
     elevator = -(kp * e + ki * integral(e) + kd * de/dt),  e = vc - target (kn),
@@ -27,6 +31,7 @@
   <property value="0.0">pilot/input/amplitude-deg</property>
   <property value="0.0">pilot/input/start-time-sec</property>
   <property value="1.0">pilot/input/duration-sec</property>
+  <property value="0.0">pilot/input/power-amplitude-norm</property>
 
   <!-- Replay: an elevator time history written by Python each step (pyicing.cases). -->
   <property value="0.0">pilot/replay/elevator-deg</property>
@@ -49,7 +54,19 @@
         </difference>
       </function>
     </fcs_function>
-    <fcs_function name="pilot/input/elevator-deg">
+    <fcs_function name="pilot/input/time-fraction">
+      <function>
+        <quotient>
+          <property>pilot/input/time-in-sec</property>
+          <max>
+            <property>pilot/input/duration-sec</property>
+            <value> 1e-6 </value>
+          </max>
+        </quotient>
+      </function>
+    </fcs_function>
+    <!-- The input's shape, of unit amplitude. -->
+    <fcs_function name="pilot/input/unit-shape">
       <function>
         <ifthen>
           <lt>
@@ -58,7 +75,7 @@
           </lt>
           <value> 0.0 </value>
           <product>
-            <property>pilot/input/amplitude-deg</property>
+            <value> 1.0 </value>
             <sum>
               <!-- step -->
               <eq>
@@ -117,9 +134,49 @@
                   </quotient>
                 </min>
               </product>
+              <!-- table: a time history in fractions of the duration, held at its last
+                   value. Shipped: the 3-2-1-1 multistep (+1 for 3/7 of the duration, -1
+                   for 2/7, +1 for 1/7, -1 for 1/7, then 0), each change over 0.1 % of the
+                   duration. Replace the rows to fly another history. -->
+              <product>
+                <eq>
+                  <property>pilot/input/shape</property>
+                  <value> 5 </value>
+                </eq>
+                <table name="pilot/input/history">
+                  <independentVar>pilot/input/time-fraction</independentVar>
+                  <tableData>
+                    0.0000   1.0
+                    0.4286   1.0
+                    0.4296  -1.0
+                    0.7143  -1.0
+                    0.7153   1.0
+                    0.8571   1.0
+                    0.8581  -1.0
+                    0.9990  -1.0
+                    1.0000   0.0
+                  </tableData>
+                </table>
+              </product>
             </sum>
           </product>
         </ifthen>
+      </function>
+    </fcs_function>
+    <fcs_function name="pilot/input/elevator-deg">
+      <function>
+        <product>
+          <property>pilot/input/amplitude-deg</property>
+          <property>pilot/input/unit-shape</property>
+        </product>
+      </function>
+    </fcs_function>
+    <fcs_function name="pilot/input/power-lever-norm">
+      <function>
+        <product>
+          <property>pilot/input/power-amplitude-norm</property>
+          <property>pilot/input/unit-shape</property>
+        </product>
       </function>
     </fcs_function>
   </channel>
@@ -249,6 +306,19 @@
           </product>
           <property>pilot/replay/elevator-deg</property>
         </sum>
+      </function>
+    </fcs_function>
+    <fcs_function name="fcs/throttle-offset-norm">
+      <function>
+        <product>
+          <not>
+            <eq>
+              <property>pilot/input/shape</property>
+              <value> 0 </value>
+            </eq>
+          </not>
+          <property>pilot/input/power-lever-norm</property>
+        </product>
       </function>
     </fcs_function>
   </channel>

@@ -11,9 +11,11 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
-from pyicing import lti
-from pyicing.cases import CASES, ElevatorInput, case_files, run_case, run_script
+from pyicing import conditions, lti
+from pyicing.cases import CASES, PilotInput, case_files, run_case, run_script
 from pyicing.errors import DivergenceError, UnknownPropertyError
+from pyicing.model import C208B
+from pyicing.trim import trim
 
 G = 32.174
 
@@ -120,9 +122,9 @@ def test_replay_flies_the_recorded_elevator(runs):
 @pytest.mark.parametrize(
     "kwargs", [{"shape": "sawtooth"}, {"amplitude_deg": float("nan")}, {"duration_sec": 0.0}, {"start_time_sec": -1}]
 )
-def test_bad_elevator_inputs_raise(kwargs):
+def test_bad_pilot_inputs_raise(kwargs):
     with pytest.raises(ValueError):
-        ElevatorInput(**kwargs)
+        PilotInput(**kwargs)
 
 
 def test_run_script_runs_any_script_and_keeps_its_csv(tmp_path):
@@ -151,3 +153,55 @@ def test_a_diverging_run_raises_with_its_time():
     with pytest.raises(DivergenceError) as info:
         run_script("scripts/c208b-table3-60s.xml", properties={"fcs/elevator-cmd-norm": float("nan")})
     assert info.value.time_sec >= 0.0
+
+
+def test_table_shape_flies_the_shipped_3211_multistep():
+    """shape "table" flies pilot/input/history, scaled to the duration: the shipped one
+    is the 3-2-1-1 multistep (+1 for 3/7, -1 for 2/7, +1 for 1/7, -1 for 1/7, then 0).
+    Checked mid-segment, where the 0.1 % transitions do not reach."""
+    start, duration, amplitude = 2.0, 7.0, 1.5
+    data = run_script(
+        "scripts/fc1-singlet.xml",
+        properties={
+            "pilot/input/shape": 5.0,
+            "pilot/input/start-time-sec": start,
+            "pilot/input/duration-sec": duration,
+            "pilot/input/amplitude-deg": amplitude,
+        },
+        end_time_sec=12.0,
+    ).set_index("time_sec")["pilot_elevator_deg"]
+    for step_units, sign in ((1.5, 1.0), (4.0, -1.0), (5.5, 1.0), (6.5, -1.0), (8.0, 0.0), (-1.0, 0.0)):
+        t = round((start + step_units * duration / 7.0) * 10.0) / 10.0  # an output sample (10 Hz)
+        assert data.loc[t] == pytest.approx(sign * amplitude, abs=1e-12), t
+    # Python's copy of the shape reads the same table: the two agree at every sample.
+    shape = PilotInput("table", amplitude, start, duration).unit_shape(data.index.to_numpy())
+    inner = np.abs(((data.index.to_numpy() - start) / duration * 7.0) % 1.0) > 0.02
+    assert np.allclose(data.to_numpy()[inner], amplitude * shape[inner], atol=1e-9)
+
+
+def test_power_lever_input_reaches_the_engine():
+    """The generator's power-lever amplitude is added to the commanded lever from the
+    start time: the engine's lever is the command plus 0.1 after it, the command before."""
+    model = C208B()
+    point = trim(model, **conditions.condition("table3"))
+    for name, value in {
+        "pilot/input/shape": 1.0,  # step
+        "pilot/input/start-time-sec": 1.0,
+        "pilot/input/power-amplitude-norm": 0.1,
+    }.items():
+        model.set(name, value)
+    model.fdm.run_ic()
+    levers = {}
+    while model.fdm.get_sim_time() < 2.0:
+        model.run()
+        levers[round(model.fdm.get_sim_time(), 3)] = model.get("powerplant/throttle-norm")
+    assert levers[0.5] == pytest.approx(point.throttle_norm, abs=1e-12)
+    assert levers[1.5] == pytest.approx(point.throttle_norm + 0.1, abs=1e-12)
+
+
+@pytest.mark.parametrize(
+    "kwargs", [{"power_amplitude_norm": 1.5}, {"power_amplitude_norm": float("nan")}, {"shape": "tabel"}]
+)
+def test_bad_power_inputs_raise(kwargs):
+    with pytest.raises(ValueError):
+        PilotInput(**kwargs)

@@ -10,7 +10,7 @@ from scipy.integrate import quad_vec
 from scipy.linalg import expm
 
 from pyicing import conditions, lti
-from pyicing.cases import CASES, run_case
+from pyicing.cases import CASES, PilotInput, run_case
 from pyicing.icing import Icing
 from pyicing.linearize import linearize
 from pyicing.modal import longitudinal_modes
@@ -111,9 +111,10 @@ def test_open_loop_modal_simulation_equals_the_plain_recursion():
     """pyicing.lti.simulate_open_loop against the recursion of Eq. (13) written out."""
     cond = lti.table3_condition()
     h = 0.01
-    inputs = np.zeros((3000, 1))
+    inputs = np.zeros((3000, 2))  # elevator (rad) and power lever
     inputs[:400, 0] = np.radians(-1.5)
     inputs[1000:1100, 0] = np.radians(0.5)
+    inputs[1500:2000, 1] = 0.05
     phi, gamma = lti.discretize(cond.a, cond.b, h)
     x = np.zeros(4)
     expected = [x]
@@ -204,3 +205,25 @@ def test_singlet_theta_and_u_gap_is_the_appendix_M_u():
         k = int(horizon_s / h) + 1
         diff = x_ours[:k, state] - x_paper[:k, state]
         assert np.sqrt(np.mean(diff**2)) / np.ptp(x_paper[:k, state]) < 0.02
+
+
+def test_lti_power_step_adds_the_climb_energy_says():
+    """A power-lever step of 0.05 in the Table 3 climb, airspeed held by the pilot: the
+    climb gained is the excess thrust power, dT V / W (physics), with dT the model's
+    thrust per lever. 1 %: the thrust acts along the body axis (cos alpha = 0.997) and
+    the speed hold settles within it."""
+    cond = lti.table3_condition()
+    step = replace(CASES["case1-clean"], pilot_input=PilotInput("step", 0.0, 0.0, 1.0, power_amplitude_norm=0.05))
+    base = lti.simulate(cond, CASES["case1-clean"], end_time_sec=400.0)
+    more = lti.simulate(cond, step, end_time_sec=400.0)
+    gained = (more.rate_of_climb_fps.iloc[-100:].mean() - base.rate_of_climb_fps.iloc[-100:].mean()) * 60.0
+    d_thrust = 0.05 * lti.thrust_per_lever_lbs()
+    energy = d_thrust * cond.true_airspeed_fps / (cond.mass_slug * 32.174) * 60.0
+    assert gained == pytest.approx(energy, rel=0.01)
+
+
+def test_power_inputs_at_fc1_are_refused():
+    # The Appendix's throttle column has no stated unit.
+    case = replace(CASES["fc1-singlet"], pilot_input=PilotInput("step", 0.0, 0.0, 1.0, power_amplitude_norm=0.1))
+    with pytest.raises(ValueError, match="no power-lever input"):
+        lti.simulate(lti.fc1_condition(), case)
