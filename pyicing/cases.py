@@ -23,6 +23,7 @@ import numpy as np
 import pandas as pd
 
 from . import conditions
+from . import properties as P
 from .errors import DivergenceError, UnknownPropertyError
 from .icing import Icing
 from .model import C208B
@@ -45,15 +46,15 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("CL", "aero/CL"),
     ("CD", "aero/CD"),
     ("elevator_deg", "fcs/elevator-pos-deg"),
-    ("pilot_elevator_deg", "pilot/elevator-offset-deg"),
-    ("pilot_power_lever_norm", "fcs/throttle-offset-norm"),
+    ("pilot_elevator_deg", P.PILOT_ELEVATOR.name),
+    ("pilot_power_lever_norm", P.PILOT_POWER_LEVER.name),
     ("thrust_lbs", "powerplant/thrust-lbs"),
     ("drag_lbs", "forces/fwx-aero-lbs"),
     ("weight_lbs", "inertia/weight-lbs"),
     ("wing_severity", "icing/wing/severity"),
     ("tail_severity", "icing/tail/severity"),
-    ("wing_stall_margin_deg", "aero/wf/stall-margin-deg"),
-    ("tail_stall_margin_deg", "aero/ht/stall-margin-deg"),
+    ("wing_stall_margin_deg", P.WING_STALL_MARGIN.name),
+    ("tail_stall_margin_deg", P.TAIL_STALL_MARGIN.name),
 )
 
 SHAPES = {"none": 0, "step": 1, "singlet": 2, "doublet": 3, "ramp": 4, "table": 5}
@@ -224,18 +225,18 @@ def _reset_text(c: Case, t: TrimResult, request: dict) -> str:
 
 def _script_text(c: Case, t: TrimResult) -> str:
     props = {
-        "loading/gross-weight-lbs": t.weight_lbs,
-        "loading/cg-fraction-mac": t.cg_fraction,
-        "fcs/elevator-cmd-norm": t.elevator_cmd_norm,
-        "fcs/throttle-cmd-norm": t.throttle_norm,
+        P.GROSS_WEIGHT.name: t.weight_lbs,
+        P.CG_FRACTION.name: t.cg_fraction,
+        P.ELEVATOR_CMD.name: t.elevator_cmd_norm,
+        P.THROTTLE_CMD.name: t.throttle_norm,
         **c.icing.properties(),
-        "pilot/climb/engage": 1.0 if c.climb_pilot else 0.0,
-        "pilot/climb/start-time-sec": c.climb_pilot_start_sec,
-        "pilot/input/shape": float(SHAPES[c.pilot_input.shape]),
-        "pilot/input/amplitude-deg": c.pilot_input.amplitude_deg,
-        "pilot/input/start-time-sec": c.pilot_input.start_time_sec,
-        "pilot/input/duration-sec": c.pilot_input.duration_sec,
-        "pilot/input/power-amplitude-norm": c.pilot_input.power_amplitude_norm,
+        P.CLIMB_PILOT_ENGAGE.name: 1.0 if c.climb_pilot else 0.0,
+        P.CLIMB_PILOT_START.name: c.climb_pilot_start_sec,
+        P.INPUT_SHAPE.name: float(SHAPES[c.pilot_input.shape]),
+        P.INPUT_AMPLITUDE.name: c.pilot_input.amplitude_deg,
+        P.INPUT_START.name: c.pilot_input.start_time_sec,
+        P.INPUT_DURATION.name: c.pilot_input.duration_sec,
+        P.INPUT_POWER_AMPLITUDE.name: c.pilot_input.power_amplitude_norm,
     }
     prop_lines = "\n".join(f'    <property value="{v!r}">{k}</property>' for k, v in props.items())
     out_lines = "\n".join(f'    <property caption="{cap}">{prop}</property>' for cap, prop in COLUMNS)
@@ -357,7 +358,7 @@ def run_case(
     history = replay_elevator["pilot_elevator_deg"].to_numpy()
 
     def replay(fdm: jsbsim.FGFDMExec) -> None:
-        fdm["pilot/replay/elevator-deg"] = float(np.interp(fdm.get_sim_time(), times, history))
+        fdm[P.REPLAY_ELEVATOR.name] = float(np.interp(fdm.get_sim_time(), times, history))
 
-    overrides = {"pilot/climb/engage": 0.0, "pilot/input/shape": 0.0, "pilot/replay/elevator-deg": float(history[0])}
+    overrides = {P.CLIMB_PILOT_ENGAGE.name: 0.0, P.INPUT_SHAPE.name: 0.0, P.REPLAY_ELEVATOR.name: float(history[0])}
     return run_script(c.script, out_dir, properties=overrides, end_time_sec=end_time_sec, each_step=replay)

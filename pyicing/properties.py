@@ -78,6 +78,7 @@ ALPHA_DEG = Prop("aero/alpha-deg", "deg", "angle of attack")
 ALPHADOT = Prop("aero/alphadot-rad_sec", "rad/s", "rate of change of angle of attack")
 BETA = Prop("aero/beta-rad", "rad", "sideslip")
 THETA = Prop("attitude/theta-rad", "rad", "pitch attitude")
+THETA_DEG = Prop("attitude/theta-deg", "deg", "pitch attitude")
 PHI = Prop("attitude/phi-rad", "rad", "bank angle")
 GAMMA = Prop("flight-path/gamma-rad", "rad", "flight-path angle")
 P_BODY = Prop("velocities/p-rad_sec", "rad/s", "body roll rate")
@@ -97,6 +98,24 @@ SHAFT_POWER_AVAILABLE = Prop("powerplant/shaft-power-available-hp", "hp", "shaft
 PROP_EFFICIENCY = Prop("powerplant/prop-efficiency", "-", "propeller efficiency")
 TAIL_ALPHA = Prop("aero/ht/alpha-rad", "rad", "horizontal tail angle of attack")
 SIM_TIME = Prop("simulation/sim-time-sec", "s", "simulation time")
+WING_STALL_MARGIN = Prop("aero/wf/stall-margin-deg", "deg", "alpha below the (iced) wing stall angle")
+TAIL_STALL_MARGIN = Prop("aero/ht/stall-margin-deg", "deg", "tail angle of attack below the (iced) tail stall angle")
+THROTTLE_NORM = Prop("powerplant/throttle-norm", "-", "power lever the engine sees: command plus input, clipped")
+
+# --- pilot (systems/c208b-pilot.xml) --------------------------------------------
+INPUT_SHAPE = Prop(
+    "pilot/input/shape", "-", "input generator: 0 none, 1 step, 2 singlet, 3 doublet, 4 ramp, 5 table", True
+)
+INPUT_AMPLITUDE = Prop("pilot/input/amplitude-deg", "deg", "input's elevator amplitude, trailing edge down +", True)
+INPUT_POWER_AMPLITUDE = Prop("pilot/input/power-amplitude-norm", "-", "input's power lever amplitude", True)
+INPUT_START = Prop("pilot/input/start-time-sec", "s", "input start time", True)
+INPUT_DURATION = Prop("pilot/input/duration-sec", "s", "input duration (pulse, doublet, ramp, table)", True)
+CLIMB_PILOT_ENGAGE = Prop("pilot/climb/engage", "bool", "1: the climb pilot holds airspeed with the elevator", True)
+CLIMB_PILOT_START = Prop("pilot/climb/start-time-sec", "s", "time the climb pilot starts holding airspeed", True)
+CLIMB_PILOT_TARGET = Prop("pilot/climb/target-kcas", "kn", "calibrated airspeed the climb pilot holds", True)
+REPLAY_ELEVATOR = Prop("pilot/replay/elevator-deg", "deg", "replayed elevator, written by Python each step", True)
+PILOT_ELEVATOR = Prop("pilot/elevator-offset-deg", "deg", "elevator the pilot system adds to the command")
+PILOT_POWER_LEVER = Prop("fcs/throttle-offset-norm", "-", "power lever the pilot system adds to the command")
 
 CATALOG: tuple[Prop, ...] = (*(v for v in dict(globals()).values() if isinstance(v, Prop)), *TANK_CONTENTS)
 BY_NAME: dict[str, Prop] = {p.name: p for p in CATALOG}

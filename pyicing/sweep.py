@@ -23,6 +23,7 @@ import pandas as pd
 
 from . import conditions
 from . import properties as P
+from .cases import SHAPES
 from .errors import TrimError
 from .icing import Icing
 from .model import C208B
@@ -117,10 +118,10 @@ def _fly(icing: Icing, airspeed_kcas: float, throttle: float, duration_sec: floa
     """Trim iced at ``throttle`` and fly the climb with the climb pilot; returns the trim and
     the time histories the metrics need."""
     model, t = _trimmed(icing, airspeed_kcas, throttle)
-    model.set("pilot/climb/engage", 1.0)
-    model.set("pilot/climb/target-kcas", airspeed_kcas)
+    model.set(P.CLIMB_PILOT_ENGAGE, 1.0)
+    model.set(P.CLIMB_PILOT_TARGET, airspeed_kcas)
     names = ("time", "altitude_ft", "roc_fps", "alpha_deg", "wing_margin", "tail_margin")
-    props = (P.SIM_TIME, P.ALTITUDE, P.CLIMB_RATE, P.ALPHA_DEG, "aero/wf/stall-margin-deg", "aero/ht/stall-margin-deg")
+    props = (P.SIM_TIME, P.ALTITUDE, P.CLIMB_RATE, P.ALPHA_DEG, P.WING_STALL_MARGIN, P.TAIL_STALL_MARGIN)
     arr = _record(model, props, duration_sec)
     return t, {n: arr[:, i] for i, n in enumerate(names)}
 
@@ -236,12 +237,12 @@ def overshoot_point(point: OvershootPoint, run_sec: float = 30.0) -> dict:
         model, _ = _trimmed(icing, 113.0, clean_trim.throttle_norm)
     except (TrimError, ValueError) as exc:
         return _failed(out, exc)
-    model.set("pilot/climb/engage", 1.0)
-    model.set("pilot/input/shape", 2.0)  # singlet
-    model.set("pilot/input/amplitude-deg", point.overshoot_deg)
-    model.set("pilot/input/start-time-sec", 0.0)
-    model.set("pilot/input/duration-sec", point.duration_sec)
-    props = (P.ALPHA_DEG, "attitude/theta-deg", "aero/wf/stall-margin-deg", "aero/ht/stall-margin-deg")
+    model.set(P.CLIMB_PILOT_ENGAGE, 1.0)
+    model.set(P.INPUT_SHAPE, float(SHAPES["singlet"]))
+    model.set(P.INPUT_AMPLITUDE, point.overshoot_deg)
+    model.set(P.INPUT_START, 0.0)
+    model.set(P.INPUT_DURATION, point.duration_sec)
+    props = (P.ALPHA_DEG, P.THETA_DEG, P.WING_STALL_MARGIN, P.TAIL_STALL_MARGIN)
     # Every step: peaks of a short-period response are sharp.
     arr = _record(model, props, run_sec, every=1)
     if not np.all(np.isfinite(arr)):

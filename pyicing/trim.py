@@ -257,7 +257,7 @@ def trim(
         detail = f"; at its limit: {', '.join(at_bounds)}" if at_bounds else ""
         stalled = [
             surface
-            for surface, prop in (("wing", "aero/wf/stall-margin-deg"), ("tail", "aero/ht/stall-margin-deg"))
+            for surface, prop in (("wing", P.WING_STALL_MARGIN), ("tail", P.TAIL_STALL_MARGIN))
             if model.has(prop) and model.get(prop) < 0.5
         ]
         if stalled:
