@@ -9,6 +9,7 @@ sweep started again skips the points already there.
 
 from __future__ import annotations
 
+import itertools
 import json
 import multiprocessing
 import os
@@ -209,7 +210,8 @@ OVERSHOOT_COLUMNS = (
 @dataclass(frozen=True)
 class OvershootPoint:
     """A case-3 overcontrol: an elevator singlet of ``overshoot_deg`` (nose up negative)
-    for ``duration_sec`` at the start of the Table 3 climb, with the climb pilot on."""
+    for ``duration_sec`` at the start of the Table 3 climb; the climb pilot holds
+    airspeed from the end of the overshoot, as in case 3."""
 
     overshoot_deg: float
     duration_sec: float
@@ -237,7 +239,9 @@ def overshoot_point(point: OvershootPoint, run_sec: float = 30.0) -> dict:
         model, _ = _trimmed(icing, 113.0, clean_trim.throttle_norm)
     except (TrimError, ValueError) as exc:
         return _failed(out, exc)
+    # As in case 3: the pilot overcontrols, then holds airspeed again.
     model.set(P.CLIMB_PILOT_ENGAGE, 1.0)
+    model.set(P.CLIMB_PILOT_START, point.duration_sec)
     model.set(P.INPUT_SHAPE, float(SHAPES["singlet"]))
     model.set(P.INPUT_AMPLITUDE, point.overshoot_deg)
     model.set(P.INPUT_START, 0.0)
@@ -299,8 +303,17 @@ def plot_envelope(table: pd.DataFrame, path: Path) -> None:
 
     env = largest_safe_overshoot(table)
     fig, ax = plt.subplots(figsize=(7, 5))
-    for dur, group in env.groupby("overshoot_duration_sec"):
-        ax.plot(group["severity"], group["largest_safe_overshoot_deg"], marker="o", label=f"held {dur:g} s")
+    # Shrinking markers and distinct dashes keep coinciding durations visible.
+    styles = itertools.cycle(zip(("-", "--", ":", "-."), (11, 8, 5, 3), strict=True))
+    for (dur, group), (line, size) in zip(env.groupby("overshoot_duration_sec"), styles, strict=False):
+        ax.plot(
+            group["severity"],
+            group["largest_safe_overshoot_deg"],
+            linestyle=line,
+            marker="o",
+            markersize=size,
+            label=f"held {dur:g} s",
+        )
     ax.set_xlabel("icing severity")
     ax.set_ylabel("largest nose-up elevator overshoot without a stall (deg)")
     ax.set_title("Overcontrol envelope, Table 3 climb")
