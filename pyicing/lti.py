@@ -161,7 +161,7 @@ def table3_condition(
         "CLq": m_model.CLq_wf + m_model.CLq_h,
         "CLadot": m_model.CLadot_h,
         "CLde": m_model.CLde_h,
-        "Cmalpha": m_model.Cmalpha_wf - lc * m_model.CLalpha_h + cl_alpha * (ref["cg_fraction_mac"] - 0.25),
+        "Cmalpha": m_model.Cmalpha_wf - lc * m_model.CLalpha_h + cl_alpha * dh,
         "Cmq": -lc * m_model.CLq_h,
         "Cmadot": -lc * m_model.CLadot_h,
         "Cmde": -lc * m_model.CLde_h,
@@ -179,7 +179,7 @@ def table3_condition(
     d.update(X_T=d_thrust * math.cos(alpha1) / mass, Z_T=-d_thrust * math.sin(alpha1) / mass, M_T=0.0)
     a, b = _assemble(d, u, gamma1)
     # Trim elevator: the moment balance of the clean model at alpha1 (Cm0 terms of the buildup).
-    cm0 = geo.cm0_wf - lc * m_model.CL0_h + (m_model.CL0_wf + m_model.CL0_h) * (ref["cg_fraction_mac"] - 0.25)
+    cm0 = geo.cm0_wf - lc * m_model.CL0_h + (m_model.CL0_wf + m_model.CL0_h) * dh
     de1 = -(cm0 + nd["Cmalpha"] * alpha1) / nd["Cmde"]
     return LinearCondition("table3", u, qbar, mass, iyy_slugft2, alpha1, gamma1, de1, cl1, cd1, sigma, a, b, d, nd)
 
@@ -255,10 +255,14 @@ def iced_model(cond: LinearCondition, icing: Icing, tail_share: float = PAPER_TA
         + F_ICE["Cmde"] * nd["Cmde"] * cond.elevator1_rad
     )
     d_drag = eta * DRAG_INCREASE * nd["CD1"] if drag_force else 0.0
-    c = 5.3566
     # Less lift (d_lift < 0) accelerates the airplane down: alpha-dot = -dL / (m U).
     bias_raw = np.array(
-        [-d_drag * qs / cond.mass_slug, -d_lift * qs / (cond.mass_slug * u), d_moment * qs * c / cond.iyy_slugft2, 0.0]
+        [
+            -d_drag * qs / cond.mass_slug,
+            -d_lift * qs / (cond.mass_slug * u),
+            d_moment * qs * CHORD_FT / cond.iyy_slugft2,
+            0.0,
+        ]
     )
     e = np.array([[1, 0, 0, 0], [0, 1 - d["Z_adot"] / u, 0, 0], [0, -d["M_adot"], 1, 0], [0, 0, 0, 1]], dtype=float)
     return a, b, np.linalg.solve(e, bias_raw), eta, d_lift

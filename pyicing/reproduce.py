@@ -68,12 +68,11 @@ def _elevator_change_deg(d: pd.DataFrame) -> float:
     return float((e - e.iloc[0]).abs().max())
 
 
-def _climb_cost_fpm(delta_cd: float, lti_run: pd.DataFrame) -> float:
-    """Rate of climb a drag-coefficient increase costs at Table 3 (the LTI run's speed and
-    dynamic pressure, the paper's weight): dCD qbar S V / W."""
-    table3 = load_paper_reference()["table3"]
-    cond = lti.table3_condition()
-    return delta_cd * cond.qbar_psf * lti.WING_AREA_FT2 * cond.true_airspeed_fps / table3["weight_lbs"] * 60.0
+def _climb_cost_fpm(delta_cd: float, cond: lti.LinearCondition) -> float:
+    """Rate of climb a drag-coefficient increase costs at ``cond`` (its speed, dynamic
+    pressure and weight): dCD qbar S V / W."""
+    weight = cond.mass_slug * G
+    return delta_cd * cond.qbar_psf * lti.WING_AREA_FT2 * cond.true_airspeed_fps / weight * 60.0
 
 
 def _verification_rows(paper: dict, s_js: pd.DataFrame, s_lti: pd.DataFrame) -> list[Row]:
@@ -166,6 +165,7 @@ def run_all(quick: bool = False, progress: Callable[[str], None] | None = None) 
         "case1-iced", replay_elevator=out["jsbsim"]["case1-clean"], end_time_sec=end
     )
     out["lti_modes"] = {"FC1": longitudinal_modes(fc1.a), "table3": longitudinal_modes(table3.a)}
+    out["table3_condition"] = table3
     return out
 
 
@@ -399,7 +399,7 @@ def metrics(results: dict) -> list[Row]:
                     c["iced_trim_alpha_deg"],
                     float(ij["alpha_deg"].iloc[0]),
                     float(il["alpha_deg"].iloc[-1]),
-                    "JSBSim: clean trim 4.61 (Table 3: 4.66)",
+                    f"JSBSim: clean trim {clean_js['alpha_deg'].iloc[0]:.2f} (Table 3: {ref['table3']['alpha_deg']})",
                 )
             )
         if not results["quick"]:
@@ -414,7 +414,7 @@ def metrics(results: dict) -> list[Row]:
                 )
             )
         # Energy balance: the climb a drag increase costs at constant airspeed, dD V / W.
-        paper_cost = _climb_cost_fpm(c["drag_increase"], il)
+        paper_cost = _climb_cost_fpm(c["drag_increase"], results["table3_condition"])
         rows.append(
             Row(
                 f"{label} rate of climb the drag increase costs, dD V / W",
@@ -427,7 +427,7 @@ def metrics(results: dict) -> list[Row]:
                     / ij["weight_lbs"].iloc[0]
                     * 60.0
                 ),
-                _climb_cost_fpm(float(il["CD"].iloc[-1] - clean_lti["CD"].iloc[-1]), il),
+                _climb_cost_fpm(float(il["CD"].iloc[-1] - clean_lti["CD"].iloc[-1]), results["table3_condition"]),
                 f"paper column: its own +{c['drag_increase'] * 1e4:.0f} counts at Table 3, against its reported "
                 f"loss of {paper_loss:.0f}; each model's: its drag increase",
             )
