@@ -316,6 +316,11 @@ def metrics(results: dict) -> list[Row]:
             )
         )
         paper_loss = c["initial_climb_rate_clean_fpm"] - c["initial_climb_rate_iced_fpm"]
+        settled = ""
+        if not results["quick"]:
+            # The LTI's iced airplane starts at the clean trim and settles within about
+            # 100 s, so its 30-60 s loss is read while it settles: say what it settles to.
+            settled = f"; settled (690-700 s) the LTI loses {_final_roc_fpm(clean_lti) - _final_roc_fpm(il):.0f}"
         rows.append(
             Row(
                 f"{label} initial rate-of-climb loss",
@@ -323,7 +328,7 @@ def metrics(results: dict) -> list[Row]:
                 paper_loss,
                 _initial_roc_fpm(clean_js) - _initial_roc_fpm(ij),
                 _initial_roc_fpm(clean_lti) - _initial_roc_fpm(il),
-                "LTI: the drag increase not a force, as in the paper's method",
+                "LTI: the drag increase not a force, as in the paper's method" + settled,
             )
         )
         il_force = results["lti_drag_force"][iced_name]
@@ -719,10 +724,10 @@ NOTES = """\
 * **Drag and climb cannot both match.** Rows "rate of climb the drag increase costs":
   at Table 3 the paper's own +320 counts would cost about 640 ft/min of climb in an
   energy-consistent model; the paper reports -50 ft/min (about 25 counts). The JSBSim
-  model applies the paper's +15 % total drag (about 85 counts) and loses what energy
-  says it must (about 170 ft/min at the same power); its energy balance closes (last
-  rows). 15 % of a drag coefficient is 320 counts only if CD is about 0.21, 3.6 times
-  this airplane's at Table 3.
+  model applies the paper's +15 % total drag (row "drag increase") and loses what energy
+  says it must at the same power (the JSBSim column of the same rows); its energy
+  balance closes (last rows). 15 % of a drag coefficient is 320 counts only if CD is
+  about 0.21, several times this airplane's at Table 3 (the CD panels of Fig. 5).
 * **The LTI reference** is the paper's perturbation model at Table 3, built by the paper's
   procedure from the nondimensional derivatives its Appendix implies, iced by Eq. (16)-(17)
   with the paper's 20 % tail proportion. Applied to the derivatives alone, Eq. (16)-(17)
@@ -730,10 +735,12 @@ NOTES = """\
   stays there); the reference therefore also carries the lift and moment changes the
   iced derivatives make at the trim point, as constant inputs, each lift slope acting on
   its surface's own angle (the wing's alpha + i_W of Eq. 19). The +15 % drag enters X_u
-  and the CD output but not the force balance: with that, the LTI reproduces the paper's
-  rate-of-climb losses (case 1 -50, case 2 -30 ft/min). Carried as a force (rows "with
-  the drag increase as a force"), the same drag costs the LTI about what it costs the
-  JSBSim model.
+  and the CD output but not the force balance: with that, the LTI's initial rate-of-climb
+  losses are the paper's (case 1 -50, case 2 -30 ft/min). They are read at 30-60 s,
+  while its iced airplane settles from the clean trim; settled, it loses more (the
+  notes of those rows), the induced drag of its higher alpha. Carried as a force (rows
+  "with the drag increase as a force"), the same drag costs the LTI about what it costs
+  the JSBSim model.
 * **Altitude shortfall.** The paper's clean and iced climbs both slow to under 10 ft/min
   by 690 s (1,250 ft gained from 210 ft/min at first): its losses shrink with its climb
   rate. Ours do not: the JSBSim airplane's PT6 lapses slowly with height, the LTI has no
@@ -743,8 +750,9 @@ NOTES = """\
   stability, so from its own trim the iced airplane answers the same pull with the same
   alpha and, with 10 % less lift slope, a smaller flight-path change: no reading of
   Table 1 we tried makes the iced pitch response the larger. The LTI's iced airplane
-  starts at the clean trim, where the ice pitches it down (less tail down-load). The
-  climb pilot holds airspeed only after the 4 s overshoot.
+  starts at the clean trim with 9 % less lift than its weight: it sinks, its alpha
+  rises and its stability pitches the nose down, against the pull. The climb pilot
+  holds airspeed only after the 4 s overshoot.
 * **Singlet theta and u.** They part from the Appendix model within the phugoid, which
   the Appendix's M_u = -0.0031 slows by 22 %; no physical source of this airplane gives
   a tenth of it. With that one entry put into the JSBSim model's linearization, all four
