@@ -31,7 +31,7 @@ from pyicing.errors import TrimError
 from pyicing.icing import Icing
 from pyicing.lti import WING_AREA_FT2
 from pyicing.model import C208B
-from pyicing.sweep import grid, run_sweep
+from pyicing.studies import grid, run_climb_map
 from pyicing.trim import max_trimmed_lift_coefficient, trim
 
 STEPS_700S = 700 * 120
@@ -152,7 +152,7 @@ def bench_parallel() -> None:
     for workers in (1, cores):
         with tempfile.TemporaryDirectory() as tmp:
             start = time.perf_counter()
-            run_sweep(grid(4, 4), Path(tmp), duration_sec=700.0, workers=workers)
+            run_climb_map(grid(4, 4), Path(tmp), duration_sec=700.0, workers=workers)
             times[workers] = time.perf_counter() - start
     efficiency = times[1] / (cores * times[cores])
     print(
@@ -164,7 +164,7 @@ def bench_parallel() -> None:
 def bench_map() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
-        table = run_sweep(grid(11, 11), Path(tmp), duration_sec=700.0)
+        table = run_climb_map(grid(11, 11), Path(tmp), duration_sec=700.0).table
         elapsed = time.perf_counter() - start
     ok = int((table["status"] == "ok").sum())
     print(f"5. 11 x 11 map of 700 s climbs on {os.cpu_count()} cores: {elapsed:.0f} s, {ok}/121 ok (target < 120 s)")

@@ -11,8 +11,11 @@ DataFrame (units in the column names), identical to the standalone run.
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import os
 import tempfile
+import warnings
 import xml.etree.ElementTree as ElementTree
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -24,14 +27,21 @@ import pandas as pd
 
 from . import conditions
 from . import properties as P
-from .errors import DivergenceError, UnknownPropertyError
+from .envelope import EnvelopeMonitor
+from .errors import DivergenceError, EnvelopeWarning, OutputError, UnknownPropertyError
 from .icing import Icing
-from .model import C208B
+from .model import C208B, check_write
+from .paper import load_paper_reference
 from .paths import jsbsim_root
-from .trim import TrimResult, trim
+from .provenance import comment_lines, file_sha256, provenance
+from .trim import TrimRequest, TrimResult, trim
+from .units import KTS_TO_FPS
 
 DT_S = 1.0 / 120.0
 OUTPUT_RATE_HZ = 10
+# The envelope is sampled at 10 Hz (every 12 steps at 120 Hz), the rate of the model's
+# published stall margins; every step would double the cost of a run.
+ENVELOPE_SAMPLE_EVERY = 12
 
 # Output columns: caption (units in the name) and JSBSim property.
 COLUMNS: tuple[tuple[str, str], ...] = (
@@ -141,6 +151,14 @@ class Case:
         return f"reset-{self.name}"
 
 
+# Case 3's overshoot, the paper's (Section VI): nose up, at the start of the climb.
+_CASE3_OVERSHOOT = PilotInput(
+    "singlet",
+    load_paper_reference()["case3"]["elevator_overshoot_deg"],
+    0.0,
+    load_paper_reference()["case3"]["overshoot_duration_sec"],
+)
+
 CASES: dict[str, Case] = {
     c.name: c
     for c in (
@@ -153,24 +171,24 @@ CASES: dict[str, Case] = {
             pilot_input=PilotInput("singlet", -2.0, 5.0, 1.0),
         ),
         Case("case1-clean", "Cases 1-2, clean: Table 3 climb at the paper's climb power, 700 s", "table3"),
-        Case("case1-iced", "Case 1, fully iced: the same climb at the same power", "table3", Icing(wing=1, tail=1)),
-        Case("case2-iced", "Case 2, wing 70 % and tail 40 % iced", "table3", Icing(wing=0.7, tail=0.4)),
+        Case("case1-iced", "Case 1, fully iced: the same climb at the same power", "table3", Icing.preset("full")),
+        Case("case2-iced", "Case 2, wing 70 % and tail 40 % iced", "table3", Icing.preset("distributed")),
         Case(
             "case3-clean",
             "Case 3, clean: 1.5 deg nose-up elevator overshoot for 4 s at the start of the climb, 100 s",
             "table3",
             duration_sec=100.0,
-            climb_pilot_start_sec=4.0,
-            pilot_input=PilotInput("singlet", -1.5, 0.0, 4.0),
+            climb_pilot_start_sec=_CASE3_OVERSHOOT.duration_sec,
+            pilot_input=_CASE3_OVERSHOOT,
         ),
         Case(
             "case3-iced",
             "Case 3, fully iced: the same overshoot",
             "table3",
-            Icing(wing=1, tail=1),
+            Icing.preset("full"),
             duration_sec=100.0,
-            climb_pilot_start_sec=4.0,
-            pilot_input=PilotInput("singlet", -1.5, 0.0, 4.0),
+            climb_pilot_start_sec=_CASE3_OVERSHOOT.duration_sec,
+            pilot_input=_CASE3_OVERSHOOT,
         ),
     )
 }
@@ -185,15 +203,12 @@ def case(name: str) -> Case:
 
 def trim_case(c: Case) -> TrimResult:
     """The trim a case starts from (a fresh model each time, so the result is reproducible)."""
-    request = conditions.condition(c.condition)
+    request = TrimRequest.from_condition(c.condition)
     if not c.icing.is_clean and c.same_power_as_clean:
-        clean = trim(C208B(), **request)
-        for key in ("gamma_deg", "rate_of_climb_fpm", "throttle"):
-            request.pop(key, None)
-        request["throttle"] = clean.throttle_norm
+        request = request.with_target(throttle=trim(C208B(), request).throttle_norm)
     model = C208B()
     c.icing.apply(model)
-    return trim(model, **request)
+    return dataclasses.replace(trim(model, request), case=c.name)
 
 
 def reset_file_text(t: TrimResult, request: dict, name: str, comment: str) -> str:
@@ -203,7 +218,7 @@ def reset_file_text(t: TrimResult, request: dict, name: str, comment: str) -> st
     if request.get("airspeed_type") == "calibrated":
         speed = f'<vc unit="KTS"> {request["airspeed_kts"]!r} </vc>'
     else:
-        speed = f'<vt unit="FT/SEC"> {t.true_airspeed_kts * 1.6878099!r} </vt>'
+        speed = f'<vt unit="FT/SEC"> {t.true_airspeed_kts * KTS_TO_FPS!r} </vt>'
     return f"""<?xml version="1.0"?>
 <!--{comment}-->
 <initialize name="{name}">
@@ -283,58 +298,167 @@ def write_case_files(root: Path) -> list[Path]:
     return written
 
 
+def resolve_script(script: str | Path) -> Path:
+    """A script path as given if it exists (relative to the current directory), else below
+    the JSBSim root, as ``jsbsim --script`` takes it; absolute in both cases."""
+    path = Path(script)
+    for candidate in (path, jsbsim_root() / path) if not path.is_absolute() else (path,):
+        if candidate.is_file():
+            return candidate.resolve()
+    raise FileNotFoundError(f"no script {script} (neither in the current directory nor below {jsbsim_root()})")
+
+
+def check_output_dir(out_dir: Path | str) -> Path:
+    """``out_dir`` made absolute, after checking a result can be written there (before any
+    work): not an existing file, not under one, and writable."""
+    directory = Path(out_dir).expanduser().absolute()
+    for parent in (directory, *directory.parents):
+        if parent.exists():
+            if not parent.is_dir():
+                what = "is a file" if parent == directory else f"is under the file {parent}"
+                raise OutputError(f"output directory {directory} {what}")
+            if not os.access(parent, os.W_OK | os.X_OK):
+                raise OutputError(f"output directory {directory}: {parent} is not writable")
+            break
+    return directory
+
+
+def _script_variables(script: Path) -> frozenset[str]:
+    """Names a script declares in its <run> section (``<property value=...>``)."""
+    root = ElementTree.parse(script).getroot()
+    return frozenset(
+        (el.text or "").strip() for run in root.iter("run") for el in run.findall("property") if el.get("value")
+    )
+
+
 def run_script(
     script: str | Path,
     out_dir: Path | None = None,
     properties: dict[str, float] | None = None,
     end_time_sec: float | None = None,
     each_step: Callable[[jsbsim.FGFDMExec], None] | None = None,
+    strict: bool = False,
+    lint: bool = True,
 ) -> pd.DataFrame:
-    """Run any JSBSim script (a path below the JSBSim root, as ``jsbsim --script`` takes
-    it, or an absolute path) and return its first output as a DataFrame, time in
-    ``time_sec``; the CSV it writes is the standalone program's, kept in ``out_dir``.
+    """Run any JSBSim script and return its first output as a DataFrame, time in
+    ``time_sec`` and a column ``in_envelope`` (1 while the airplane is inside the model's
+    envelope, :mod:`pyicing.envelope`).
 
-    ``properties`` are set after loading, before the initial condition; each must be a
-    property the model or the script defines (JSBSim would silently create a misspelt
-    one). ``end_time_sec`` stops early; ``each_step(fdm)`` runs before every step.
-    Raises :class:`DivergenceError` if the output holds NaN or infinite values.
+    ``script`` is a path as given, or below the JSBSim root. The script is linted first
+    (:func:`pyicing.lint.lint_script`; ``lint=False`` skips it) and any problem raises
+    ``ValueError``. ``properties`` are set after loading, before the initial condition,
+    each through the model's one write check (an input of the model or a variable the
+    script declares, finite and within its bounds). ``end_time_sec`` stops early;
+    ``each_step(fdm)`` runs before every step.
+
+    JSBSim writes into a fresh temporary directory this call made, so the data read back
+    are this run's; with ``out_dir``, the CSV (provenance in ``#`` comment lines, then the
+    data) is then moved into ``out_dir`` atomically. ``attrs["provenance"]`` and
+    ``attrs["envelope"]`` describe the run.
+
+    Raises :class:`DivergenceError` if the output holds NaN or infinite values; a run that
+    left the envelope is flagged (a warning, ``attrs["envelope"]``), or raises
+    :class:`EnvelopeError` with ``strict=True``.
     """
+    path = resolve_script(script)
     root = jsbsim_root()
-    path = Path(script)
-    if not (path if path.is_absolute() else root / path).is_file():
-        raise FileNotFoundError(f"no script {script} (relative paths are below the JSBSim root {root})")
-    with tempfile.TemporaryDirectory() as tmp:
-        directory = Path(out_dir) if out_dir is not None else Path(tmp)
-        directory.mkdir(parents=True, exist_ok=True)
+    directory = check_output_dir(out_dir) if out_dir is not None else None
+    if end_time_sec is not None and not (math.isfinite(end_time_sec) and end_time_sec > 0):
+        raise ValueError(f"end_time_sec must be a positive number of seconds, got {end_time_sec!r}")
+    if lint:
+        from .lint import require_clean
+
+        require_clean(path, root)
+    script_inputs = _script_variables(path)
+    with tempfile.TemporaryDirectory(prefix="pyicing-run-") as tmp:
         jsbsim.FGJSBBase().debug_lvl = 0
         fdm = jsbsim.FGFDMExec(str(root))
-        fdm.set_output_path(str(directory))
+        fdm.set_debug_level(0)
+        fdm.set_output_path(str(Path(tmp).resolve()))
         if not fdm.load_script(str(path)):
             raise ValueError(f"JSBSim could not load the script {script}")
         manager = fdm.get_property_manager()
+        aircraft = ElementTree.parse(path).getroot().find("use").get("aircraft")
+        aircraft_xml = root / "aircraft" / aircraft / f"{aircraft}.xml"
+        checked = {}
         for name, value in (properties or {}).items():
             if not manager.hasNode(name):
                 raise UnknownPropertyError(f"{name!r} is not a property of this model or script")
-            fdm[name] = float(value)
+            checked[name] = check_write(fdm, name, value, aircraft_xml, script_inputs)
+        for name, value in checked.items():
+            fdm[name] = value
         output = Path(fdm.get_output_filename(0)).name  # "" when the script has no <output>
         if not output:
             raise ValueError(f"the script {script} writes no output")
         fdm.run_ic()
+        monitor = EnvelopeMonitor(fdm)
+        sample_times: list[float] = []
+        flags: list[int] = []
+        step = 0
         while True:
+            if step % ENVELOPE_SAMPLE_EVERY == 0:
+                sample_times.append(fdm.get_sim_time())
+                flags.append(int(monitor.update()))
+            step += 1
             if each_step is not None:
                 each_step(fdm)
             if not fdm.run():
                 break
             if end_time_sec is not None and fdm.get_sim_time() >= end_time_sec - 1e-9:
                 break
+        last_time = fdm.get_sim_time()
+        sample_times.append(last_time)
+        flags.append(int(monitor.update()))
         del fdm  # flushes and closes the CSV
-        data = pd.read_csv(directory / output).rename(columns={"Time": "time_sec"})
+        written = Path(tmp) / output
+        if not written.is_file():
+            raise OutputError(f"JSBSim wrote no output {output} for {script}")
+        data = pd.read_csv(written).rename(columns={"Time": "time_sec"})
+    if data.empty or abs(float(data["time_sec"].iloc[-1]) - last_time) > 1.0:
+        raise OutputError(
+            f"the output of {script} ends at {data['time_sec'].iloc[-1] if len(data) else 'no row'} s "
+            f"but the run ended at {last_time:.3f} s: not this run's complete output"
+        )
+    # Each row takes the flag of the latest envelope sample at or before it.
+    at = np.searchsorted(np.asarray(sample_times), data["time_sec"].to_numpy() + 1e-9, side="right") - 1
+    data["in_envelope"] = np.asarray(flags)[np.clip(at, 0, None)]
     values = data.to_numpy(dtype=float)
     bad = ~np.isfinite(values).all(axis=1)
     if bad.any():
         t = float(data["time_sec"].iloc[int(np.argmax(bad))])
         raise DivergenceError(f"the run of {script} diverged: NaN or infinite values from t = {t} s", t)
+    parameters = {
+        "script": str(script),
+        "script_sha256": file_sha256(path),
+        "properties": dict(checked),
+        "end_time_sec": end_time_sec,
+    }
+    data.attrs["provenance"] = provenance(parameters, root)
+    data.attrs["envelope"] = monitor.summary()
+    if monitor.status not in ("ok", "stalled"):
+        if strict:
+            monitor.check()
+        warnings.warn(f"{script}: {monitor.status}: {monitor.message}", EnvelopeWarning, stacklevel=2)
+    if directory is not None:
+        write_csv(data, directory / output)
     return data
+
+
+def write_csv(data: pd.DataFrame, path: Path) -> Path:
+    """Write ``data`` with its provenance as ``#`` comment lines, atomically (a temporary
+    file in the same directory, renamed into place only once whole)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        with open(tmp, "w", encoding="utf-8", newline="") as fh:
+            for line in comment_lines(data.attrs.get("provenance", {})):
+                fh.write(line + "\n")
+            data.to_csv(fh, index=False)
+        os.replace(tmp, path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise OutputError(f"could not write {path}: {exc}") from exc
+    return path
 
 
 def run_case(

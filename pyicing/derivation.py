@@ -35,17 +35,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .paper import load_paper_reference
-
-G_FTPS2 = 32.174
-KTS_TO_FPS = 1.6878099
-
-
-def isa_troposphere(altitude_ft: float) -> tuple[float, float]:
-    """ISA density (slug/ft^3) and speed of sound (ft/s) below 36,089 ft."""
-    temperature_r = 518.67 - 0.00356616 * altitude_ft
-    density = 0.0023769 * (temperature_r / 518.67) ** 4.2559
-    speed_of_sound = math.sqrt(1.4 * 1716.49 * temperature_r)
-    return density, speed_of_sound
+from .units import G_FTPS2, KTS_TO_FPS, RHO_SL_SLUG_FT3, isa_troposphere
 
 
 @dataclass(frozen=True)
@@ -289,7 +279,7 @@ def table3_anchor() -> TrimAnchor:
     """Table 3: alpha = 4.66 deg climbing at gamma = theta - alpha = 0.82 deg, 8704 lb,
     0.340 cbar, 113 KCAS at 15,000 ft (calibrated taken as equivalent, 0.4 % in qbar)."""
     ref = load_paper_reference()["table3"]
-    qbar = 0.5 * 0.0023769 * (ref["airspeed_kts"] * KTS_TO_FPS) ** 2
+    qbar = 0.5 * RHO_SL_SLUG_FT3 * (ref["airspeed_kts"] * KTS_TO_FPS) ** 2
     gamma = math.radians(ref["theta_deg"] - ref["alpha_deg"])
     cl = ref["weight_lbs"] * math.cos(gamma) / (qbar * Geometry().wing_area_ft2)
     return TrimAnchor("table3", ref["alpha_deg"], cl, ref["cg_fraction_mac"])

@@ -41,3 +41,44 @@ class DivergenceError(PyicingError, RuntimeError):
     def __init__(self, message: str, time_sec: float):
         super().__init__(message)
         self.time_sec = time_sec
+
+
+class ReadOnlyPropertyError(PyicingError, ValueError):
+    """A write to a property the model computes (an output, or a directory node).
+
+    JSBSim accepts the write and overwrites it on the next step, so the run would be
+    the unwritten one; pyicing refuses it and names the input that controls it.
+    """
+
+
+class OutOfBoundsError(PyicingError, ValueError):
+    """A value outside the bounds the property catalog gives for an input."""
+
+
+class EnvelopeError(PyicingError, RuntimeError):
+    """A run left the range where the model's aerodynamic data mean something (raised
+    only when asked, e.g. ``strict=True`` or ``--strict``; otherwise it is flagged)."""
+
+    def __init__(self, message: str, time_sec: float, status: str):
+        super().__init__(message)
+        self.time_sec = time_sec
+        self.status = status
+
+
+class OutputError(PyicingError, OSError):
+    """A result could not be written where asked, or the file read back is not this run's."""
+
+
+class StoreError(PyicingError, RuntimeError):
+    """A study store holds results of another study or model, or cannot be used."""
+
+
+# Exit codes of the command line: 0 success, 1 a computation that failed, 2 a usage error.
+EXIT_OK = 0
+EXIT_COMPUTATION = 1
+EXIT_USAGE = 2
+COMPUTATION_ERRORS = (TrimError, DivergenceError, EnvelopeError)
+
+
+class EnvelopeWarning(UserWarning):
+    """A run left the model's envelope (flagged, not raised: pass ``strict=True`` to raise)."""

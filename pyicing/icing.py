@@ -14,6 +14,7 @@ from types import MappingProxyType
 
 from .errors import UnknownPropertyError
 from .model import C208B
+from .paper import load_paper_reference
 
 SURFACES = ("wing", "tail")
 
@@ -124,26 +125,55 @@ class Icing:
         return out
 
     def apply(self, model: C208B) -> None:
-        """Write this icing into ``model``. Every name is checked before any is written."""
+        """Write this icing into ``model``. Every write is checked before any is made."""
         props = self.properties()
         missing = [name for name in props if not model.has(name)]
         if missing:
             raise UnknownPropertyError(
                 f"the model has no icing properties {missing} (is systems/c208b-icing.xml loaded?); nothing written"
             )
-        for name, value in props.items():
+        checked = {name: model.check_write(name, value) for name, value in props.items()}
+        for name, value in checked.items():
             model.set(name, value)
+
+    @classmethod
+    def from_model(cls, model: C208B) -> Icing:
+        """The icing a model has been given (its severity, ramp and boot inputs)."""
+
+        def surface_boots(surface: str) -> Boots | None:
+            first = model.get(f"icing/{surface}/boot-time-sec")
+            if first < 0.0:
+                return None
+            return Boots(
+                first,
+                model.get(f"icing/{surface}/boot-period-sec"),
+                model.get(f"icing/{surface}/boot-residual"),
+                model.get(f"icing/{surface}/reaccretion-time-sec"),
+            )
+
+        ramp = Ramp(model.get("icing/wing/onset-time-sec"), model.get("icing/wing/transient-time-sec"))
+        return cls(
+            wing=model.get("icing/wing/severity-final"),
+            tail=model.get("icing/tail/severity-final"),
+            ramp=ramp,
+            wing_boots=surface_boots("wing"),
+            tail_boots=surface_boots("tail"),
+        )
 
     def as_dict(self) -> dict:
         return asdict(self)
 
 
+# The paper's case of each preset: "full" is case 1 (the full Table 1 factors on both
+# surfaces), "distributed" case 2; their severities are the paper's (the TOML).
+PAPER_CASE_OF_PRESET: Mapping[str, str] = MappingProxyType({"full": "case1", "distributed": "case2"})
+
+
+def _paper_icing(case_key: str) -> Icing:
+    case = load_paper_reference()[case_key]
+    return Icing(wing=case["wing_severity"], tail=case["tail_severity"])
+
+
 PRESETS: Mapping[str, Icing] = MappingProxyType(
-    {
-        "clean": Icing(),
-        # Case 1 of the paper: the full Table 1 factors on both surfaces.
-        "full": Icing(wing=1.0, tail=1.0),
-        # Case 2 of the paper: wing 70 %, horizontal tail 40 %.
-        "distributed": Icing(wing=0.7, tail=0.4),
-    }
+    {"clean": Icing(), **{preset: _paper_icing(key) for preset, key in PAPER_CASE_OF_PRESET.items()}}
 )

@@ -34,6 +34,14 @@ _STATE_STEPS = (0.5, 1e-3, 1e-3, 1e-3)
 _INPUT_STEP = 1e-3
 
 
+_CONTROL_BOUNDS = {
+    "elevator": P.ELEVATOR_CMD.bounds,
+    "aileron": P.AILERON_CMD.bounds,
+    "rudder": P.RUDDER_CMD.bounds,
+    "throttle": P.THROTTLE_CMD.bounds,
+}
+
+
 def _trim_state(model: C208B, trim: TrimResult) -> dict[str, float]:
     return {
         "vt": trim.true_airspeed_fps,
@@ -104,8 +112,11 @@ def _jacobian(
     columns = []
     for key, step in zip(keys, steps, strict=True):
         plus, minus = dict(base), dict(base)
-        plus[key] += step
-        minus[key] -= step
+        # A control at the end of its travel (full power) is differenced one-sided: the
+        # model refuses a command beyond the travel, and the engine would clip it anyway.
+        lo, hi = _CONTROL_BOUNDS.get(key, (-math.inf, math.inf))
+        plus[key] = min(hi, base[key] + step)
+        minus[key] = max(lo, base[key] - step)
         _apply(model, plus)
         f_plus = derivatives(model)
         x_plus = model.get(measured[key]) if measured and key in measured else plus[key]

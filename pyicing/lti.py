@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 import pandas as pd
@@ -32,16 +33,20 @@ from scipy.signal import lfilter
 from . import conditions
 from . import properties as P
 from .cases import Case
-from .derivation import G_FTPS2, KTS_TO_FPS, AdoptedModel, Geometry, adopt, isa_troposphere
+from .derivation import AdoptedModel, Geometry, adopt
 from .icing import Icing
 from .model import C208B
 from .paper import load_paper_reference
+from .paths import AIRCRAFT_NAME, jsbsim_root
+from .properties import model_interface
 from .trim import trim
+from .units import G_FTPS2, KTS_TO_FPS, RHO_SL_SLUG_FT3, isa_troposphere
 
 PAPER_TAIL_SHARE = 0.20  # Eq. (18)-(21): the 20 % proportion the paper selects
-F_ICE = {"CZalpha": -0.10, "CZq": -0.014, "CZde": -0.095, "Cmalpha": -0.099, "Cmq": -0.035, "Cmde": -0.10}
-DRAG_INCREASE = 0.15
-WING_AREA_FT2 = 279.4
+# Table 1 and the +15 % drag, from the paper data (the one home of the paper's numbers).
+F_ICE = MappingProxyType({k: v for k, v in load_paper_reference()["table1"].items() if k != "CD"})
+DRAG_INCREASE = load_paper_reference()["table1"]["CD"]
+WING_AREA_FT2 = Geometry().wing_area_ft2
 CHORD_FT = Geometry().chord_ft
 
 
@@ -141,7 +146,7 @@ def table3_condition(
     m_model = adopted or adopt()
     ref = load_paper_reference()["table3"]
     rho, _ = isa_troposphere(ref["altitude_ft"])
-    sigma = rho / 0.0023769
+    sigma = rho / RHO_SL_SLUG_FT3
     u = ref["airspeed_kts"] * KTS_TO_FPS / math.sqrt(sigma)  # calibrated ~ equivalent at 113 kn
     qbar = 0.5 * rho * u * u
     mass = ref["weight_lbs"] / G_FTPS2
@@ -203,7 +208,7 @@ def fc1_condition() -> LinearCondition:
         0.0,
         cl1,
         float("nan"),
-        rho / 0.0023769,
+        rho / RHO_SL_SLUG_FT3,
         a,
         b,
         {},
@@ -223,7 +228,7 @@ def iced_model(cond: LinearCondition, icing: Icing, tail_share: float = PAPER_TA
     The +15 % drag enters X_u, X_de and the CD output. ``drag_force=True`` also applies
     it as a constant force, as an energy-consistent model must; by default it is not, as
     in a perturbation model built the paper's way, which "does not see a constant drag
-    increment in its dynamics" (READING-NOTES, "Consistency checks"). That default is
+    increment in its dynamics" (docs/results.md, "Not matched, and why"). That default is
     what reproduces the paper's rate-of-climb losses (case 1 -50, case 2 -30 ft/min)."""
     eta = _effective_severity(icing, tail_share)
     d = dict(cond.derivatives)
@@ -268,16 +273,27 @@ def iced_model(cond: LinearCondition, icing: Icing, tail_share: float = PAPER_TA
     return a, b, np.linalg.solve(e, bias_raw), eta, d_lift
 
 
+def climb_pilot_gains() -> dict[str, float]:
+    """The climb pilot's gains as the JSBSim model declares them (one home: the pilot XML)."""
+    declared = model_interface(jsbsim_root() / "aircraft" / AIRCRAFT_NAME / f"{AIRCRAFT_NAME}.xml").declared_inputs
+    return {
+        "kp": declared["pilot/climb/kp-deg_per_kt"],
+        "ki": declared["pilot/climb/ki-deg_per_kt_sec"],
+        "kd": declared["pilot/climb/kd-deg_per_kt_per_sec"],
+        "authority_deg": declared["pilot/climb/authority-deg"],
+    }
+
+
 def simulate(
     cond: LinearCondition,
     case: Case,
     icing: Icing | None = None,
     dt_s: float = 1.0 / 120.0,
     output_every: int = 12,
-    kp: float = 0.05,
-    ki: float = 0.005,
-    kd: float = 1.0,
-    authority_deg: float = 2.0,
+    kp: float | None = None,
+    ki: float | None = None,
+    kd: float | None = None,
+    authority_deg: float | None = None,
     tail_share: float = PAPER_TAIL_SHARE,
     trim_forces: bool = True,
     drag_force: bool = False,
@@ -288,7 +304,13 @@ def simulate(
     ``trim_forces=False`` applies Eq. (16)-(17) to the derivatives only, as the paper
     states them: the iced airplane then feels no change until it is perturbed.
     ``drag_force=True`` adds the drag increase as a constant force (see ``iced_model``).
+    The climb pilot's gains default to those of the JSBSim pilot (systems/c208b-pilot.xml).
     """
+    gains = climb_pilot_gains()
+    kp = gains["kp"] if kp is None else kp
+    ki = gains["ki"] if ki is None else ki
+    kd = gains["kd"] if kd is None else kd
+    authority_deg = gains["authority_deg"] if authority_deg is None else authority_deg
     icing = icing if icing is not None else case.icing
     if icing.is_clean:
         a, b, bias, eta, d_lift = cond.a, cond.b, np.zeros(4), 0.0, 0.0
@@ -358,7 +380,7 @@ def simulate(
         x = phi @ x + gamma_d @ (np.array([de, power, 1.0]) if b.shape[1] == 2 else np.array([de, 1.0]))
         h += roc * dt_s
     out = pd.DataFrame(rows)
-    out["altitude_ft"] += load_paper_reference()["table3"]["altitude_ft"] if cond.name == "table3" else 4631.0
+    out["altitude_ft"] += load_paper_reference()["table3" if cond.name == "table3" else "fc1"]["altitude_ft"]
     return out
 
 

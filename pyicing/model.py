@@ -8,7 +8,7 @@ from pathlib import Path
 import jsbsim
 
 from . import properties as P
-from .errors import LoadingError, ModelLoadError, UnknownPropertyError
+from .errors import LoadingError, ModelLoadError, OutOfBoundsError, ReadOnlyPropertyError, UnknownPropertyError
 from .paths import AIRCRAFT_NAME, jsbsim_root
 
 DEFAULT_DT_S = 1.0 / 120.0  # JSBSim's default rate, as in its shipped scripts
@@ -41,8 +41,13 @@ class C208B:
             raise ModelLoadError(f"JSBSim failed to load {AIRCRAFT_NAME} from {self.root}")
         self.fdm.set_dt(dt_s)
         self._pm = self.fdm.get_property_manager()
+        self._inputs: dict[str, P.Prop | None] = {}  # names found writable, with their catalog entry
 
     # --- properties ----------------------------------------------------------
+    @property
+    def aircraft_xml(self) -> Path:
+        return self.root / "aircraft" / AIRCRAFT_NAME / f"{AIRCRAFT_NAME}.xml"
+
     def has(self, name: str | P.Prop) -> bool:
         return bool(self._pm.hasNode(str(name)))
 
@@ -58,12 +63,20 @@ class C208B:
     def get(self, name: str | P.Prop) -> float:
         return float(self.fdm[self._check(name)])
 
+    def check_write(self, name: str | P.Prop, value: float) -> float:
+        """The value a write of ``value`` to ``name`` would store, or an error: an unknown
+        name, a computed output or directory (the model would overwrite or ignore it), a
+        non-finite value, or one outside the input's bounds or the loading limits."""
+        key = str(name)
+        try:
+            prop = self._inputs[key]
+        except KeyError:
+            prop = self._inputs[key] = writable_input(self.fdm, self._check(key), self.aircraft_xml)
+        return check_value(self.fdm, key, prop, value)
+
     def set(self, name: str | P.Prop, value: float) -> None:
-        key = self._check(name)
-        value = float(value)
-        if not math.isfinite(value):
-            raise ValueError(f"refusing to write non-finite value {value!r} to {key!r}")
-        self.fdm[key] = value
+        key = str(name)
+        self.fdm[key] = self.check_write(key, value)
 
     __getitem__ = get
     __setitem__ = set
@@ -75,18 +88,7 @@ class C208B:
         The payload point mass absorbs the difference from the empty airplane and fuel
         (systems/c208b-loading.xml); the check below refuses what it cannot do.
         """
-        for label, v in (("weight_lbs", weight_lbs), ("cg_fraction", cg_fraction)):
-            if not math.isfinite(v):
-                raise LoadingError(f"{label} must be finite, got {v!r}")
-        fuel = sum(self.get(tank) for tank in P.TANK_CONTENTS)
-        minimum = self.get(P.EMPTY_WEIGHT) + fuel + 1.0
-        if not minimum <= weight_lbs <= MAX_WEIGHT_LBS:
-            raise LoadingError(
-                f"weight_lbs={weight_lbs} outside [{minimum:.0f}, {MAX_WEIGHT_LBS:.0f}] "
-                "(empty airplane plus fuel, maximum ramp weight)"
-            )
-        if not CG_RANGE[0] <= cg_fraction <= CG_RANGE[1]:
-            raise LoadingError(f"cg_fraction={cg_fraction} outside {CG_RANGE}")
+        check_loading(self.fdm, weight_lbs=weight_lbs, cg_fraction=cg_fraction)
         self.set(P.GROSS_WEIGHT, weight_lbs)
         self.set(P.CG_FRACTION, cg_fraction)
 
@@ -114,3 +116,88 @@ class C208B:
 
     def run(self) -> bool:
         return bool(self.fdm.run())
+
+
+def check_loading(fdm: jsbsim.FGFDMExec, weight_lbs: float | None = None, cg_fraction: float | None = None) -> None:
+    """Raise :class:`LoadingError` for a weight or CG the airplane cannot be loaded to (the
+    payload point mass absorbs the difference from the empty airplane and fuel,
+    systems/c208b-loading.xml; it cannot be negative)."""
+    for label, v in (("weight_lbs", weight_lbs), ("cg_fraction", cg_fraction)):
+        if v is not None and not math.isfinite(v):
+            raise LoadingError(f"{label} must be finite, got {v!r}")
+    if weight_lbs is not None:
+        fuel = sum(float(fdm[tank.name]) for tank in P.TANK_CONTENTS)
+        minimum = float(fdm[P.EMPTY_WEIGHT.name]) + fuel + 1.0
+        if not minimum <= weight_lbs <= MAX_WEIGHT_LBS:
+            raise LoadingError(
+                f"weight_lbs={weight_lbs} outside [{minimum:.0f}, {MAX_WEIGHT_LBS:.0f}] "
+                "(empty airplane plus fuel, maximum ramp weight)"
+            )
+    if cg_fraction is not None and not CG_RANGE[0] <= cg_fraction <= CG_RANGE[1]:
+        raise LoadingError(f"cg_fraction={cg_fraction} outside {CG_RANGE}")
+
+
+def _is_directory(fdm: jsbsim.FGFDMExec, name: str) -> bool:
+    prefix = name.rstrip("/") + "/"
+    return any(line.startswith(prefix) for line in fdm.query_property_catalog(prefix).splitlines())
+
+
+def _number(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        try:
+            value = float(value)
+        except (TypeError, ValueError):
+            raise OutOfBoundsError(f"{name} takes a number, got {value!r}") from None
+    value = float(value)
+    if not math.isfinite(value):
+        raise OutOfBoundsError(f"refusing to write non-finite value {value!r} to {name!r}")
+    return value
+
+
+def writable_input(
+    fdm: jsbsim.FGFDMExec, name: str, aircraft_xml: Path, script_inputs: frozenset[str] = frozenset()
+) -> P.Prop | None:
+    """The catalog entry of an input ``name`` (None for an input without one: a model
+    parameter the XML declares, one of JSBSim's initial conditions, or a variable a loaded
+    script declares); raises :class:`ReadOnlyPropertyError` for anything the model computes.
+
+    ``name`` must exist in ``fdm``. Everything not listed above is computed by the model or
+    JSBSim, and a write would be overwritten or ignored.
+    """
+    if _is_directory(fdm, name):
+        raise ReadOnlyPropertyError(f"{name!r} is a directory of properties, not a value")
+    interface = P.model_interface(Path(aircraft_xml).resolve())
+    prop = P.BY_NAME.get(name)
+    writable = fdm.get_property_manager().get_node(name).get_attribute(jsbsim.Attribute.WRITE)
+    if prop is not None and prop.writable and writable:
+        return prop
+    if prop is None and writable and (name in interface.declared_inputs or name.startswith("ic/")):
+        return None
+    if name in script_inputs:
+        return None
+    control = P.controlled_by(name)
+    hint = f"; set {control} instead" if control else ""
+    raise ReadOnlyPropertyError(
+        f"{name!r} is computed by the model, not an input (a write would be overwritten or ignored){hint}"
+    )
+
+
+def check_value(fdm: jsbsim.FGFDMExec, name: str, prop: P.Prop | None, value) -> float:
+    """``value`` checked against the input's bounds (and the loading limits)."""
+    value = _number(name, value)
+    if prop is not None:
+        value = prop.check(value)
+    if name == P.GROSS_WEIGHT.name:
+        check_loading(fdm, weight_lbs=value)
+    elif name == P.CG_FRACTION.name:
+        check_loading(fdm, cg_fraction=value)
+    return value
+
+
+def check_write(
+    fdm: jsbsim.FGFDMExec, name: str, value: float, aircraft_xml: Path, script_inputs: frozenset[str] = frozenset()
+) -> float:
+    """The one check every write goes through (see :meth:`C208B.check_write`): the value to
+    store, or an error saying why the write would do nothing or is out of bounds."""
+    value = _number(name, value)
+    return check_value(fdm, name, writable_input(fdm, name, aircraft_xml, script_inputs), value)

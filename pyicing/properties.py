@@ -1,121 +1,328 @@
-"""Catalog of every JSBSim property pyicing reads or writes: name, unit and meaning.
+"""Catalog of every JSBSim property pyicing reads or writes: name, unit, meaning, and
+whether it is an **input** a user may set (with its bounds) or an **output** the model
+computes (with the input that controls it).
 
 The rest of the package uses these constants, never string literals, so a renamed
 property in the XML is caught in one place (a test checks every entry exists in the
-loaded model).
+loaded model). Every write (``C208B.set``, ``pyicing run --set``, script overrides,
+``Icing``, ``pyicing lint``) goes through :meth:`pyicing.model.C208B.check_write`, which
+uses this catalog and :func:`model_interface` (the inputs and outputs the XML declares).
 """
 
 from __future__ import annotations
 
+import math
+import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+INF = math.inf
 
 
 @dataclass(frozen=True)
 class Prop:
+    """A property: ``writable`` inputs have ``bounds`` (inclusive; ``integer`` for
+    switches and enumerations); outputs say in ``controlled_by`` what to set instead."""
+
     name: str
     unit: str
     meaning: str
     writable: bool = False
+    bounds: tuple[float, float] = (-INF, INF)
+    integer: bool = False
+    controlled_by: str = ""
 
     def __str__(self) -> str:
         return self.name
 
+    def check(self, value: float) -> float:
+        """``value`` as a float if this input accepts it; raises ``ValueError`` naming the
+        property and what is allowed."""
+        from .errors import OutOfBoundsError
+
+        value = float(value)
+        if not math.isfinite(value):
+            raise OutOfBoundsError(f"{self.name} must be finite, got {value!r}")
+        lo, hi = self.bounds
+        if not lo <= value <= hi:
+            raise OutOfBoundsError(f"{self.name} = {value!r} is outside [{lo:g}, {hi:g}] {self.unit} ({self.meaning})")
+        if self.integer and value != round(value):
+            raise OutOfBoundsError(f"{self.name} takes whole numbers ({self.meaning}), got {value!r}")
+        return value
+
+
+def _input(name: str, unit: str, meaning: str, lo: float = -INF, hi: float = INF, integer: bool = False) -> Prop:
+    return Prop(name, unit, meaning, True, (lo, hi), integer)
+
+
+def _output(name: str, unit: str, meaning: str, controlled_by: str = "") -> Prop:
+    return Prop(name, unit, meaning, False, controlled_by=controlled_by)
+
+
+_DEG = math.pi / 180.0
+
 
 # --- initial conditions (written before run_ic) -------------------------------
-IC_ALTITUDE = Prop("ic/h-sl-ft", "ft", "initial altitude above sea level", True)
-IC_TRUE_AIRSPEED = Prop("ic/vt-fps", "ft/s", "initial true airspeed", True)
-IC_CALIBRATED_AIRSPEED = Prop("ic/vc-kts", "kn", "initial calibrated airspeed", True)
-IC_EQUIVALENT_AIRSPEED = Prop("ic/ve-kts", "kn", "initial equivalent airspeed", True)
-IC_ALPHA = Prop("ic/alpha-rad", "rad", "initial angle of attack", True)
-IC_BETA = Prop("ic/beta-rad", "rad", "initial sideslip", True)
-IC_GAMMA = Prop("ic/gamma-rad", "rad", "initial flight-path angle", True)
-IC_TERRAIN_ELEVATION = Prop("ic/terrain-elevation-ft", "ft", "terrain elevation under the airplane", True)
-IC_PHI = Prop("ic/phi-rad", "rad", "initial bank angle", True)
-IC_PSI = Prop("ic/psi-true-rad", "rad", "initial true heading", True)
-IC_P = Prop("ic/p-rad_sec", "rad/s", "initial body roll rate", True)
-IC_Q = Prop("ic/q-rad_sec", "rad/s", "initial body pitch rate", True)
-IC_R = Prop("ic/r-rad_sec", "rad/s", "initial body yaw rate", True)
+# Bounds: the altitudes and speeds the model's atmosphere and data cover (the 208B's
+# ceiling is 25,000 ft; 400 ft/s is above its dive speed); angles within the post-stall
+# data (+/-30 deg) and the attitude ranges JSBSim accepts.
+_IC = "set it before the initial condition (or trim with pyicing.trim)"
+IC_ALTITUDE = _input("ic/h-sl-ft", "ft", "initial altitude above sea level", -1000.0, 30000.0)
+IC_TRUE_AIRSPEED = _input("ic/vt-fps", "ft/s", "initial true airspeed", 0.0, 400.0)
+IC_CALIBRATED_AIRSPEED = _input("ic/vc-kts", "kn", "initial calibrated airspeed", 0.0, 240.0)
+IC_EQUIVALENT_AIRSPEED = _input("ic/ve-kts", "kn", "initial equivalent airspeed", 0.0, 240.0)
+IC_ALPHA = _input("ic/alpha-rad", "rad", "initial angle of attack", -30 * _DEG, 30 * _DEG)
+IC_BETA = _input("ic/beta-rad", "rad", "initial sideslip", -30 * _DEG, 30 * _DEG)
+IC_GAMMA = _input("ic/gamma-rad", "rad", "initial flight-path angle", -90 * _DEG, 90 * _DEG)
+IC_TERRAIN_ELEVATION = _input("ic/terrain-elevation-ft", "ft", "terrain elevation under the airplane", -1000.0, 30000.0)
+IC_PHI = _input("ic/phi-rad", "rad", "initial bank angle", -math.pi, math.pi)
+IC_PSI = _input("ic/psi-true-rad", "rad", "initial true heading", -2 * math.pi, 2 * math.pi)
+IC_P = _input("ic/p-rad_sec", "rad/s", "initial body roll rate", -math.pi, math.pi)
+IC_Q = _input("ic/q-rad_sec", "rad/s", "initial body pitch rate", -math.pi, math.pi)
+IC_R = _input("ic/r-rad_sec", "rad/s", "initial body yaw rate", -math.pi, math.pi)
 
-# --- pilot controls (written) --------------------------------------------------
-ELEVATOR_CMD = Prop("fcs/elevator-cmd-norm", "-", "elevator command, -1 (pull) .. 1 (push)", True)
-PITCH_TRIM_CMD = Prop("fcs/pitch-trim-cmd-norm", "-", "pitch trim command, added to the elevator", True)
-AILERON_CMD = Prop("fcs/aileron-cmd-norm", "-", "aileron command, -1 .. 1 (right roll +)", True)
-RUDDER_CMD = Prop("fcs/rudder-cmd-norm", "-", "rudder command, -1 .. 1", True)
-FLAP_CMD = Prop("fcs/flap-cmd-norm", "-", "flap command, 0 (up) .. 1 (30 deg)", True)
-THROTTLE_CMD = Prop("fcs/throttle-cmd-norm", "-", "power lever, 0 flight idle .. 1 maximum power", True)
-PROP_LEVER_CMD = Prop("fcs/advance-cmd-norm", "-", "propeller lever, 0 (1600 rpm) .. 1 (1900 rpm)", True)
+# --- pilot controls (written): JSBSim's normalised commands ------------------------
+ELEVATOR_CMD = _input("fcs/elevator-cmd-norm", "-", "elevator command, -1 (pull) .. 1 (push)", -1.0, 1.0)
+PITCH_TRIM_CMD = _input("fcs/pitch-trim-cmd-norm", "-", "pitch trim command, added to the elevator", -1.0, 1.0)
+AILERON_CMD = _input("fcs/aileron-cmd-norm", "-", "aileron command, -1 .. 1 (right roll +)", -1.0, 1.0)
+RUDDER_CMD = _input("fcs/rudder-cmd-norm", "-", "rudder command, -1 .. 1", -1.0, 1.0)
+FLAP_CMD = _input("fcs/flap-cmd-norm", "-", "flap command, 0 (up) .. 1 (30 deg)", 0.0, 1.0)
+THROTTLE_CMD = _input("fcs/throttle-cmd-norm", "-", "power lever, 0 flight idle .. 1 maximum power", 0.0, 1.0)
+PROP_LEVER_CMD = _input("fcs/advance-cmd-norm", "-", "propeller lever, 0 (1600 rpm) .. 1 (1900 rpm)", 0.0, 1.0)
+
+# --- atmosphere (JSBSim's own inputs) ---------------------------------------------------
+DELTA_T = _input("atmosphere/delta-T", "R", "temperature offset from ISA", -100.0, 100.0)
+WIND_NORTH = _input("atmosphere/wind-north-fps", "ft/s", "steady wind towards north", -200.0, 200.0)
+WIND_EAST = _input("atmosphere/wind-east-fps", "ft/s", "steady wind towards east", -200.0, 200.0)
+WIND_DOWN = _input("atmosphere/wind-down-fps", "ft/s", "steady wind downwards", -100.0, 100.0)
 
 # --- loading (written) -----------------------------------------------------------
-GROSS_WEIGHT = Prop("loading/gross-weight-lbs", "lbf", "gross weight asked of the loading system", True)
-CG_FRACTION = Prop("loading/cg-fraction-mac", "-", "CG asked of the loading system, fraction of cbar", True)
-PAYLOAD_FEASIBLE = Prop("loading/payload-feasible", "bool", "1 when the asked loading is feasible")
+# The weight's bounds depend on the fuel: C208B.check_write applies the loading limits
+# of pyicing.model (empty airplane plus fuel .. maximum ramp weight; the CG range).
+GROSS_WEIGHT = _input("loading/gross-weight-lbs", "lbf", "gross weight asked of the loading system", 0.0, INF)
+CG_FRACTION = _input("loading/cg-fraction-mac", "-", "CG asked of the loading system, fraction of cbar", -INF, INF)
+PAYLOAD_FEASIBLE = _output(
+    "loading/payload-feasible", "bool", "1 when the asked loading is feasible", "loading/gross-weight-lbs"
+)
 
 # --- read-only outputs -------------------------------------------------------------
-WEIGHT = Prop("inertia/weight-lbs", "lbf", "airplane weight")
-CG_X = Prop("inertia/cg-x-in", "in", "CG station")
-IYY = Prop("inertia/iyy-slugs_ft2", "slug ft^2", "pitch inertia about the CG")
-EMPTY_WEIGHT = Prop("inertia/empty-weight-lbs", "lbf", "empty weight")
-FUEL_LBS = Prop("loading/fuel-lbs", "lbf", "fuel in both tanks (as of the last evaluation)")
+_LOADING = "loading/gross-weight-lbs and loading/cg-fraction-mac"
+WEIGHT = _output("inertia/weight-lbs", "lbf", "airplane weight", _LOADING)
+CG_X = _output("inertia/cg-x-in", "in", "CG station", _LOADING)
+IYY = _output("inertia/iyy-slugs_ft2", "slug ft^2", "pitch inertia about the CG", _LOADING)
+EMPTY_WEIGHT = _output("inertia/empty-weight-lbs", "lbf", "empty weight", "aircraft/c208b/c208b.xml")
+FUEL_LBS = _output("loading/fuel-lbs", "lbf", "fuel in both tanks (as of the last evaluation)", "the tank contents")
+# Capacity 1122 lb each (aircraft/c208b/c208b.xml).
 TANK_CONTENTS = (
-    Prop("propulsion/tank[0]/contents-lbs", "lbf", "fuel in the left wing tank", True),
-    Prop("propulsion/tank[1]/contents-lbs", "lbf", "fuel in the right wing tank", True),
+    _input("propulsion/tank[0]/contents-lbs", "lbf", "fuel in the left wing tank", 0.0, 1122.0),
+    _input("propulsion/tank[1]/contents-lbs", "lbf", "fuel in the right wing tank", 0.0, 1122.0),
 )
-ALTITUDE = Prop("position/h-sl-ft", "ft", "altitude above sea level")
-TRUE_AIRSPEED_FPS = Prop("velocities/vt-fps", "ft/s", "true airspeed")
-TRUE_AIRSPEED_KTS = Prop("velocities/vtrue-kts", "kn", "true airspeed")
-CALIBRATED_AIRSPEED = Prop("velocities/vc-kts", "kn", "calibrated airspeed")
-EQUIVALENT_AIRSPEED = Prop("velocities/ve-kts", "kn", "equivalent airspeed")
-U_BODY = Prop("velocities/u-fps", "ft/s", "body x velocity")
-W_BODY = Prop("velocities/w-fps", "ft/s", "body z velocity")
-UDOT = Prop("accelerations/udot-ft_sec2", "ft/s^2", "body x acceleration")
-WDOT = Prop("accelerations/wdot-ft_sec2", "ft/s^2", "body z acceleration")
-QDOT = Prop("accelerations/qdot-rad_sec2", "rad/s^2", "body pitch acceleration")
-PDOT = Prop("accelerations/pdot-rad_sec2", "rad/s^2", "body roll acceleration")
-RDOT = Prop("accelerations/rdot-rad_sec2", "rad/s^2", "body yaw acceleration")
-VDOT_BODY = Prop("accelerations/vdot-ft_sec2", "ft/s^2", "body y acceleration")
-ALPHA = Prop("aero/alpha-rad", "rad", "angle of attack")
-ALPHA_DEG = Prop("aero/alpha-deg", "deg", "angle of attack")
-ALPHADOT = Prop("aero/alphadot-rad_sec", "rad/s", "rate of change of angle of attack")
-BETA = Prop("aero/beta-rad", "rad", "sideslip")
-THETA = Prop("attitude/theta-rad", "rad", "pitch attitude")
-THETA_DEG = Prop("attitude/theta-deg", "deg", "pitch attitude")
-PHI = Prop("attitude/phi-rad", "rad", "bank angle")
-GAMMA = Prop("flight-path/gamma-rad", "rad", "flight-path angle")
-P_BODY = Prop("velocities/p-rad_sec", "rad/s", "body roll rate")
-Q_BODY = Prop("velocities/q-rad_sec", "rad/s", "body pitch rate")
-R_BODY = Prop("velocities/r-rad_sec", "rad/s", "body yaw rate")
-CLIMB_RATE = Prop("velocities/h-dot-fps", "ft/s", "rate of climb")
-QBAR = Prop("aero/qbar-psf", "lbf/ft^2", "dynamic pressure")
-CL = Prop("aero/CL", "-", "airplane lift coefficient")
-CD = Prop("aero/CD", "-", "airplane drag coefficient")
-ELEVATOR_POS = Prop("fcs/elevator-pos-rad", "rad", "elevator deflection, trailing edge down +")
-ELEVATOR_POS_DEG = Prop("fcs/elevator-pos-deg", "deg", "elevator deflection, trailing edge down +")
-AILERON_POS = Prop("fcs/aileron-pos-rad", "rad", "aileron deflection")
-RUDDER_POS = Prop("fcs/rudder-pos-rad", "rad", "rudder deflection")
-THRUST = Prop("powerplant/thrust-lbs", "lbf", "total thrust (propeller + jet)")
-SHAFT_POWER = Prop("powerplant/shaft-power-hp", "hp", "engine shaft power")
-SHAFT_POWER_AVAILABLE = Prop("powerplant/shaft-power-available-hp", "hp", "shaft power at full power lever")
-PROP_EFFICIENCY = Prop("powerplant/prop-efficiency", "-", "propeller efficiency")
-TAIL_ALPHA = Prop("aero/ht/alpha-rad", "rad", "horizontal tail angle of attack")
-SIM_TIME = Prop("simulation/sim-time-sec", "s", "simulation time")
-WING_STALL_MARGIN = Prop("aero/wf/stall-margin-deg", "deg", "alpha below the (iced) wing stall angle")
-TAIL_STALL_MARGIN = Prop("aero/ht/stall-margin-deg", "deg", "tail angle of attack below the (iced) tail stall angle")
-THROTTLE_NORM = Prop("powerplant/throttle-norm", "-", "power lever the engine sees: command plus input, clipped")
+ALTITUDE = _output("position/h-sl-ft", "ft", "altitude above sea level", "ic/h-sl-ft")
+TRUE_AIRSPEED_FPS = _output("velocities/vt-fps", "ft/s", "true airspeed", "ic/vt-fps")
+TRUE_AIRSPEED_KTS = _output("velocities/vtrue-kts", "kn", "true airspeed", "ic/vt-fps")
+CALIBRATED_AIRSPEED = _output("velocities/vc-kts", "kn", "calibrated airspeed", "ic/vc-kts")
+EQUIVALENT_AIRSPEED = _output("velocities/ve-kts", "kn", "equivalent airspeed", "ic/ve-kts")
+U_BODY = _output("velocities/u-fps", "ft/s", "body x velocity", "ic/vt-fps")
+W_BODY = _output("velocities/w-fps", "ft/s", "body z velocity", "ic/alpha-rad")
+UDOT = _output("accelerations/udot-ft_sec2", "ft/s^2", "body x acceleration")
+WDOT = _output("accelerations/wdot-ft_sec2", "ft/s^2", "body z acceleration")
+QDOT = _output("accelerations/qdot-rad_sec2", "rad/s^2", "body pitch acceleration")
+PDOT = _output("accelerations/pdot-rad_sec2", "rad/s^2", "body roll acceleration")
+RDOT = _output("accelerations/rdot-rad_sec2", "rad/s^2", "body yaw acceleration")
+VDOT_BODY = _output("accelerations/vdot-ft_sec2", "ft/s^2", "body y acceleration")
+ALPHA = _output("aero/alpha-rad", "rad", "angle of attack", "ic/alpha-rad")
+ALPHA_DEG = _output("aero/alpha-deg", "deg", "angle of attack", "ic/alpha-rad")
+ALPHADOT = _output("aero/alphadot-rad_sec", "rad/s", "rate of change of angle of attack")
+BETA = _output("aero/beta-rad", "rad", "sideslip", "ic/beta-rad")
+BETA_DEG = _output("aero/beta-deg", "deg", "sideslip", "ic/beta-rad")
+THETA = _output("attitude/theta-rad", "rad", "pitch attitude", "ic/gamma-rad and ic/alpha-rad")
+THETA_DEG = _output("attitude/theta-deg", "deg", "pitch attitude", "ic/gamma-rad and ic/alpha-rad")
+PHI = _output("attitude/phi-rad", "rad", "bank angle", "ic/phi-rad")
+GAMMA = _output("flight-path/gamma-rad", "rad", "flight-path angle", "ic/gamma-rad")
+GAMMA_DEG = _output("flight-path/gamma-deg", "deg", "flight-path angle", "ic/gamma-rad")
+P_BODY = _output("velocities/p-rad_sec", "rad/s", "body roll rate", "ic/p-rad_sec")
+Q_BODY = _output("velocities/q-rad_sec", "rad/s", "body pitch rate", "ic/q-rad_sec")
+R_BODY = _output("velocities/r-rad_sec", "rad/s", "body yaw rate", "ic/r-rad_sec")
+CLIMB_RATE = _output("velocities/h-dot-fps", "ft/s", "rate of climb", "ic/gamma-rad")
+HEIGHT_AGL = _output("position/h-agl-ft", "ft", "height above the terrain", "ic/h-sl-ft and ic/terrain-elevation-ft")
+LOAD_FACTOR = _output("forces/load-factor", "g", "load factor, lift over weight")
+QBAR = _output("aero/qbar-psf", "lbf/ft^2", "dynamic pressure", "ic/vt-fps")
+CL = _output("aero/CL", "-", "airplane lift coefficient")
+CD = _output("aero/CD", "-", "airplane drag coefficient")
+DRAG = _output("forces/fwx-aero-lbs", "lbf", "aerodynamic force along the wind x axis (minus drag)")
+ELEVATOR_POS = _output(
+    "fcs/elevator-pos-rad", "rad", "elevator deflection, trailing edge down +", "fcs/elevator-cmd-norm"
+)
+ELEVATOR_POS_DEG = _output(
+    "fcs/elevator-pos-deg", "deg", "elevator deflection, trailing edge down +", "fcs/elevator-cmd-norm"
+)
+AILERON_POS = _output("fcs/aileron-pos-rad", "rad", "aileron deflection", "fcs/aileron-cmd-norm")
+RUDDER_POS = _output("fcs/rudder-pos-rad", "rad", "rudder deflection", "fcs/rudder-cmd-norm")
+THRUST = _output("powerplant/thrust-lbs", "lbf", "total thrust (propeller + jet)", "fcs/throttle-cmd-norm")
+SHAFT_POWER = _output("powerplant/shaft-power-hp", "hp", "engine shaft power", "fcs/throttle-cmd-norm")
+SHAFT_POWER_AVAILABLE = _output(
+    "powerplant/shaft-power-available-hp", "hp", "shaft power at full power lever", "the altitude and airspeed"
+)
+PROP_EFFICIENCY = _output("powerplant/prop-efficiency", "-", "propeller efficiency")
+TAIL_ALPHA = _output("aero/ht/alpha-rad", "rad", "horizontal tail angle of attack", "ic/alpha-rad")
+SIM_TIME = _output("simulation/sim-time-sec", "s", "simulation time", "the run's start time")
+WING_STALL_MARGIN = _output(
+    "aero/wf/stall-margin-deg", "deg", "alpha below the (iced) wing stall angle", "icing/wing/severity-final"
+)
+TAIL_STALL_MARGIN = _output(
+    "aero/ht/stall-margin-deg",
+    "deg",
+    "tail angle of attack below the (iced) tail stall angle",
+    "icing/tail/severity-final",
+)
+THROTTLE_NORM = _output(
+    "powerplant/throttle-norm", "-", "power lever the engine sees: command plus input, clipped", "fcs/throttle-cmd-norm"
+)
 
 # --- pilot (systems/c208b-pilot.xml) --------------------------------------------
-INPUT_SHAPE = Prop(
-    "pilot/input/shape", "-", "input generator: 0 none, 1 step, 2 singlet, 3 doublet, 4 ramp, 5 table", True
+# Amplitudes within the elevator's travel (+/-30 deg covers it); times non-negative.
+INPUT_SHAPE = _input(
+    "pilot/input/shape", "-", "input generator: 0 none, 1 step, 2 singlet, 3 doublet, 4 ramp, 5 table", 0, 5, True
 )
-INPUT_AMPLITUDE = Prop("pilot/input/amplitude-deg", "deg", "input's elevator amplitude, trailing edge down +", True)
-INPUT_POWER_AMPLITUDE = Prop("pilot/input/power-amplitude-norm", "-", "input's power lever amplitude", True)
-INPUT_START = Prop("pilot/input/start-time-sec", "s", "input start time", True)
-INPUT_DURATION = Prop("pilot/input/duration-sec", "s", "input duration (pulse, doublet, ramp, table)", True)
-CLIMB_PILOT_ENGAGE = Prop("pilot/climb/engage", "bool", "1: the climb pilot holds airspeed with the elevator", True)
-CLIMB_PILOT_START = Prop("pilot/climb/start-time-sec", "s", "time the climb pilot starts holding airspeed", True)
-CLIMB_PILOT_TARGET = Prop("pilot/climb/target-kcas", "kn", "calibrated airspeed the climb pilot holds", True)
-REPLAY_ELEVATOR = Prop("pilot/replay/elevator-deg", "deg", "replayed elevator, written by Python each step", True)
-PILOT_ELEVATOR = Prop("pilot/elevator-offset-deg", "deg", "elevator the pilot system adds to the command")
-PILOT_POWER_LEVER = Prop("fcs/throttle-offset-norm", "-", "power lever the pilot system adds to the command")
+INPUT_AMPLITUDE = _input(
+    "pilot/input/amplitude-deg", "deg", "input's elevator amplitude, trailing edge down +", -30.0, 30.0
+)
+INPUT_POWER_AMPLITUDE = _input("pilot/input/power-amplitude-norm", "-", "input's power lever amplitude", -1.0, 1.0)
+INPUT_START = _input("pilot/input/start-time-sec", "s", "input start time", 0.0, INF)
+INPUT_DURATION = _input("pilot/input/duration-sec", "s", "input duration (pulse, doublet, ramp, table)", 1e-3, INF)
+CLIMB_PILOT_ENGAGE = _input(
+    "pilot/climb/engage", "bool", "1: the climb pilot holds airspeed with the elevator", 0, 1, True
+)
+CLIMB_PILOT_START = _input("pilot/climb/start-time-sec", "s", "time the climb pilot starts holding airspeed", 0.0, INF)
+CLIMB_PILOT_TARGET = _input("pilot/climb/target-kcas", "kn", "calibrated airspeed the climb pilot holds", 40.0, 175.0)
+REPLAY_ELEVATOR = _input(
+    "pilot/replay/elevator-deg", "deg", "replayed elevator, written by Python each step", -30.0, 30.0
+)
+PILOT_ELEVATOR = _output(
+    "pilot/elevator-offset-deg",
+    "deg",
+    "elevator the pilot system adds to the command",
+    "pilot/input/* and pilot/climb/*",
+)
+PILOT_POWER_LEVER = _output(
+    "fcs/throttle-offset-norm",
+    "-",
+    "power lever the pilot system adds to the command",
+    "pilot/input/power-amplitude-norm",
+)
 
-CATALOG: tuple[Prop, ...] = (*(v for v in dict(globals()).values() if isinstance(v, Prop)), *TANK_CONTENTS)
+# --- icing (systems/c208b-icing.xml), per surface ---------------------------------------
+ICING_SURFACES = ("wing", "tail")
+
+
+def _icing_inputs(surface: str) -> tuple[Prop, ...]:
+    s = f"icing/{surface}"
+    return (
+        _input(f"{s}/severity-final", "-", f"{surface} ice severity reached, 0 clean .. 1 the paper's full ice", 0, 1),
+        _input(f"{s}/onset-time-sec", "s", f"{surface} ice encounter start", 0.0, INF),
+        _input(f"{s}/transient-time-sec", "s", f"{surface} ice build-up time (0: a step)", 0.0, INF),
+        _input(f"{s}/boot-time-sec", "s", f"{surface} first boot cycle (negative: no boots)", -1.0, INF),
+        _input(f"{s}/boot-period-sec", "s", f"{surface} boot period (0: one cycle)", 0.0, INF),
+        _input(f"{s}/boot-residual", "-", f"{surface} ice fraction left after a boot cycle", 0.0, 1.0),
+        _input(f"{s}/reaccretion-time-sec", "s", f"{surface} time to rebuild the ice after a cycle", 1e-3, INF),
+        _input(f"{s}/delta-alpha-stall-deg", "deg", f"{surface} stall-angle fall at full ice", 0.0, 15.0),
+    )
+
+
+ICING_INPUTS: tuple[Prop, ...] = tuple(p for s in ICING_SURFACES for p in _icing_inputs(s))
+ICING_SEVERITY_CONTROL = "icing/<surface>/severity-final and the ramp (onset-time-sec, transient-time-sec)"
+# f_ice of Table 1 above -1, so that an iced derivative keeps its sign (1 + f > 0).
+F_ICE_INPUTS: tuple[Prop, ...] = tuple(
+    _input(f"icing/f-ice/{k}", "-", f"Table 1 icing factor of {k}", -1.0, 10.0)
+    for k in ("CZ0", "CZalpha", "CZq", "CZde", "Cm0", "Cmalpha", "Cmq", "Cmde", "CD")
+)
+
+CATALOG: tuple[Prop, ...] = (
+    *(v for v in dict(globals()).values() if isinstance(v, Prop)),
+    *TANK_CONTENTS,
+    *ICING_INPUTS,
+    *F_ICE_INPUTS,
+)
 BY_NAME: dict[str, Prop] = {p.name: p for p in CATALOG}
+
+
+# Where an output that is not in the catalog comes from, by the start of its name.
+_CONTROLLED_BY_PREFIX = (
+    ("icing/wing/", ICING_SEVERITY_CONTROL.replace("<surface>", "wing")),
+    ("icing/tail/", ICING_SEVERITY_CONTROL.replace("<surface>", "tail")),
+    ("inertia/", _LOADING),
+    ("loading/", _LOADING),
+    ("pilot/", "pilot/input/* and pilot/climb/* (the inputs of systems/c208b-pilot.xml)"),
+    ("powerplant/", "fcs/throttle-cmd-norm and fcs/advance-cmd-norm"),
+    ("fcs/", "the fcs/*-cmd-norm commands"),
+    ("aero/", "the initial conditions (ic/*) and the controls"),
+    ("velocities/", "the initial conditions (ic/*)"),
+    ("attitude/", "the initial conditions (ic/*)"),
+    ("position/", "the initial conditions (ic/*)"),
+)
+
+
+def controlled_by(name: str) -> str:
+    """What to set instead of the output ``name`` ("" when nothing is known)."""
+    if name in BY_NAME and BY_NAME[name].controlled_by:
+        return BY_NAME[name].controlled_by
+    for prefix, text in _CONTROLLED_BY_PREFIX:
+        if name.startswith(prefix):
+            return text
+    return ""
+
+
+# Flight-control components of JSBSim whose name (or <output>) is a property they write.
+_COMPONENTS = frozenset(
+    "fcs_function summer pure_gain switch lag_filter lead_lag_filter second_order_filter washout_filter integrator "
+    "kinematic deadband aerosurface_scale scheduled_gain actuator pid sensor accelerometer gyro magnetometer "
+    "distributor".split()
+)
+
+
+@dataclass(frozen=True)
+class ModelInterface:
+    """The inputs an aircraft's XML declares (``<property value=...>``: name and default)
+    and the properties its components and functions compute."""
+
+    declared_inputs: dict[str, float]
+    outputs: frozenset[str]
+
+
+def _xml_files(aircraft_xml: Path) -> list[Path]:
+    """The aircraft file and every system file it names (``<system file=...>``)."""
+    files = [aircraft_xml]
+    # JSBSim looks in the aircraft's folder, its Systems/ and the root's systems/.
+    root = aircraft_xml.parent.parent.parent
+    for element in ElementTree.parse(aircraft_xml).getroot().iter("system"):
+        name = element.get("file")
+        if not name:
+            continue
+        for folder in (aircraft_xml.parent, aircraft_xml.parent / "Systems", root / "systems"):
+            candidate = (folder / name).with_suffix(".xml")
+            if candidate.is_file():
+                files.append(candidate.resolve())
+                break
+        else:
+            raise FileNotFoundError(f"{aircraft_xml} names a system file {name!r} that JSBSim will not find")
+    return files
+
+
+@cache
+def model_interface(aircraft_xml: Path) -> ModelInterface:
+    """Parse the aircraft's XML (and its systems) once per path for its inputs and outputs."""
+    declared: dict[str, float] = {}
+    outputs: set[str] = set()
+    for path in _xml_files(Path(aircraft_xml)):
+        for element in ElementTree.parse(path).getroot().iter():
+            if element.tag == "property" and "value" in element.attrib and element.text:
+                declared[element.text.strip()] = float(element.attrib["value"])
+            elif element.tag in _COMPONENTS:
+                if element.get("name"):
+                    outputs.add(element.get("name"))
+                outputs.update(o.text.strip() for o in element.findall("output") if o.text)
+            elif element.tag == "function" and element.get("name"):
+                outputs.add(element.get("name"))
+    inputs = {k: v for k, v in declared.items() if k not in outputs}
+    return ModelInterface(inputs, frozenset(outputs))

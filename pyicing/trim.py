@@ -10,7 +10,7 @@ the accelerations with dt = 0 (:meth:`C208B.evaluate`). Python computes no force
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Literal
 
 import numpy as np
@@ -18,11 +18,11 @@ from scipy.optimize import brentq, least_squares
 
 from . import properties as P
 from .errors import TrimError
+from .icing import Icing
 from .model import C208B
+from .units import G_FTPS2, KTS_TO_FPS
 
 AirspeedType = Literal["true", "calibrated", "equivalent"]
-KTS_TO_FPS = 1.6878099
-G_FTPS2 = 32.174
 
 # Search box: the linear aerodynamics hold from -5 to 16 deg alpha; elevator and power
 # lever over their full travel; climb/descent within +/- 20 deg.
@@ -36,6 +36,86 @@ MIN_HEIGHT_ABOVE_TERRAIN_FT = 10.0
 # of alpha rate and 1e-7 rad/s^2 of pitch acceleration, far below anything a 700 s run
 # could accumulate into a visible drift.
 TOLERANCE = 1e-7
+
+
+TARGETS = ("gamma_deg", "rate_of_climb_fpm", "throttle")
+
+
+@dataclass(frozen=True)
+class TrimRequest:
+    """What to trim at: altitude, airspeed (``airspeed_type`` true, calibrated or
+    equivalent), loading, and exactly one target: ``gamma_deg`` or ``rate_of_climb_fpm``
+    (the power lever is solved for) or ``throttle`` (the flight path is solved for).
+
+    Validated when made, so a bad request fails before anything is written to a model.
+    The terrain clearance is checked by :func:`trim` (it depends on the model's terrain).
+    """
+
+    altitude_ft: float
+    airspeed_kts: float
+    weight_lbs: float
+    cg_fraction: float
+    airspeed_type: AirspeedType = "true"
+    gamma_deg: float | None = None
+    rate_of_climb_fpm: float | None = None
+    throttle: float | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("altitude_ft", "airspeed_kts", "weight_lbs", "cg_fraction", *TARGETS):
+            value = getattr(self, name)
+            if name in TARGETS and value is None:
+                continue
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise ValueError(f"{name} must be a number, got {value!r}")
+            _validated(name, value)
+            object.__setattr__(self, name, float(value))
+        given = [name for name in TARGETS if getattr(self, name) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                "give exactly one of gamma_deg or rate_of_climb_fpm (throttle is solved for) or throttle "
+                f"(gamma is solved for); got {given or 'none'}"
+            )
+        if self.airspeed_type not in ("true", "calibrated", "equivalent"):
+            raise ValueError(f"airspeed_type must be 'true', 'calibrated' or 'equivalent', got {self.airspeed_type!r}")
+        if self.airspeed_kts <= 0.0:
+            raise ValueError(f"airspeed_kts must be positive, got {self.airspeed_kts}")
+        if not -1000.0 <= self.altitude_ft <= 30000.0:
+            raise ValueError(f"altitude_ft={self.altitude_ft} outside the model's range [-1000, 30000]")
+        if self.throttle is not None and not THROTTLE_BOUNDS[0] <= self.throttle <= THROTTLE_BOUNDS[1]:
+            raise ValueError(f"throttle={self.throttle} outside [0, 1]")
+        if (
+            self.gamma_deg is not None
+            and not GAMMA_BOUNDS_RAD[0] <= math.radians(self.gamma_deg) <= GAMMA_BOUNDS_RAD[1]
+        ):
+            raise ValueError(f"gamma_deg={self.gamma_deg} outside [-20, 20]")
+
+    @classmethod
+    def from_condition(cls, name: str) -> TrimRequest:
+        """A named condition of the paper (:mod:`pyicing.conditions`)."""
+        from . import conditions
+
+        return cls(**conditions.condition(name))
+
+    @property
+    def target(self) -> str:
+        """Which of :data:`TARGETS` is given."""
+        return next(name for name in TARGETS if getattr(self, name) is not None)
+
+    def with_target(self, **target: float) -> TrimRequest:
+        """The same request with another target, e.g. ``with_target(throttle=0.7)``."""
+        if len(target) != 1 or next(iter(target)) not in TARGETS:
+            raise ValueError(f"with_target takes exactly one of {', '.join(TARGETS)}, got {sorted(target)}")
+        return replace(self, **{**dict.fromkeys(TARGETS), **target})
+
+    def with_(self, **changes) -> TrimRequest:
+        """The same request with other fields (validated again)."""
+        return replace(self, **changes)
+
+    def as_kwargs(self) -> dict:
+        """Keyword arguments of :func:`trim` (the target alone among the three)."""
+        out = {k: v for k, v in asdict(self).items() if k not in TARGETS}
+        out[self.target] = getattr(self, self.target)
+        return out
 
 
 @dataclass(frozen=True)
@@ -62,9 +142,14 @@ class TrimResult:
     rate_of_climb_fpm: float
     qbar_psf: float
     max_residual: float
+    # What was asked and the ice the model had: a result carries its identity.
+    request: TrimRequest | None = None
+    icing: Icing | None = None
+    case: str | None = None  # the maneuver (pyicing.cases) this trim starts, if any
 
     def as_dict(self) -> dict[str, float]:
-        return asdict(self)
+        """The trimmed quantities (the request and the ice are attributes)."""
+        return {k: v for k, v in asdict(self).items() if k not in ("request", "icing", "case")}
 
 
 def _validated(name: str, value: float | None) -> float | None:
@@ -151,16 +236,11 @@ def max_trimmed_lift_coefficient(
 
 def trim(
     model: C208B,
+    request: TrimRequest | None = None,
+    /,
     *,
-    altitude_ft: float,
-    airspeed_kts: float,
-    airspeed_type: AirspeedType = "true",
-    weight_lbs: float,
-    cg_fraction: float,
-    gamma_deg: float | None = None,
-    rate_of_climb_fpm: float | None = None,
-    throttle: float | None = None,
     max_evaluations: int = 400,
+    **request_fields,
 ) -> TrimResult:
     """Trim wings-level at the given flight-path angle or rate of climb (power lever
     solved for), or at the given power lever (flight-path angle solved for). Exactly one
@@ -170,38 +250,21 @@ def trim(
     trimmed quantities. Raises :class:`TrimError` if no steady state exists within
     the search box, naming the condition and the residuals.
     """
-    given = [
-        name
-        for name, v in (("gamma_deg", gamma_deg), ("rate_of_climb_fpm", rate_of_climb_fpm), ("throttle", throttle))
-        if v is not None
-    ]
-    if len(given) != 1:
-        raise ValueError(
-            "give exactly one of gamma_deg or rate_of_climb_fpm (throttle is solved for) or throttle "
-            f"(gamma is solved for); got {given or 'none'}"
-        )
-    rate_of_climb_fpm = _validated("rate_of_climb_fpm", rate_of_climb_fpm)
-    altitude_ft = _validated("altitude_ft", altitude_ft)
-    airspeed_kts = _validated("airspeed_kts", airspeed_kts)
-    gamma_deg = _validated("gamma_deg", gamma_deg)
-    throttle = _validated("throttle", throttle)
-    if airspeed_type not in ("true", "calibrated", "equivalent"):
-        raise ValueError(f"airspeed_type must be 'true', 'calibrated' or 'equivalent', got {airspeed_type!r}")
-    if airspeed_kts <= 0.0:
-        raise ValueError(f"airspeed_kts must be positive, got {airspeed_kts}")
-    if not -1000.0 <= altitude_ft <= 30000.0:
-        raise ValueError(f"altitude_ft={altitude_ft} outside the model's range [-1000, 30000]")
+    if request is None:
+        request = TrimRequest(**request_fields)
+    elif request_fields:
+        raise ValueError(f"give a TrimRequest or its fields, not both (got {sorted(request_fields)})")
+    elif not isinstance(request, TrimRequest):
+        raise ValueError(f"request must be a TrimRequest, got {request!r}")
+    altitude_ft, airspeed_kts, airspeed_type = request.altitude_ft, request.airspeed_kts, request.airspeed_type
+    weight_lbs, cg_fraction = request.weight_lbs, request.cg_fraction
+    gamma_deg, rate_of_climb_fpm, throttle = request.gamma_deg, request.rate_of_climb_fpm, request.throttle
     terrain = model.get(P.IC_TERRAIN_ELEVATION)
     if altitude_ft - terrain < MIN_HEIGHT_ABOVE_TERRAIN_FT:
         raise ValueError(
             f"altitude_ft={altitude_ft} is less than {MIN_HEIGHT_ABOVE_TERRAIN_FT:.0f} ft above the terrain "
             f"({terrain} ft): the gear would touch it; trim is for free flight (lower ic/terrain-elevation-ft)"
         )
-    if throttle is not None and not THROTTLE_BOUNDS[0] <= throttle <= THROTTLE_BOUNDS[1]:
-        raise ValueError(f"throttle={throttle} outside [0, 1]")
-    if gamma_deg is not None and not GAMMA_BOUNDS_RAD[0] <= math.radians(gamma_deg) <= GAMMA_BOUNDS_RAD[1]:
-        raise ValueError(f"gamma_deg={gamma_deg} outside [-20, 20]")
-
     model.set_loading(weight_lbs, cg_fraction)
     vt = true_airspeed_fps(model, airspeed_kts, airspeed_type, altitude_ft)
     if rate_of_climb_fpm is not None:
@@ -288,4 +351,6 @@ def trim(
         rate_of_climb_fpm=model.get(P.CLIMB_RATE) * 60.0,
         qbar_psf=model.get(P.QBAR),
         max_residual=worst,
+        request=request,
+        icing=Icing.from_model(model) if model.has("icing/wing/severity-final") else None,
     )

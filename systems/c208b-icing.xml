@@ -1,5 +1,9 @@
 <?xml version="1.0"?>
 <!--
+  GENERATED FILE: do not edit. Written by pyicing.generate (the command pyicing generate)
+  from the templates in pyicing/templates/c208b-icing/ and the paper's Table 1 (section
+  table1 of pyicing/data/paper_reference.toml); edit those and regenerate.
+
   Airframe icing of the C208B, per surface, after Lampton & Valasek (2007), Eq. (1),
   (16), (17), Table 1 and Section VI. Usable from a plain JSBSim script: set the
   properties below (e.g. in a <run> section or an <event>).
@@ -8,7 +12,7 @@
   surface's severity (0 clean, 1 the paper's fully iced airplane). The aerodynamics of
   aircraft/c208b/c208b.xml multiply each derivative of each component (wing-fuselage,
   horizontal tail) by that component's factor icing/<surface>/k-<derivative>, and each
-  component's drag by icing/<surface>/k-CD (the paper's +15 % total drag, shared by the
+  component's drag by icing/<surface>/k-CD (Section VI's total-drag rise, shared by the
   components' drag). README "How icing is modeled" gives the details and choices.
 
   Severity of a surface (all algebraic in simulation time, so a trim at t = 0 sees it):
@@ -28,17 +32,19 @@
   a ramp are far below what the flight can feel, and the per-step cost falls by a fifth.
 -->
 <system name="C208B icing">
-  <!-- Table 1 of the paper, f_ice per derivative (Twin Otter data, paper ref. [6]).
-       Put another airplane's icing data here without editing the aerodynamics. -->
+  <!-- Table 1 of the paper, f_ice per derivative (Twin Otter data, paper ref. [6]), from
+       pyicing/data/paper_reference.toml. Put another airplane's icing data there
+       without editing the aerodynamics. -->
   <property value="0.0">icing/f-ice/CZ0</property>
-  <property value="-0.10">icing/f-ice/CZalpha</property>
+  <property value="-0.1">icing/f-ice/CZalpha</property>
   <property value="-0.014">icing/f-ice/CZq</property>
   <property value="-0.095">icing/f-ice/CZde</property>
   <property value="0.0">icing/f-ice/Cm0</property>
   <property value="-0.099">icing/f-ice/Cmalpha</property>
   <property value="-0.035">icing/f-ice/Cmq</property>
-  <property value="-0.10">icing/f-ice/Cmde</property>
-  <!-- Section VI: total drag +15 % for the fully iced airplane (Twin Otter: 5-30 %). -->
+  <property value="-0.1">icing/f-ice/Cmde</property>
+  <!-- Section VI: total-drag rise of the fully iced airplane, as a fraction of the clean
+       drag (the paper's choice; Twin Otter: 5-30 %). -->
   <property value="0.15">icing/f-ice/CD</property>
 
   <!-- wing: severity command and encounter timing (defaults: clean, static). -->
@@ -232,7 +238,7 @@
     </fcs_function>
 
     <!-- Factors 1 + severity * f_ice (Eq. 1, 16, 17), one per derivative of Table 1,
-         and the drag factor 1 + severity * 0.15 (Section VI). -->
+         and the drag factor 1 + severity * f_ice of the drag (Section VI). -->
     <fcs_function name="icing/wing/k-CZ0">
       <function>
         <sum>
@@ -497,7 +503,7 @@
     </fcs_function>
 
     <!-- Factors 1 + severity * f_ice (Eq. 1, 16, 17), one per derivative of Table 1,
-         and the drag factor 1 + severity * 0.15 (Section VI). -->
+         and the drag factor 1 + severity * f_ice of the drag (Section VI). -->
     <fcs_function name="icing/tail/k-CZ0">
       <function>
         <sum>

@@ -45,8 +45,9 @@ def test_standalone_jsbsim_gives_the_python_run(runs, name, tmp_path):
         cwd=tmp_path,
     )
     cli = pd.read_csv(tmp_path / f"{name}.csv").rename(columns={"Time": "time_sec"})
-    assert list(cli.columns) == list(runs[name].columns)
-    assert np.abs(cli.to_numpy() - runs[name].to_numpy()).max() <= 1e-9
+    python = runs[name].drop(columns="in_envelope")  # pyicing's own column, not the script's
+    assert list(cli.columns) == list(python.columns)
+    assert np.abs(cli.to_numpy() - python.to_numpy()).max() <= 1e-9
 
 
 @pytest.mark.parametrize("name", ["case1-clean", "case1-iced", "case2-iced"])
@@ -130,7 +131,8 @@ def test_bad_pilot_inputs_raise(kwargs):
 def test_run_script_runs_any_script_and_keeps_its_csv(tmp_path):
     data = run_script("scripts/c208b-table3-60s.xml", tmp_path)
     assert data["time_sec"].iloc[-1] == pytest.approx(60.0, abs=0.1)
-    written = pd.read_csv(tmp_path / "c208b-table3-60s.csv").rename(columns={"Time": "time_sec"})
+    written = pd.read_csv(tmp_path / "c208b-table3-60s.csv", comment="#")
+    assert list(written.columns) == list(data.columns)
     assert np.array_equal(written.to_numpy(), data.to_numpy())
     # Physics: 60 s of the paper's 210 ft/min climb is about 210 ft (the PT6 lapses slowly).
     gain = data["altitude_ft"].iloc[-1] - data["altitude_ft"].iloc[0]
@@ -150,9 +152,18 @@ def test_run_script_refuses_bad_input(tmp_path):
 
 
 def test_a_diverging_run_raises_with_its_time():
-    with pytest.raises(DivergenceError) as info:
+    # A NaN override is refused before the run (the one write check); a NaN that reaches
+    # the model during the run (written behind the check's back) is caught in the output.
+    with pytest.raises(ValueError, match="non-finite"):
         run_script("scripts/c208b-table3-60s.xml", properties={"fcs/elevator-cmd-norm": float("nan")})
-    assert info.value.time_sec >= 0.0
+
+    def poison(fdm):
+        if fdm.get_sim_time() >= 2.0:
+            fdm["fcs/elevator-cmd-norm"] = float("nan")
+
+    with pytest.raises(DivergenceError) as info:
+        run_script("scripts/c208b-table3-60s.xml", each_step=poison, end_time_sec=5.0)
+    assert 2.0 <= info.value.time_sec <= 2.2  # the first 10 Hz output row after the NaN
 
 
 def test_table_shape_flies_the_shipped_3211_multistep():

@@ -58,7 +58,7 @@ def test_trim_from_explicit_arguments(capsys):
 
 def test_trim_failure_is_reported_not_raised(capsys):
     args = ["trim", "--altitude-ft", "15000", "--airspeed-kts", "40", "--weight-lbs", "8704", "--cg", "0.34"]
-    assert main(args) == 2
+    assert main(args) == 1  # a computation that failed, not a usage error (2)
     assert "trim failed" in capsys.readouterr().err
 
 
@@ -113,7 +113,7 @@ def test_bad_icing_on_the_command_line_is_reported(args, capsys):
 
 def test_run_writes_a_case_csv_and_refuses_misspelt_properties(tmp_path, capsys):
     assert main(["run", "fc1-singlet", "--out", str(tmp_path), "--set", "pilot/input/amplitude-deg=-1.0"]) == 0
-    data = pd.read_csv(tmp_path / "fc1-singlet.csv")
+    data = pd.read_csv(tmp_path / "fc1-singlet.csv", comment="#")
     assert data["pilot_elevator_deg"].min() == -1.0  # the override was flown
     assert main(["run", "fc1-singlet", "--out", str(tmp_path), "--set", "pilot/input/amplitude-dge=1"]) == 2
     assert "is not a property" in capsys.readouterr().err

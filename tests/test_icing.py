@@ -15,8 +15,8 @@ from lxml import etree
 
 from pyicing import conditions
 from pyicing import properties as P
-from pyicing.cli import derivative_value, format_trim_change
 from pyicing.errors import TrimError, UnknownPropertyError
+from pyicing.formatting import derivative_value, format_trim_change
 from pyicing.icing import Boots, Icing, Ramp
 from pyicing.linearize import linearize
 from pyicing.model import C208B

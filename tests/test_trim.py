@@ -8,8 +8,8 @@ import pytest
 
 from pyicing import conditions
 from pyicing import properties as P
-from pyicing.cli import format_trim
 from pyicing.errors import TrimError
+from pyicing.formatting import format_trim
 from pyicing.icing import Icing
 from pyicing.trim import max_trimmed_lift_coefficient, trim
 

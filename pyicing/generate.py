@@ -1,0 +1,288 @@
+"""Generated files of the JSBSim root, and ``pyicing generate`` that writes or checks them.
+
+Two kinds of files below the JSBSim root are generated, never edited by hand:
+
+- ``systems/c208b-icing.xml``, the icing system: one per-surface template
+  (``pyicing/templates/c208b-icing/``) filled in for the wing-fuselage and the
+  horizontal tail, with the f_ice of the paper's Table 1 read from
+  ``pyicing/data/paper_reference.toml`` (section ``table1``) and each per-surface number
+  (:data:`SURFACES`) kept once, with its source;
+- each case's script and reset file (:func:`pyicing.cases.case_files`), which hold a
+  trim (a few seconds to compute).
+
+The icing system is generated before the case files are trimmed, so that
+:func:`write_files` trims on the system it has just written. The case files are trimmed
+on the package's model (:func:`pyicing.paths.jsbsim_root`), whatever ``root`` is:
+:func:`pyicing.cases.case_files` takes no root.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import string
+import sys
+import tempfile
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+from . import cases
+from .errors import OutputError
+from .paper import load_paper_reference
+from .paths import jsbsim_root
+
+ICING_SYSTEM = Path("systems") / "c208b-icing.xml"
+_TEMPLATE_DIR = "templates/c208b-icing"
+
+# The derivatives of Table 1 that the aerodynamics of aircraft/c208b/c208b.xml scale (each
+# by icing/<surface>/k-<name>), in the order the system lists them; CD is Section VI's
+# drag factor, written after them with its own source.
+TABLE1_DERIVATIVES = ("CZ0", "CZalpha", "CZq", "CZde", "Cm0", "Cmalpha", "Cmq", "Cmde")
+DRAG = "CD"
+F_ICE_NAMES = (*TABLE1_DERIVATIVES, DRAG)
+
+
+@dataclass(frozen=True)
+class Surface:
+    """The numbers and names that differ between the iced surfaces; the rest of a
+    surface's channel is the template. ``delta_alpha_stall_source`` is the source of
+    ``delta_alpha_stall_deg``, written next to it in the XML."""
+
+    name: str  # the property folder, icing/<name>/
+    title: str  # the component's name in the channel's name and banner
+    delta_alpha_stall_deg: float
+    delta_alpha_stall_source: str
+
+
+SURFACES: tuple[Surface, ...] = (
+    Surface(
+        "wing",
+        "Wing-fuselage",
+        4.0,
+        "engineering assumption within the 3-8 deg reported for leading-edge ice shapes "
+        "(Lee and Bragg, paper ref. [10]; Bragg, ref. [14]).",
+    ),
+    Surface(
+        "tail",
+        "Horizontal tail",
+        6.0,
+        "larger than the wing's because the tail's thinner, smaller-chord section collects "
+        "relatively more ice (NASA Twin Otter tailplane icing program); engineering assumption.",
+    ),
+)
+
+
+def _template(name: str) -> string.Template:
+    text = resources.files("pyicing").joinpath(f"{_TEMPLATE_DIR}/{name}").read_text(encoding="utf-8")
+    return string.Template(text)
+
+
+def _f_ice(paper: Mapping) -> dict[str, float]:
+    """The f_ice of ``paper["table1"]``, checked: exactly :data:`F_ICE_NAMES`, each a finite number."""
+    table = paper.get("table1") if isinstance(paper, Mapping) else None
+    if not isinstance(table, Mapping):
+        raise ValueError("paper data: no [table1] section (the f_ice of Table 1 and the drag factor CD)")
+    missing = [n for n in F_ICE_NAMES if n not in table]
+    extra = sorted(set(table) - set(F_ICE_NAMES))
+    if missing or extra:
+        raise ValueError(
+            f"paper data [table1]: missing {missing}, unknown {extra}; allowed exactly {list(F_ICE_NAMES)}"
+        )
+    values = {}
+    for n in F_ICE_NAMES:
+        v = table[n]
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+            raise ValueError(f"paper data [table1] {n} = {v!r}: must be a finite number")
+        values[n] = float(v)
+    return values
+
+
+def _number(value: float) -> str:
+    # repr is the shortest text that reads back as the same double, so JSBSim (strtod)
+    # loads exactly the TOML's value.
+    return repr(float(value))
+
+
+def icing_system_text(paper: Mapping | None = None) -> str:
+    """The text of ``systems/c208b-icing.xml``, from the templates, :data:`SURFACES` and
+    ``paper["table1"]`` (default: the package's ``paper_reference.toml``)."""
+    f_ice = _f_ice(load_paper_reference() if paper is None else paper)
+    factor = _template("factor.xml")
+    properties = _template("surface-properties.xml")
+    channel = _template("surface-channel.xml")
+    table1 = "\n".join(
+        f'  <property value="{_number(f_ice[n])}">icing/f-ice/{n}</property>' for n in TABLE1_DERIVATIVES
+    )
+    surface_properties, surface_channels = [], []
+    for s in SURFACES:
+        fields = {
+            "surface": s.name,
+            "title": s.title,
+            "delta_alpha_stall_deg": _number(s.delta_alpha_stall_deg),
+            "delta_alpha_stall_source": s.delta_alpha_stall_source,
+        }
+        factors = "".join(factor.substitute(surface=s.name, derivative=n) for n in F_ICE_NAMES)
+        surface_properties.append(properties.substitute(fields).rstrip("\n"))
+        surface_channels.append(channel.substitute(fields, factors=factors.rstrip("\n")).rstrip("\n"))
+    return _template("system.xml").substitute(
+        table1_properties=table1,
+        f_ice_CD=_number(f_ice[DRAG]),
+        surface_properties="\n\n".join(surface_properties),
+        surface_channels="\n\n".join(surface_channels),
+    )
+
+
+def _producers(paper: Mapping | None) -> list[tuple[tuple[Path, ...], Callable[[], dict[Path, str]]]]:
+    """Each generator with the paths it writes (known without running it, so that a
+    check of some files runs only their generators). The icing system comes first."""
+    producers: list[tuple[tuple[Path, ...], Callable[[], dict[Path, str]]]] = [
+        ((ICING_SYSTEM,), lambda: {ICING_SYSTEM: icing_system_text(paper)})
+    ]
+    for c in cases.CASES.values():
+        paths = (Path("aircraft") / "c208b" / f"{c.reset}.xml", Path(c.script))
+
+        def produce(c: cases.Case = c, paths: tuple[Path, ...] = paths) -> dict[Path, str]:
+            files = cases.case_files(c)
+            if set(files) != set(paths):  # pyicing.cases renamed its files: say so, never write elsewhere
+                got, expected = sorted(map(str, files)), sorted(map(str, paths))
+                raise RuntimeError(f"case {c.name} writes {got}, expected {expected}")
+            return files
+
+        producers.append((paths, produce))
+    return producers
+
+
+def generated_paths() -> list[Path]:
+    """Every generated file, as a path below the JSBSim root (nothing is computed)."""
+    return [p for paths, _ in _producers(None) for p in paths]
+
+
+def _select(only: Iterable[str | Path] | None) -> set[Path] | None:
+    if only is None:
+        return None
+    known = generated_paths()
+    wanted = {Path(p) for p in ([only] if isinstance(only, str | Path) else only)}
+    unknown = sorted(str(p) for p in wanted - set(known))
+    if unknown:
+        raise ValueError(f"not generated files: {unknown}; generated: {[str(p) for p in known]}")
+    return wanted
+
+
+def generated_files(
+    root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Mapping | None = None
+) -> dict[Path, str]:
+    """The text of every generated file (or of those in ``only``), keyed by its path below
+    the JSBSim root. ``root`` is checked to be a directory; the texts do not depend on it
+    (the cases are trimmed on the package's model). ``paper`` replaces the package's
+    paper data (its ``table1``) for the icing system."""
+    _root(root)
+    wanted = _select(only)
+    out: dict[Path, str] = {}
+    for paths, produce in _producers(paper):
+        if wanted is None or wanted & set(paths):
+            out.update({p: t for p, t in produce().items() if wanted is None or p in wanted})
+    return out
+
+
+def _root(root: Path | str | None) -> Path:
+    path = Path(root) if root is not None else jsbsim_root()
+    if not path.is_dir():
+        raise ValueError(f"root {path}: not a directory (a JSBSim root holds aircraft/, engine/, systems/, scripts/)")
+    return path
+
+
+def _is_current(path: Path, text: str) -> bool:
+    # Bytes, not read_text: a file with other line endings is stale too.
+    return path.is_file() and path.read_bytes() == text.encode("utf-8")
+
+
+def stale_files(
+    root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Mapping | None = None
+) -> list[Path]:
+    """The generated files below ``root`` (default: the package's JSBSim root) that are
+    missing or differ from what the generator writes, as relative paths in
+    generation order. ``only`` restricts the check to those files (and their generators)."""
+    base = _root(root)
+    return [rel for rel, text in generated_files(base, only, paper).items() if not _is_current(base / rel, text)]
+
+
+def _check_writable(base: Path, rel: Path) -> None:
+    """Raise :class:`OutputError` if ``base / rel`` cannot be a file: a folder on its
+    path is a file, or the path is a folder."""
+    target = base / rel
+    for parent in reversed((target.parent, *target.parent.parents)):
+        if parent.exists() and not parent.is_dir():
+            raise OutputError(f"cannot write {rel}: {parent} is not a directory")
+    if target.is_dir():
+        raise OutputError(f"cannot write {rel}: {target} is a directory")
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_files(
+    root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Mapping | None = None
+) -> list[Path]:
+    """Write the stale generated files below ``root`` (each to a temporary name, then
+    moved into place) and return them; current files are left untouched. Each generator
+    writes before the next runs, so the cases are trimmed on the icing system just written
+    when ``root`` is the package's JSBSim root."""
+    base = _root(root)
+    wanted = _select(only)
+    for rel in generated_paths():
+        _check_writable(base, rel)
+    written = []
+    for paths, produce in _producers(paper):
+        if wanted is not None and not wanted & set(paths):
+            continue
+        for rel, text in produce().items():
+            if (wanted is None or rel in wanted) and not _is_current(base / rel, text):
+                _write_atomic(base / rel, text)
+                written.append(rel)
+    return written
+
+
+def _cmd_generate(args: argparse.Namespace) -> int:
+    root = _root(args.root)
+    if args.check:
+        stale = stale_files(root)
+        for rel in stale:
+            print(rel.as_posix())
+        if stale:
+            message = f"{len(stale)} generated file(s) stale below {root}; run pyicing generate"
+            print(f"pyicing generate: {message}", file=sys.stderr)
+            return 1
+        return 0
+    for rel in write_files(root):
+        print(f"wrote {rel.as_posix()}")
+    return 0
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add ``pyicing generate`` to the command line's subparsers."""
+    p = subparsers.add_parser(
+        "generate",
+        help="write the generated model files (icing system, case scripts and reset files), or check them",
+        description=(
+            "Write the generated files of the JSBSim root that are stale: systems/c208b-icing.xml "
+            "(from pyicing/templates/c208b-icing and Table 1 of pyicing/data/paper_reference.toml) "
+            "and each case's script and reset file (trimmed: a few seconds). With --check, write nothing, "
+            "print each stale file and exit 1 if there is any."
+        ),
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("--check", action="store_true", help="write nothing; print the stale files; exit 1 if any")
+    p.add_argument("--root", default=None, help="the JSBSim root (None: pyicing's own)")
+    p.set_defaults(func=_cmd_generate)

@@ -1,0 +1,91 @@
+"""Where a result came from: the pyicing version, the model's identity, JSBSim's version.
+
+Every file pyicing writes (CSV, point file, report, figure) and every DataFrame it
+returns carries :func:`provenance`; study stores compare :func:`model_sha256` so that a
+result of another model is never returned as this one's.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import platform
+import subprocess
+from functools import cache
+from importlib import metadata
+from pathlib import Path
+
+import jsbsim
+
+from .paths import jsbsim_root
+
+# The folders of the JSBSim root whose files a run loads (the aircraft, its engine and
+# systems); scripts are hashed by the run that uses them.
+MODEL_FOLDERS = ("aircraft", "engine", "systems")
+
+
+def package_version() -> str:
+    try:
+        return metadata.version("pyicing")
+    except metadata.PackageNotFoundError:  # a source tree that was never installed
+        return "0+unknown"
+
+
+def _model_files(root: Path) -> list[Path]:
+    return sorted(p for folder in MODEL_FOLDERS for p in (root / folder).rglob("*.xml") if p.is_file())
+
+
+def model_sha256(root: Path | None = None) -> str:
+    """SHA-256 over the relative path and bytes of every XML file of the model (read
+    afresh each call, so a file changed between two runs changes the hash)."""
+    root = Path(root) if root is not None else jsbsim_root()
+    digest = hashlib.sha256()
+    for path in _model_files(root):
+        digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(b"\0")
+        digest.update(path.read_bytes())
+        digest.update(b"\0")
+    return digest.hexdigest()
+
+
+def file_sha256(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+@cache
+def git_describe() -> str | None:
+    """``git describe --always --dirty`` of the checkout pyicing runs from, if it is one."""
+    try:
+        done = subprocess.run(
+            ["git", "describe", "--always", "--dirty", "--tags"],
+            cwd=Path(__file__).resolve().parent,
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=False,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return done.stdout.strip() or None if done.returncode == 0 else None
+
+
+def provenance(parameters: dict | None = None, root: Path | None = None) -> dict:
+    """The identity of a result: versions, the model's hash and the run's parameters."""
+    return {
+        "pyicing_version": package_version(),
+        "git_describe": git_describe(),
+        "model_sha256": model_sha256(root),
+        "jsbsim_version": jsbsim.__version__,
+        "python_version": platform.python_version(),
+        "parameters": dict(parameters or {}),
+    }
+
+
+def comment_lines(record: dict) -> list[str]:
+    """``record`` as '# key: value' lines, for the head of a CSV or a Markdown file."""
+    lines = []
+    for key, value in record.items():
+        if isinstance(value, dict):
+            lines += [f"# {key}.{k}: {v}" for k, v in value.items()]
+        else:
+            lines.append(f"# {key}: {value}")
+    return lines

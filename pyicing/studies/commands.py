@@ -1,0 +1,150 @@
+"""``pyicing sweep`` and ``pyicing overshoot``: the studies on the command line.
+
+Every argument is checked before any work; the store at ``--out`` is reused only by the
+same study with the same parameters and model (``--fresh`` sets other results aside in
+``<out>/set-aside/``). Ctrl-C stops with one line and exit 130; run the command again to
+resume.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .climb import DEFAULT_DURATION_SEC, grid, run_climb_map
+from .overshoot import DEFAULT_RUN_SEC, SURFACES, largest_safe_overshoot, overshoot_grid, run_overshoot
+from .plots import plot_envelope, plot_maps
+from .runner import write_csv
+from .store import check_output_dir
+
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
+_STORE_HELP = (
+    "output directory (study.json, points/, the table and figures); a store of other parameters "
+    "or another model is refused"
+)
+
+
+def _common(parser: argparse.ArgumentParser, out: str) -> None:
+    parser.add_argument("--out", default=out, help=_STORE_HELP)
+    parser.add_argument("--fresh", action="store_true", help="set an existing store aside (<out>/set-aside/) first")
+    parser.add_argument("--workers", type=int, help="local processes (default: every core)")
+    parser.add_argument("--scheduler", help="a Dask scheduler address (tcp://host:port), to run on a cluster")
+
+
+def register(subparsers) -> None:
+    """Add ``sweep`` and ``overshoot`` to the ``pyicing`` command's subparsers."""
+    fmt = argparse.ArgumentDefaultsHelpFormatter
+    sw = subparsers.add_parser(
+        "sweep", help="map the case-1 climb over wing x tail severity (parallel, resumable)", formatter_class=fmt
+    )
+    sw.add_argument("--wing-steps", type=int, default=11, help="wing severities, evenly over [0, 1]")
+    sw.add_argument("--tail-steps", type=int, default=11, help="tail severities, evenly over [0, 1]")
+    sw.add_argument(
+        "--duration-sec",
+        "--duration",
+        dest="duration_sec",
+        type=float,
+        default=DEFAULT_DURATION_SEC,
+        help="climb duration, s",
+    )
+    _common(sw, "out/sweep")
+    sw.set_defaults(func=cmd_sweep)
+
+    ov = subparsers.add_parser(
+        "overshoot", help="overcontrol envelope: elevator overshoot x duration x severity", formatter_class=fmt
+    )
+    ov.add_argument(
+        "--sizes-deg",
+        "--sizes",
+        dest="sizes_deg",
+        type=float,
+        nargs="+",
+        default=[-1, -2, -3, -4, -5, -6, -7, -8, -9, -10],
+        help="overshoots, deg (nose up negative)",
+    )
+    ov.add_argument(
+        "--durations-sec",
+        "--durations",
+        dest="durations_sec",
+        type=float,
+        nargs="+",
+        default=[1.0, 2.0, 4.0],
+        help="how long each overshoot is held, s",
+    )
+    ov.add_argument("--severities", type=float, nargs="+", default=[0.0, 0.25, 0.5, 0.75, 1.0], help="in [0, 1]")
+    ov.add_argument("--surfaces", choices=SURFACES, default="both", help="the surfaces that carry the severity")
+    ov.add_argument(
+        "--run-sec", "--run-time", dest="run_sec", type=float, default=DEFAULT_RUN_SEC, help="seconds flown per point"
+    )
+    _common(ov, "out/overshoot")
+    ov.set_defaults(func=cmd_overshoot)
+
+
+def _run(runner, points, args, parameter) -> object | None:
+    """Run with a progress bar on stderr; None after Ctrl-C (reported in one line)."""
+    from tqdm import tqdm
+
+    check_output_dir(Path(args.out))
+    bar = None
+
+    def progress(done: int, total: int) -> None:
+        nonlocal bar
+        if bar is None:
+            bar = tqdm(total=total, unit="point", file=sys.stderr)
+        bar.n = done
+        bar.refresh()
+
+    try:
+        run = runner(
+            points,
+            Path(args.out),
+            parameter,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            fresh=args.fresh,
+            progress=progress,
+        )
+    except KeyboardInterrupt:
+        if bar is not None:
+            bar.close()
+        print(
+            f"pyicing {args.command}: interrupted; the finished points are kept in {args.out} "
+            "(run the same command again to resume)",
+            file=sys.stderr,
+        )
+        return None
+    finally:
+        if bar is not None:
+            bar.close()
+    if run.set_aside is not None:
+        print(f"earlier results set aside in {run.set_aside}", file=sys.stderr)
+    for path in run.damaged:
+        print(f"damaged point file set aside and recomputed: {path}", file=sys.stderr)
+    return run
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    points = grid(args.wing_steps, args.tail_steps)  # checks the steps before any work
+    run = _run(run_climb_map, points, args, args.duration_sec)
+    if run is None:
+        return EXIT_INTERRUPTED
+    table = run.table
+    plot_maps(table, Path(args.out) / "severity-maps.png")
+    other = table[table["status"] != "ok"]
+    print(f"{len(table)} points in {Path(args.out) / 'sweep.csv'}; {len(other)} not ok")
+    for _, row in other.iterrows():
+        print(f"  wing {row.wing_severity:g} tail {row.tail_severity:g}: {row.status}: {row.message}")
+    return 0
+
+
+def cmd_overshoot(args: argparse.Namespace) -> int:
+    points = overshoot_grid(args.sizes_deg, args.durations_sec, args.severities, args.surfaces)
+    run = _run(run_overshoot, points, args, args.run_sec)
+    if run is None:
+        return EXIT_INTERRUPTED
+    plot_envelope(run.table, Path(args.out) / "overshoot-envelope.png")
+    envelope = largest_safe_overshoot(run.table)
+    write_csv(envelope, Path(args.out) / "largest-safe-overshoot.csv", run.table.attrs["provenance"])
+    print(envelope.to_string(index=False))
+    return 0

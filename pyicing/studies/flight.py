@@ -1,0 +1,101 @@
+"""Flying one study point: a fresh trimmed model, its time histories and its envelope status."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from .. import conditions
+from .. import properties as P
+from ..envelope import EnvelopeMonitor
+from ..errors import TrimError
+from ..icing import Icing
+from ..model import C208B
+from ..trim import TrimResult, trim
+
+SAMPLE_EVERY = 12  # JSBSim steps per recorded sample: 10 Hz at 120 Hz
+
+
+def request(airspeed_kcas: float) -> dict:
+    """The Table 3 climb's trim request at ``airspeed_kcas``."""
+    out = conditions.condition("table3")
+    out["airspeed_kts"] = airspeed_kcas
+    return out
+
+
+def table3_airspeed_kcas() -> float:
+    return float(conditions.condition("table3")["airspeed_kts"])
+
+
+def trimmed(icing: Icing, airspeed_kcas: float, throttle: float, root: Path | None) -> tuple[C208B, TrimResult]:
+    """A fresh model with ``icing``, trimmed in the Table 3 climb at ``throttle``."""
+    model = C208B(root=root)
+    icing.apply(model)
+    req = request(airspeed_kcas)
+    req.pop("rate_of_climb_fpm", None)
+    req["throttle"] = throttle
+    return model, trim(model, **req)
+
+
+def record(model: C208B, props: Sequence, duration_sec: float, every: int = SAMPLE_EVERY):
+    """Fly ``duration_sec``, sampling ``props`` every ``every`` steps and checking the
+    envelope every step; returns the samples and the :class:`EnvelopeMonitor`."""
+    for prop in props:
+        model.get(prop)  # checked names, then read from their nodes
+    pm = model.fdm.get_property_manager()
+    nodes = [pm.get_node(str(prop)) for prop in props]
+    monitor = EnvelopeMonitor(model.fdm)
+    rows = []
+    steps = round(duration_sec / model.fdm.get_delta_t())
+    for k in range(steps + 1):
+        monitor.update()
+        if k % every == 0 or k == steps:
+            rows.append([node.get_double_value() for node in nodes])
+        if k < steps and not model.fdm.run():
+            break
+    return np.array(rows), monitor
+
+
+def fly_climb(icing: Icing, airspeed_kcas: float, throttle: float, duration_sec: float, root: Path | None):
+    """Trim iced at ``throttle`` and fly the climb with the climb pilot: the trim, the time
+    histories the metrics need, and the envelope monitor."""
+    model, t = trimmed(icing, airspeed_kcas, throttle, root)
+    model.set(P.CLIMB_PILOT_ENGAGE, 1.0)
+    model.set(P.CLIMB_PILOT_TARGET, airspeed_kcas)
+    names = ("time", "altitude_ft", "roc_fps", "alpha_deg", "wing_margin", "tail_margin")
+    props = (P.SIM_TIME, P.ALTITUDE, P.CLIMB_RATE, P.ALPHA_DEG, P.WING_STALL_MARGIN, P.TAIL_STALL_MARGIN)
+    arr, monitor = record(model, props, duration_sec)
+    return t, {n: arr[:, i] for i, n in enumerate(names)}, monitor
+
+
+@lru_cache(maxsize=8)
+def clean_reference(airspeed_kcas: float, duration_sec: float, root: str | None) -> tuple[TrimResult, float]:
+    """The clean trim at the paper-climb rate and the clean climb's final altitude
+    (``duration_sec`` 0: the trim alone). Deterministic, cached per process."""
+    path = Path(root) if root is not None else None
+    clean_trim = trim(C208B(root=path), **request(airspeed_kcas))
+    if duration_sec == 0.0:
+        return clean_trim, float("nan")
+    data = fly_climb(Icing(), airspeed_kcas, clean_trim.throttle_norm, duration_sec, path)[1]
+    return clean_trim, float(data["altitude_ft"][-1])
+
+
+def references(airspeeds: Sequence[float], duration_sec: float, root: Path | None) -> dict:
+    """:func:`clean_reference` per airspeed; a failing trim maps to its message."""
+    out: dict = {}
+    for v in sorted(set(airspeeds)):
+        try:
+            out[v] = clean_reference(v, duration_sec, None if root is None else str(root))
+        except (TrimError, ValueError) as exc:
+            out[v] = str(exc)[:500]
+    return out
+
+
+def new_row(columns: Sequence[str], **fields) -> dict:
+    """A result row: NaN everywhere but the given fields, status ok until told otherwise."""
+    out: dict = dict.fromkeys(columns, float("nan"))
+    out.update(status="ok", message="", **fields)
+    return out

@@ -1,0 +1,275 @@
+"""The generic resumable runner: a study definition, executors, and :func:`run_study`.
+
+Each point is computed by ``study.point_function(point, parameters, context)`` in a worker
+(a local process pool or a Dask cluster); the parent claims a point before submitting
+it, writes its file and releases the claim, so any number of runs can share one store
+(see :mod:`pyicing.studies.store`). On an interrupt (Ctrl-C) the pending points are
+cancelled, the pool shut down and the claims released before the interrupt goes on.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import signal
+import time
+from collections import deque
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor
+from concurrent.futures import wait as wait_futures
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+from ..provenance import comment_lines, provenance
+from .store import Column, Store, check_output_dir, identity, write_atomic
+
+SCHEDULER_TIMEOUT_SEC = 5.0
+
+
+@dataclass(frozen=True)
+class Study:
+    """A kind of study: its result schema and how one point is computed.
+
+    ``point_function(point, parameters, context)`` is a module-level function (it is
+    pickled to workers) that never raises for a physical failure; ``prepare(points,
+    parameters, root)`` runs once in the parent and returns ``context`` (e.g. the clean
+    reference every point of a climb map compares with).
+    """
+
+    kind: str
+    columns: tuple[Column, ...]
+    table_name: str
+    point_function: Callable
+    prepare: Callable | None = None
+
+    @property
+    def column_names(self) -> list[str]:
+        return [c.name for c in self.columns]
+
+
+@dataclass
+class StudyRun:
+    """A study's outcome: the table, the points this run computed, the damaged files set aside."""
+
+    table: pd.DataFrame
+    computed: list[str] = field(default_factory=list)
+    damaged: list[Path] = field(default_factory=list)
+    set_aside: Path | None = None
+
+
+def _ignore_sigint() -> None:
+    # The parent alone handles Ctrl-C (a terminal sends it to the whole group): it
+    # cancels and shuts the pool down in order instead of every worker dying mid-point.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+class _LocalPool:
+    def __init__(self, workers: int):
+        context = multiprocessing.get_context("spawn")
+        self.capacity = workers
+        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_ignore_sigint)
+
+    def submit(self, fn, *args):
+        return self.pool.submit(fn, *args)
+
+    def wait_first(self, futures):
+        return wait_futures(futures, return_when=FIRST_COMPLETED).done
+
+    def close(self, futures=()) -> None:
+        for f in futures:
+            f.cancel()
+        self.pool.shutdown(wait=True, cancel_futures=True)
+
+
+class _DaskPool:
+    def __init__(self, scheduler):
+        try:
+            import distributed
+        except ImportError:
+            raise ValueError("--scheduler needs Dask: pip install 'dask[distributed]'") from None
+        self.distributed = distributed
+        if isinstance(scheduler, distributed.Client):
+            self.client, self.own = scheduler, False
+        else:
+            try:
+                self.client = distributed.Client(scheduler, timeout=SCHEDULER_TIMEOUT_SEC)
+            except (OSError, TimeoutError, ValueError) as exc:
+                first = str(exc).splitlines()[0] if str(exc) else exc.__class__.__name__
+                raise ValueError(
+                    f"cannot reach the Dask scheduler {scheduler!r} within {SCHEDULER_TIMEOUT_SEC:g} s ({first})"
+                ) from None
+            self.own = True
+        self.capacity = max(1, sum(self.client.nthreads().values())) * 2
+
+    def submit(self, fn, *args):
+        return self.client.submit(fn, *args, pure=False)
+
+    def wait_first(self, futures):
+        return self.distributed.wait(futures, return_when="FIRST_COMPLETED").done
+
+    def close(self, futures=()) -> None:
+        if futures:
+            self.client.cancel(list(futures))
+        if self.own:
+            self.client.close()
+
+
+def _check_workers(workers) -> int:
+    if workers is None:
+        return os.cpu_count() or 1
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"workers must be a whole number >= 1, got {workers!r}")
+    return workers
+
+
+def write_csv(table: pd.DataFrame, path: Path, prov: dict) -> None:
+    """``table`` as CSV with ``prov`` as leading '# key: value' lines, written atomically."""
+    text = "\n".join(comment_lines(prov)) + "\n" + table.to_csv(index=False)
+    write_atomic(path, text)
+
+
+def run_study(
+    study: Study,
+    points: Sequence,
+    parameters: dict,
+    out_dir: Path,
+    *,
+    workers: int | None = None,
+    scheduler=None,
+    root: Path | None = None,
+    fresh: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+    max_new_points: int | None = None,
+) -> StudyRun:
+    """Compute every point of ``points`` not yet in the store at ``out_dir``; return the table.
+
+    Parameters
+    ----------
+    study : Study
+        What to compute.
+    points : sequence
+        Frozen dataclasses with a ``key``; already validated by the study's grid.
+    parameters : dict
+        Study-wide parameters (e.g. ``duration_sec``), already validated; with the model's
+        identity they key the store: a store of other parameters or another model is
+        refused (:class:`~pyicing.errors.StoreError`) unless ``fresh``.
+    workers, scheduler : int, str or distributed.Client
+        A local pool of ``workers`` processes (default every core), or a Dask scheduler.
+    root : Path
+        The JSBSim root of the model (default: pyicing's).
+    fresh : bool
+        Set an existing store aside (``<out>/set-aside/<time>/``) and start again.
+    progress : callable
+        ``progress(done, total)`` after each point.
+    max_new_points : int
+        Stop after computing this many points (a batch; the store resumes).
+    """
+    points = list(points)
+    if not points:
+        raise ValueError("no points to run")
+    keys = [p.key for p in points]
+    if len(set(keys)) != len(keys):
+        raise ValueError("duplicate points in the study")
+    workers = _check_workers(workers)
+    if max_new_points is not None and (isinstance(max_new_points, bool) or max_new_points < 0):
+        raise ValueError(f"max_new_points must be >= 0, got {max_new_points!r}")
+    out = check_output_dir(Path(out_dir))
+    executor = _DaskPool(scheduler) if scheduler is not None else None  # reach it before any work
+    try:
+        prov = provenance({"study": study.kind, **parameters}, root=root)
+        store = Store(out, identity(study.kind, parameters, root), study.columns, prov, fresh=fresh)
+        run = _run(study, points, parameters, store, executor, workers, root, progress, max_new_points)
+    finally:
+        if executor is not None:
+            executor.close()
+    run.table.attrs["provenance"] = prov
+    write_csv(run.table, out / study.table_name, prov)
+    return run
+
+
+def _run(study, points, parameters, store, executor, workers, root, progress, max_new) -> StudyRun:
+    by_key = {p.key: p for p in points}
+    done: dict[str, dict] = {}
+    for p in points:
+        row = store.read(p.key, asdict(p))
+        if row is not None:
+            done[p.key] = row
+    computed: list[str] = []
+
+    def tick() -> None:
+        if progress:
+            progress(len(done), len(points))
+
+    tick()
+    todo = deque(p for p in points if p.key not in done)
+    if todo and max_new != 0:
+        context = study.prepare(list(todo), parameters, root) if study.prepare else None
+        own_pool = executor is None
+        pool = _LocalPool(min(workers, len(todo))) if own_pool else executor
+        try:
+            _drive(study, todo, parameters, context, store, pool, by_key, done, computed, tick, max_new)
+        finally:
+            if own_pool:
+                pool.close()
+    table = pd.DataFrame.from_records([done[p.key] for p in points if p.key in done], columns=study.column_names)
+    return StudyRun(table, computed, list(store.damaged), store.set_aside)
+
+
+def _drive(study, todo, parameters, context, store, pool, by_key, done, computed, tick, max_new) -> None:
+    in_flight: dict = {}
+    waiting: list = []
+    started = 0
+    try:
+        while todo or in_flight or waiting:
+            while todo and len(in_flight) < pool.capacity and (max_new is None or started < max_new):
+                p = todo.popleft()
+                if store.has(p.key) or not store.claim(p.key):
+                    waiting.append(p)  # finished or being computed elsewhere: read it when it lands
+                    continue
+                if store.has(p.key):  # written between the check and the claim
+                    store.release(p.key)
+                    waiting.append(p)
+                    continue
+                in_flight[pool.submit(study.point_function, p, parameters, context)] = p
+                started += 1
+            if in_flight:
+                for future in pool.wait_first(list(in_flight)):
+                    p = in_flight[future]  # popped once written: an error releases its claim below
+                    store.write(p.key, asdict(p), json.loads(json.dumps(future.result())))
+                    del in_flight[future]
+                    store.release(p.key)
+                    done[p.key] = store.read(p.key, asdict(p))
+                    computed.append(p.key)
+                    tick()
+            elif waiting:
+                waiting = _collect(waiting, store, done, todo, tick)
+            else:
+                break  # the batch limit is reached
+            if max_new is not None and started >= max_new and not in_flight:
+                break
+    except BaseException:
+        pool.close(list(in_flight))
+        for p in in_flight.values():
+            store.release(p.key)
+        raise
+
+
+def _collect(waiting, store, done, todo, tick) -> list:
+    """Points another run holds: read those it finished, take back those it abandoned."""
+    time.sleep(0.1)
+    still = []
+    for p in waiting:
+        if store.has(p.key):
+            row = store.read(p.key, asdict(p))
+            if row is not None:
+                done[p.key] = row
+                tick()
+                continue
+        if store.claimed(p.key):
+            still.append(p)
+        else:
+            todo.append(p)  # abandoned (or damaged and set aside): compute it here
+    return still

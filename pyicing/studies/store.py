@@ -1,0 +1,305 @@
+"""A study's store on disk: its manifest, its point files and the claims on them.
+
+Layout of ``<out>``:
+
+* ``study.json``: the study kind, its parameters and the model's identity (SHA-256 of its
+  XML, pyicing's version), with provenance. A store is only ever reused by the same
+  study with the same parameters and model: anything else raises :class:`StoreError`
+  saying what differs (use another output directory, or ``fresh=True`` / ``--fresh`` to
+  move the old results to ``<out>/set-aside/<time>/``);
+* ``points/<key>.json``: one finished point (its parameters, result row and provenance),
+  written to a temporary name and renamed, so it is whole or absent;
+* ``points/<key>.claim``: a point being computed, created with ``O_CREAT | O_EXCL`` (pid,
+  host and time inside) and removed once the point is written; a claim whose process is
+  dead on this host is taken over, so concurrent runs never compute a point twice;
+* ``points/damaged/``: point files that could not be read back (truncated, empty, wrong
+  keys or types), set aside and recomputed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import socket
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from .. import envelope
+from ..errors import OutputError, StoreError
+from ..provenance import model_sha256, package_version
+
+SCHEMA = 1
+_POINT_KEYS = ("schema", "kind", "key", "point", "parameters", "identity", "result", "provenance")
+
+
+@dataclass(frozen=True)
+class Column:
+    """A result column and the JSON type its values must have (float, str or bool)."""
+
+    name: str
+    kind: type
+
+
+def check_output_dir(path: Path) -> Path:
+    """``path`` as a directory that can be created or reused; raises :class:`OutputError`
+    if it, or a folder above it, is an existing file."""
+    path = Path(path)
+    for candidate in (path, *path.parents):
+        if candidate.exists() or candidate.is_symlink():
+            if not candidate.is_dir():
+                where = "is a file" if candidate == path else f"lies under the file {candidate}"
+                raise OutputError(f"output directory {path} {where}; choose a directory")
+            break
+    return path
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file in the same directory."""
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def identity(kind: str, parameters: dict, root: Path | None) -> dict:
+    """Everything besides a point's own values that changes its result."""
+    return {
+        "kind": kind,
+        "parameters": json.loads(json.dumps(parameters, sort_keys=True)),
+        "model_sha256": model_sha256(root),
+        "pyicing_version": package_version(),
+    }
+
+
+def _differences(stored: dict, asked: dict) -> list[str]:
+    out = []
+    for key in ("kind", "model_sha256", "pyicing_version"):
+        if stored.get(key) != asked[key]:
+            out.append(f"{key} {stored.get(key)!r} in the store, {asked[key]!r} now")
+    old, new = stored.get("parameters") or {}, asked["parameters"]
+    for key in sorted(set(old) | set(new)):
+        if old.get(key) != new.get(key):
+            out.append(f"{key} {old.get(key)!r} in the store, {new.get(key)!r} asked")
+    return out
+
+
+class Store:
+    """The on-disk store of one study (module docstring: layout and rules).
+
+    Parameters
+    ----------
+    out_dir : Path
+        The study's directory.
+    ident : dict
+        :func:`identity` of the study asked for.
+    columns : sequence of Column
+        The result row's schema, checked on every read.
+    provenance : dict
+        Written into the manifest and every point file.
+    fresh : bool
+        Move an existing store aside instead of refusing a mismatch.
+    """
+
+    def __init__(self, out_dir: Path, ident: dict, columns, provenance: dict, fresh: bool = False):
+        self.out = check_output_dir(out_dir)
+        self.ident = ident
+        self.columns = tuple(columns)
+        self.provenance = provenance
+        self.points = self.out / "points"
+        self.damaged: list[Path] = []
+        self.set_aside: Path | None = None
+        self.host = socket.gethostname()
+        self._open(fresh)
+
+    # --- manifest ------------------------------------------------------------------
+    def _open(self, fresh: bool) -> None:
+        manifest = self.out / "study.json"
+        held = manifest.exists() or (self.points.is_dir() and any(self.points.glob("*.json")))
+        if held and fresh:
+            self.set_aside = self.out / "set-aside" / f"{time.strftime('%Y%m%dT%H%M%S', time.gmtime())}-{os.getpid()}"
+            self.set_aside.mkdir(parents=True)
+            for item in (manifest, self.points):
+                if item.exists():
+                    os.replace(item, self.set_aside / item.name)
+        elif manifest.exists():
+            try:
+                stored = json.loads(manifest.read_text(encoding="utf-8"))["identity"]
+                if not isinstance(stored, dict):
+                    raise TypeError("identity is not an object")
+            except (OSError, ValueError, KeyError, TypeError) as exc:
+                raise StoreError(
+                    f"{manifest} cannot be read ({exc}); use another output directory or --fresh to set it aside"
+                ) from None
+            diffs = _differences(stored, self.ident)
+            if diffs:
+                raise StoreError(
+                    f"{self.out} holds another study's results ({'; '.join(diffs)}); "
+                    "use another output directory, or --fresh to set them aside"
+                )
+        elif held:
+            raise StoreError(
+                f"{self.points} holds point files but {manifest} is missing (an older pyicing wrote them); "
+                "use another output directory, or --fresh to set them aside"
+            )
+        self.points.mkdir(parents=True, exist_ok=True)
+        if not manifest.exists():
+            record = {"identity": self.ident, "provenance": self.provenance}
+            write_atomic(manifest, json.dumps(record, sort_keys=True, indent=1))
+
+    # --- point files -----------------------------------------------------------------
+    def path(self, key: str) -> Path:
+        return self.points / f"{key}.json"
+
+    def has(self, key: str) -> bool:
+        return self.path(key).exists()
+
+    def _problem(self, record, key: str, point: dict) -> str:
+        """Why ``record`` is not a readable point file of ``point`` ('' if it is)."""
+        if not isinstance(record, dict) or not record:
+            return "empty record"
+        missing = [k for k in _POINT_KEYS if k not in record]
+        if missing:
+            return f"missing keys {missing}"
+        if record["schema"] != SCHEMA or record["key"] != key or record["point"] != point:
+            return "holds another point or schema"
+        result = record["result"]
+        if not isinstance(result, dict):
+            return "result is not an object"
+        for column in self.columns:
+            if column.name not in result:
+                return f"result lacks {column.name!r}"
+            value = result[column.name]
+            ok = (
+                isinstance(value, bool)
+                if column.kind is bool
+                else isinstance(value, str)
+                if column.kind is str
+                else isinstance(value, int | float) and not isinstance(value, bool)
+            )
+            if not ok:
+                return f"{column.name!r} is {value!r}, not a {column.kind.__name__}"
+        if result["status"] not in envelope.STATUSES:
+            return f"status {result['status']!r} is not one of {envelope.STATUSES}"
+        return ""
+
+    def read(self, key: str, point: dict) -> dict | None:
+        """The result row of a finished point; ``None`` (and the file set aside in
+        ``points/damaged/``, named in :attr:`damaged`) when it cannot be read back."""
+        path = self.path(key)
+        try:
+            record = json.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            return None
+        except (OSError, ValueError) as exc:
+            problem = f"unreadable ({exc.__class__.__name__})"
+        else:
+            problem = self._problem(record, key, point)
+            if not problem and record["identity"] != self.ident:
+                diffs = _differences(record["identity"], self.ident)
+                raise StoreError(f"{path} was computed for another study ({'; '.join(diffs)}); use --fresh")
+        if problem:
+            self._set_damaged_aside(path, problem)
+            return None
+        return record["result"]
+
+    def _set_damaged_aside(self, path: Path, problem: str) -> None:
+        folder = self.points / "damaged"
+        folder.mkdir(exist_ok=True)
+        target = folder / f"{path.stem}.{time.strftime('%Y%m%dT%H%M%S', time.gmtime())}-{os.getpid()}.json"
+        try:
+            os.replace(path, target)
+        except FileNotFoundError:  # another process set it aside first
+            return
+        self.damaged.append(target)
+        (folder / f"{target.name}.why").write_text(f"{path.name}: {problem}\n", encoding="utf-8")
+
+    def write(self, key: str, point: dict, result: dict) -> None:
+        record = {
+            "schema": SCHEMA,
+            "kind": self.ident["kind"],
+            "key": key,
+            "point": point,
+            "parameters": self.ident["parameters"],
+            "identity": self.ident,
+            "result": result,
+            "provenance": self.provenance,
+            "computed_by": {"pid": os.getpid(), "host": self.host},
+        }
+        write_atomic(self.path(key), json.dumps(record, sort_keys=True))
+
+    # --- claims ------------------------------------------------------------------------
+    def _claim_path(self, key: str) -> Path:
+        return self.points / f"{key}.claim"
+
+    def claim(self, key: str) -> bool:
+        """Claim ``key`` for this process; False if a live process holds it."""
+        path = self._claim_path(key)
+        for _ in range(2):
+            try:
+                fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+            except FileExistsError:
+                if not self._stale(path):
+                    return False
+                stale = path.with_name(f"{path.name}.stale{os.getpid()}")
+                try:
+                    os.rename(path, stale)  # atomic: of two takers only one succeeds
+                except FileNotFoundError:
+                    return False
+                stale.unlink(missing_ok=True)
+                continue
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                json.dump({"pid": os.getpid(), "host": self.host, "time": time.time()}, f)
+            return True
+        return False
+
+    def _stale(self, path: Path) -> bool:
+        """A claim of a dead process on this host (or unreadable and older than 60 s)."""
+        try:
+            owner = json.loads(path.read_text(encoding="utf-8"))
+            pid, host = int(owner["pid"]), str(owner["host"])
+        except FileNotFoundError:
+            return False
+        except (OSError, ValueError, KeyError, TypeError):
+            try:
+                return time.time() - path.stat().st_mtime > 60.0  # a claim being written is fresh
+            except FileNotFoundError:
+                return False
+        if host != self.host:
+            return False  # liveness cannot be checked from here: wait for it
+        return pid != os.getpid() and not _pid_alive(pid)
+
+    def claimed(self, key: str) -> bool:
+        """Whether a live claim is held on ``key`` (by anyone)."""
+        path = self._claim_path(key)
+        return path.exists() and not self._stale(path)
+
+    def release(self, key: str) -> None:
+        self._claim_path(key).unlink(missing_ok=True)
+
+
+def finite(name: str, value, positive: bool = False, bounds: tuple[float, float] | None = None) -> float:
+    """``value`` as a float, or ``ValueError`` naming ``name`` and what is allowed."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if positive and value <= 0.0:
+        raise ValueError(f"{name} must be > 0, got {value!r}")
+    if bounds is not None and not bounds[0] <= value <= bounds[1]:
+        raise ValueError(f"{name} must lie in [{bounds[0]:g}, {bounds[1]:g}], got {value!r}")
+    return value

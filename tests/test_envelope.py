@@ -1,0 +1,221 @@
+"""The model's envelope: its limits against the XML, and the monitor's statuses."""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import xml.etree.ElementTree as ElementTree
+
+import pytest
+
+from pyicing import conditions
+from pyicing import properties as P
+from pyicing.cases import SHAPES
+from pyicing.envelope import LIMITS, STATUSES, EnvelopeMonitor, worse
+from pyicing.errors import EnvelopeError
+from pyicing.icing import Icing
+from pyicing.model import C208B
+from pyicing.trim import trim
+
+XML = pathlib.Path(__file__).resolve().parent.parent / "aircraft" / "c208b" / "c208b.xml"
+
+# A sample well inside every limit: the Table 3 climb's values, rounded.
+CALM = {
+    "simulation/sim-time-sec": 1.0,
+    "aero/alpha-deg": 4.6,
+    "aero/beta-deg": 0.0,
+    "aero/ht/alpha-total-rad": 0.013,
+    "aero/wf/stall-margin-deg": 8.9,
+    "aero/ht/stall-margin-deg": 15.3,
+    "accelerations/Nz": 0.99,
+    "velocities/vc-kts": 113.0,
+    "velocities/vt-fps": 230.0,
+    "velocities/p-rad_sec": 0.0,
+    "velocities/q-rad_sec": 0.0,
+    "velocities/r-rad_sec": 0.0,
+    "position/h-sl-ft": 15000.0,
+    "position/h-agl-ft": 15000.0,
+    "gear/wow": 0.0,
+}
+
+
+class _Node:
+    def __init__(self, values: dict, name: str):
+        self.values, self.name = values, name
+
+    def get_double_value(self) -> float:
+        return self.values[self.name]
+
+
+class _FakeFDM:
+    """Just the property-manager surface the monitor reads, with values a test sets."""
+
+    def __init__(self, **overrides):
+        self.values = dict(CALM)
+        self.values.update(overrides)
+
+    def get_property_manager(self):
+        return self
+
+    def hasNode(self, name: str) -> bool:
+        return name in self.values
+
+    def get_node(self, name: str) -> _Node:
+        return _Node(self.values, name)
+
+
+def test_limits_match_the_xml():
+    root = ElementTree.parse(XML).getroot()
+    contacts = root.findall("./ground_reactions/contact/location")
+    # Every wheel's contact point is gear_height below the reference line the CG lies on.
+    assert {float(c.find("z").text) for c in contacts} == {-LIMITS.gear_height_ft * 12.0}
+    assert float(root.find("./mass_balance/location[@name='CG']/z").text) == 0.0
+    clean_stall = {p.text.strip(): float(p.get("value")) for p in root.iter("property") if p.get("value")}
+    # The limits lie beyond each clean stall angle: a stall is inside the data (status stalled).
+    assert LIMITS.alpha_max_deg > clean_stall["aero/wf/alpha-stall-clean-deg"]
+    assert LIMITS.tail_alpha_max_deg > clean_stall["aero/ht/alpha-stall-clean-deg"]
+
+
+def test_limits_are_frozen():
+    with pytest.raises(AttributeError):
+        LIMITS.alpha_max_deg = 40.0  # type: ignore[misc]
+
+
+def test_worse_ranks_statuses():
+    assert [worse("ok", s) for s in STATUSES] == list(STATUSES)
+    assert worse("diverged", "stalled") == "diverged"
+    with pytest.raises(ValueError, match="status must be one of"):
+        worse("ok", "fine")
+
+
+def test_missing_nodes_are_named():
+    fdm = _FakeFDM()
+    del fdm.values["gear/wow"]
+    with pytest.raises(ValueError, match="gear/wow"):
+        EnvelopeMonitor(fdm)
+
+
+@pytest.mark.parametrize(
+    ("overrides", "status", "words"),
+    [
+        ({}, "ok", ""),
+        ({"aero/wf/stall-margin-deg": -0.5}, "stalled", "wing stall margin -0.50 deg below zero at t = 1.0 s"),
+        ({"aero/ht/stall-margin-deg": -1.0}, "stalled", "tail stall margin"),
+        ({"aero/alpha-deg": 37.7}, "departed", "alpha 37.7 deg above the data's 30 deg at t = 1.0 s"),
+        ({"aero/alpha-deg": -13.0}, "departed", "below the data's -12 deg"),
+        ({"aero/ht/alpha-total-rad": -0.6}, "departed", "tail angle of attack 34.4 deg"),
+        ({"aero/beta-deg": 16.0}, "departed", "sideslip 16.0 deg"),
+        ({"accelerations/Nz": 4.0}, "departed", "load factor 4.00 g above the 3.8 g limit"),
+        ({"accelerations/Nz": -1.6}, "departed", "below the -1.52 g limit"),
+        ({"velocities/vc-kts": 180.0}, "departed", "above Vmo 175 kt"),
+        ({"gear/wow": 1.0}, "departed", "on the ground"),
+        ({"position/h-agl-ft": 3.0}, "departed", "on the ground (height 3.0 ft"),
+        ({"aero/alpha-deg": math.nan}, "diverged", "aero/alpha-deg is nan"),
+        ({"velocities/vt-fps": math.inf}, "diverged", "velocities/vt-fps is inf"),
+        ({"velocities/q-rad_sec": 50.0}, "diverged", "body rate 50.0 rad/s"),
+        ({"position/h-sl-ft": 2e5}, "diverged", "altitude 200000 ft"),
+    ],
+)
+def test_one_sample_is_classified(overrides, status, words):
+    monitor = EnvelopeMonitor(_FakeFDM(**overrides))
+    inside = monitor.update()
+    assert monitor.status == status
+    assert words in monitor.message
+    assert inside == (status in ("ok", "stalled"))
+    assert math.isnan(monitor.first_exit_time_sec) == inside
+
+
+def test_worst_status_wins_and_the_first_reason_is_kept():
+    fdm = _FakeFDM()
+    monitor = EnvelopeMonitor(fdm)
+    timeline = [
+        (0.0, {}),
+        (1.0, {"aero/wf/stall-margin-deg": -1.0}),
+        (2.0, {"aero/alpha-deg": 31.0, "aero/wf/stall-margin-deg": -20.0}),
+        (3.0, {"aero/alpha-deg": 35.0}),
+        (4.0, {"aero/alpha-deg": 5.0}),  # back inside: the run's status stays departed
+    ]
+    inside = []
+    for t, values in timeline:
+        fdm.values.update(CALM, **values)
+        fdm.values["simulation/sim-time-sec"] = t
+        inside.append(monitor.update())
+    assert inside == [True, True, False, False, True]
+    assert monitor.status == "departed"
+    assert monitor.message == "alpha 31.0 deg above the data's 30 deg at t = 2.0 s"
+    assert monitor.first_exit_time_sec == 2.0
+    assert monitor.first_stall_time_sec == 1.0
+    assert monitor.worst["peak_alpha_deg"] == 35.0
+    assert monitor.worst["min_wing_stall_margin_deg"] == -20.0
+    assert monitor.summary()["status"] == "departed"
+    with pytest.raises(EnvelopeError) as info:
+        monitor.check()
+    assert info.value.status == "departed" and info.value.time_sec == 2.0
+    monitor.fail("trim failed")
+    assert monitor.status == "failed" and monitor.message == "trim failed"
+
+
+def test_a_stall_inside_the_data_passes_check():
+    monitor = EnvelopeMonitor(_FakeFDM(**{"aero/wf/stall-margin-deg": -1.0}))
+    monitor.update()
+    monitor.check()  # stalled is inside the data: a strict run accepts it
+    assert monitor.status == "stalled"
+
+
+def _fly(setup, run_sec: float, severity: float = 0.0) -> EnvelopeMonitor:
+    model = C208B()
+    Icing(wing=severity, tail=severity).apply(model)
+    trim(model, **conditions.condition("table3"))
+    setup(model)
+    monitor = EnvelopeMonitor(model.fdm)
+    monitor.update()
+    for _ in range(round(run_sec / model.fdm.get_delta_t())):
+        model.run()
+        monitor.update()
+    return monitor
+
+
+def _climb_pilot(model):
+    model.set(P.CLIMB_PILOT_ENGAGE, 1.0)
+    model.set(P.CLIMB_PILOT_TARGET, conditions.condition("table3")["airspeed_kts"])
+
+
+@pytest.mark.parametrize("severity", [0.0, 1.0])
+def test_the_paper_climb_stays_ok(severity):
+    # The Table 3 climb, clean and fully iced, is the paper's own flight: it must be inside.
+    monitor = _fly(_climb_pilot, 5.0, severity)
+    assert monitor.status == "ok", monitor.message
+    assert monitor.worst["min_wing_stall_margin_deg"] > 0.0
+
+
+def _full_up(model):
+    model.set(P.ELEVATOR_CMD, -1.0)
+
+
+def _huge_push(model):
+    # The summer clips the command to the stop (+20 deg down), so this is a full push.
+    model.fdm[str(P.ELEVATOR_CMD)] = 1e6
+
+
+def _overshoot_30(model):
+    model.set(P.INPUT_SHAPE, float(SHAPES["singlet"]))
+    model.set(P.INPUT_AMPLITUDE, -30.0)
+    model.set(P.INPUT_START, 0.0)
+    model.set(P.INPUT_DURATION, 2.0)
+
+
+@pytest.mark.parametrize(
+    ("setup", "severity", "words"),
+    [
+        (_full_up, 0.0, "above the data's 30 deg"),
+        (_huge_push, 0.0, "below the data's -12 deg"),
+        (_overshoot_30, 1.0, "above the data's 30 deg"),
+    ],
+)
+def test_runs_that_leave_the_data_are_not_ok(setup, severity, words):
+    # Each reached alpha of 37-175 deg on the old main with status "ok"; 5 s is enough to
+    # leave the data (about 0.7 s after the input on this model).
+    monitor = _fly(setup, 5.0, severity)
+    assert monitor.status == "departed", monitor.message
+    assert words in monitor.message
+    assert 0.0 < monitor.first_exit_time_sec < 5.0

@@ -1,0 +1,155 @@
+"""Generated files (pyicing.generate): the icing system from its template and Table 1."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import re
+import shutil
+import tomllib
+from importlib import resources
+from pathlib import Path
+
+import pytest
+from conftest import REPO
+from lxml import etree
+
+from pyicing import generate
+from pyicing.errors import OutputError
+from pyicing.generate import F_ICE_NAMES, ICING_SYSTEM, generated_files, icing_system_text, stale_files, write_files
+
+
+def _paper_text() -> str:
+    return resources.files("pyicing").joinpath("data/paper_reference.toml").read_text(encoding="utf-8")
+
+
+def _with_table1_value(text: str, name: str, value: float) -> str:
+    """The TOML text with ``name = ...`` of its [table1] section (only) set to ``value``."""
+    start = text.index("\n[table1]\n")
+    end = text.index("\n[", start + 1)
+    section, n = re.subn(rf"^{name} = [^\n]*$", f"{name} = {value!r}", text[start:end], flags=re.M)
+    assert n == 1, name
+    return text[:start] + section + text[end:]
+
+
+def _defaults(text: str) -> dict[str, float]:
+    """Every ``<property value=...>`` default of a system's XML, by property name."""
+    root = etree.fromstring(text.encode())
+    return {p.text.strip(): float(p.get("value")) for p in root.iter("property") if p.get("value") is not None}
+
+
+def _run_cli(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="pyicing")
+    generate.register(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args(argv)
+    return args.func(args)
+
+
+@pytest.fixture
+def root_copy(tmp_path: Path) -> Path:
+    for sub in ("aircraft", "engine", "systems", "scripts"):
+        shutil.copytree(REPO / sub, tmp_path / sub)
+    return tmp_path
+
+
+def test_committed_icing_system_is_what_the_generator_writes():
+    """Regenerate with `pyicing generate` (or pyicing.generate.write_files())."""
+    assert (REPO / ICING_SYSTEM).read_bytes() == icing_system_text().encode("utf-8")
+    assert stale_files(REPO, only=[ICING_SYSTEM]) == []
+
+
+def test_f_ice_defaults_are_the_papers_table1():
+    # Independent of the generator's code: the TOML read with tomllib, the XML with lxml.
+    table1 = tomllib.loads(_paper_text())["table1"]
+    defaults = _defaults((REPO / ICING_SYSTEM).read_text(encoding="utf-8"))
+    assert {n: defaults[f"icing/f-ice/{n}"] for n in table1} == table1
+    assert set(table1) == set(F_ICE_NAMES)
+
+
+def test_system_defines_every_icing_property_the_aerodynamics_read():
+    # A factor the aerodynamics read but the system does not define would be created by
+    # JSBSim as 0 and silently zero that derivative.
+    aircraft = etree.parse(str(REPO / "aircraft" / "c208b" / "c208b.xml"))
+    read = {p.text.strip() for p in aircraft.iter("property") if (p.text or "").strip().startswith("icing/")}
+    system = etree.fromstring(icing_system_text().encode())
+    defined = {f.get("name") for f in system.iter("fcs_function")} | set(_defaults(icing_system_text()))
+    assert read, "the aerodynamics read no icing property"
+    assert read <= defined, sorted(read - defined)
+    # Both surfaces, every derivative of Table 1 and the drag.
+    assert {f"icing/{s}/k-{n}" for s in ("wing", "tail") for n in F_ICE_NAMES} <= defined
+
+
+@pytest.mark.parametrize("name", F_ICE_NAMES)
+def test_an_f_ice_of_the_toml_changes_exactly_its_default(name):
+    new_value = 0.123456789  # in no row of Table 1, and its repr differs from each
+    paper = tomllib.loads(_with_table1_value(_paper_text(), name, new_value))
+    before = icing_system_text().splitlines()
+    after = icing_system_text(paper).splitlines()
+    assert len(after) == len(before)
+    changed = [i for i, (a, b) in enumerate(zip(before, after, strict=True)) if a != b]
+    assert len(changed) == 1
+    assert after[changed[0]].strip() == f'<property value="{new_value!r}">icing/f-ice/{name}</property>'
+    assert _defaults("\n".join(after))[f"icing/f-ice/{name}"] == new_value
+
+
+def test_stale_files_finds_a_changed_file_and_check_names_it(root_copy, capsys):
+    reset = Path("aircraft") / "c208b" / "reset-case1-iced.xml"
+    assert reset in generate.generated_paths()
+    assert _run_cli(["generate", "--check", "--root", str(root_copy)]) == 0
+    assert capsys.readouterr().out == ""
+
+    system = root_copy / ICING_SYSTEM
+    system.write_text(system.read_text(encoding="utf-8").replace('value="0.2"', 'value="0.25"', 1), encoding="utf-8")
+    (root_copy / reset).write_text((root_copy / reset).read_text(encoding="utf-8") + "\n", encoding="utf-8")
+    assert stale_files(root_copy) == [ICING_SYSTEM, reset]
+    assert stale_files(root_copy, only=[ICING_SYSTEM]) == [ICING_SYSTEM]
+    assert _run_cli(["generate", "--check", "--root", str(root_copy)]) == 1
+    out, err = capsys.readouterr()
+    assert out.splitlines() == [ICING_SYSTEM.as_posix(), reset.as_posix()]
+    assert "2 generated file(s) stale" in err
+    assert system.read_text(encoding="utf-8").count('value="0.25"') == 1  # --check wrote nothing
+
+    assert _run_cli(["generate", "--root", str(root_copy)]) == 0
+    assert capsys.readouterr().out.splitlines() == [f"wrote {ICING_SYSTEM.as_posix()}", f"wrote {reset.as_posix()}"]
+    assert system.read_bytes() == (REPO / ICING_SYSTEM).read_bytes()
+    assert stale_files(root_copy) == []
+    assert write_files(root_copy) == []  # current files are not rewritten
+    assert not list(root_copy.rglob("*.tmp"))
+
+
+def test_write_files_creates_a_missing_file(tmp_path):
+    assert write_files(tmp_path, only=[ICING_SYSTEM]) == [ICING_SYSTEM]
+    assert (tmp_path / ICING_SYSTEM).read_bytes() == icing_system_text().encode("utf-8")
+    assert [p.name for p in (tmp_path / "systems").iterdir()] == [ICING_SYSTEM.name]
+
+
+def test_write_under_a_regular_file_raises_before_writing(tmp_path):
+    (tmp_path / "systems").write_text("not a folder", encoding="utf-8")
+    with pytest.raises(OutputError, match="systems is not a directory"):
+        write_files(tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["systems"]  # no other folder or file made
+
+
+@pytest.mark.parametrize(
+    ("paper", "match"),
+    [
+        ({}, r"no \[table1\] section"),
+        ({"table1": {n: 0.0 for n in F_ICE_NAMES if n != "Cmq"}}, r"missing \['Cmq'\]"),
+        ({"table1": {**dict.fromkeys(F_ICE_NAMES, 0.0), "Cnbeta": 0.1}}, r"unknown \['Cnbeta'\]"),
+        ({"table1": {**dict.fromkeys(F_ICE_NAMES, 0.0), "CD": math.nan}}, r"CD = nan: must be a finite number"),
+        ({"table1": {**dict.fromkeys(F_ICE_NAMES, 0.0), "CZq": "-0.014"}}, r"CZq = '-0.014': must be a finite"),
+    ],
+)
+def test_bad_paper_data_is_one_line_naming_it(paper, match):
+    with pytest.raises(ValueError, match=match) as info:
+        icing_system_text(paper)
+    assert "\n" not in str(info.value)
+
+
+def test_bad_root_or_file_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="not a directory"):
+        generated_files(tmp_path / "absent")
+    with pytest.raises(ValueError, match=r"not generated files: \['systems/c208b-pilot.xml'\]"):
+        stale_files(REPO, only=["systems/c208b-pilot.xml"])
+    with pytest.raises(ValueError, match="not a directory"):
+        _run_cli(["generate", "--check", "--root", str(tmp_path / "absent")])

@@ -1,0 +1,249 @@
+"""Results you can trust: writes the model would ignore are refused, runs tie their output
+to themselves, runs outside the envelope are flagged, and bad input fails in one line
+before any work (docs/errors.md lists each case)."""
+
+from __future__ import annotations
+
+import ast
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import REPO
+
+from pyicing import conditions
+from pyicing import properties as P
+from pyicing.cases import run_script
+from pyicing.cli import main
+from pyicing.errors import (
+    EnvelopeError,
+    EnvelopeWarning,
+    LoadingError,
+    OutOfBoundsError,
+    OutputError,
+    ReadOnlyPropertyError,
+    UnknownPropertyError,
+)
+from pyicing.icing import Icing
+from pyicing.linearize import linearize
+from pyicing.model import C208B
+from pyicing.paper import load_paper_reference
+from pyicing.trim import TrimRequest, trim
+
+SCRIPT = "scripts/c208b-table3-60s.xml"
+
+
+# --- item 2: checked writes that would do nothing ----------------------------------------
+@pytest.mark.parametrize(
+    ("name", "control"),
+    [
+        ("icing/wing/severity", "icing/wing/severity-final"),
+        ("icing/tail/k-Cmde", "icing/tail/severity-final"),
+        ("aero/alpha-deg", "ic/alpha-rad"),
+        ("inertia/weight-lbs", "loading/gross-weight-lbs"),
+        ("velocities/vc-kts", "ic/vc-kts"),
+    ],
+)
+def test_writing_a_computed_output_is_refused_and_names_its_input(name, control):
+    model = C208B()
+    before = model.get(name)
+    with pytest.raises(ReadOnlyPropertyError, match=control):
+        model.set(name, 0.5)
+    assert model.get(name) == before  # nothing written
+
+
+def test_writing_a_directory_node_is_refused():
+    with pytest.raises(ReadOnlyPropertyError, match="directory"):
+        C208B().set("icing/wing", 1.0)
+
+
+@pytest.mark.parametrize(
+    ("name", "value", "error"),
+    [
+        ("fcs/elevator-cmd-norm", 1e6, OutOfBoundsError),  # the travel is -1 .. 1
+        ("fcs/elevator-cmd-norm", math.nan, OutOfBoundsError),
+        ("fcs/throttle-cmd-norm", -0.1, OutOfBoundsError),
+        ("icing/wing/severity-final", 1.5, OutOfBoundsError),  # 0 clean .. 1 the paper's full ice
+        ("pilot/input/shape", 2.5, OutOfBoundsError),  # an enumeration
+        ("loading/gross-weight-lbs", 20000.0, LoadingError),  # above the 8,785 lb ramp weight
+        ("loading/cg-fraction-mac", 0.9, LoadingError),
+        ("fcs/elevator-cmd-nrom", 0.1, UnknownPropertyError),
+    ],
+)
+def test_inputs_are_checked_against_their_bounds(name, value, error):
+    model = C208B()
+    with pytest.raises(error):
+        model.set(name, value)
+
+
+def test_the_write_check_is_the_same_for_the_api_the_cli_and_scripts(tmp_path, capsys):
+    for item in ("icing/wing/severity=1", "loading/gross-weight-lbs=20000", "fcs/elevator-cmd-norm=nan", "x"):
+        assert main(["run", "fc1-singlet", "--out", str(tmp_path), "--set", item]) == 2
+        err = capsys.readouterr().err.strip()
+        assert err.startswith("pyicing run:") and "\n" not in err, err
+    assert not list(tmp_path.iterdir())  # refused before any run: nothing written
+    with pytest.raises(ReadOnlyPropertyError, match="severity-final"):
+        run_script(SCRIPT, properties={"icing/wing/severity": 1.0})
+
+
+def test_icing_is_written_through_the_check():
+    model = C208B()
+    Icing(wing=0.7, tail=0.4).apply(model)
+    assert model.get("icing/wing/severity-final") == 0.7
+    assert Icing.from_model(model) == Icing(wing=0.7, tail=0.4)
+
+
+# --- item 1: outputs tied to their run ----------------------------------------------------
+def test_run_replaces_a_stale_csv_and_records_its_provenance(tmp_path):
+    stale = tmp_path / "c208b-table3-60s.csv"
+    stale.write_text("Time,altitude_ft\n0,1\n", encoding="utf-8")
+    data = run_script(SCRIPT, tmp_path)
+    text = stale.read_text(encoding="utf-8")
+    assert text.startswith("# pyicing_version:") and "# model_sha256:" in text and "# jsbsim_version:" in text
+    written = pd.read_csv(stale, comment="#")
+    assert np.array_equal(written.to_numpy(), data.to_numpy())
+    assert data.attrs["provenance"]["parameters"]["script"] == SCRIPT
+    assert data["time_sec"].iloc[-1] == pytest.approx(60.0)  # the script's end time
+
+
+def test_an_unwritable_output_fails_before_the_run(tmp_path, capsys):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("", encoding="utf-8")  # CI runs as root: a path under a file is unwritable
+    with pytest.raises(OutputError, match="under the file"):
+        run_script(SCRIPT, blocker / "out")
+    assert main(["run", "case1-iced", "--out", str(blocker)]) == 2
+    assert "is a file" in capsys.readouterr().err
+    assert main(["trim", "--condition", "table3", "--reset-file", str(blocker / "reset.xml")]) == 2
+
+
+# --- item 4: runs outside the envelope are flagged ------------------------------------------
+def test_full_up_elevator_is_flagged_in_a_column_a_warning_and_under_strict(tmp_path, capsys):
+    # Full-up elevator with the climb pilot off pitches the airplane past the post-stall data.
+    pull = {"fcs/elevator-cmd-norm": -1.0, "pilot/climb/engage": 0.0}
+    with pytest.warns(EnvelopeWarning, match="departed"):
+        data = run_script(SCRIPT, properties=pull, end_time_sec=20.0)
+    assert data.attrs["envelope"]["status"] == "departed"
+    assert data["in_envelope"].iloc[0] == 1 and data["in_envelope"].min() == 0
+    assert data.loc[data["in_envelope"] == 0, "alpha_deg"].abs().max() > 30.0  # outside, by the column
+    with pytest.raises(EnvelopeError):
+        run_script(SCRIPT, properties=pull, end_time_sec=20.0, strict=True)
+    args = ["run", SCRIPT, "--out", str(tmp_path), "--set", "fcs/elevator-cmd-norm=-1", "--set", "pilot/climb/engage=0"]
+    assert main([*args, "--strict"]) == 1
+    assert main(args) == 0
+    assert "warning:" in capsys.readouterr().err
+
+
+def test_a_normal_climb_stays_inside_the_envelope():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", EnvelopeWarning)
+        data = run_script(SCRIPT)
+    assert data.attrs["envelope"]["status"] == "ok" and data["in_envelope"].all()
+
+
+# --- item 5: user scripts are checked -------------------------------------------------------
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        (">pilot/climb/engage<", ">pilot/climb/enagge<"),  # a misspelt <run><property>
+        (">aero/alpha-deg<", ">aero/alpha-dge<"),  # a misspelt <output> column
+    ],
+)
+def test_a_misspelt_script_is_refused_before_it_runs(tmp_path, capsys, old, new):
+    text = (REPO / "scripts" / "case1-iced.xml").read_text(encoding="utf-8")
+    assert old in text
+    bad = tmp_path / "bad.xml"
+    bad.write_text(text.replace(old, new, 1), encoding="utf-8")
+    out = tmp_path / "out"
+    assert main(["run", str(bad), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert new.strip("<>") in err and "\n" not in err
+    assert not out.exists() or not list(out.iterdir())
+
+
+# --- item 6: exit codes and early errors ----------------------------------------------------
+def test_exit_codes_tell_a_failed_computation_from_a_usage_error(capsys):
+    below_stall = ["trim", "--altitude-ft", "15000", "--airspeed-kts", "40", "--weight-lbs", "8704", "--cg", "0.34"]
+    assert main(below_stall) == 1
+    assert main(["trim", "--condition", "table3", "--throttle", "2"]) == 2
+    assert main(["trim", "--altitude-ft", "15000"]) == 2
+    for line in capsys.readouterr().err.strip().splitlines():
+        assert line.startswith("pyicing trim:")
+
+
+def test_a_trim_request_is_validated_when_made():
+    with pytest.raises(ValueError, match="exactly one"):
+        TrimRequest(15000, 113, 8704, 0.34, gamma_deg=0, throttle=1)
+    with pytest.raises(ValueError, match="finite"):
+        TrimRequest(math.nan, 113, 8704, 0.34, gamma_deg=0)
+    request = TrimRequest.from_condition("table3").with_target(throttle=1.0)
+    assert (request.target, request.rate_of_climb_fpm) == ("throttle", None)
+
+
+def test_a_trim_result_carries_its_request_and_ice():
+    model = C208B()
+    Icing.preset("full").apply(model)
+    request = TrimRequest.from_condition("table3-max-power")
+    result = trim(model, request)
+    assert result.request == request and result.icing == Icing.preset("full")
+
+
+def test_linearization_at_full_power_differences_one_sided():
+    """At full power the lever cannot go further (the engine clips it, the write check
+    refuses it): the throttle column is the backward difference over the lever's last
+    0.001, computed here from JSBSim's accelerations. A central difference that let the
+    lever past 1 would give half of it."""
+    model = C208B()
+    point = trim(model, **conditions.condition("table3-max-power"))
+    b = linearize(model, point).B
+
+    def vdot_at(lever: float) -> float:
+        model.set(P.THROTTLE_CMD, lever)
+        model.evaluate()
+        u, w = model.get(P.U_BODY), model.get(P.W_BODY)
+        return (u * model.get(P.UDOT) + w * model.get(P.WDOT)) / math.hypot(u, w)
+
+    backward = (vdot_at(1.0) - vdot_at(0.999)) / 0.001
+    assert b[0, 1] == pytest.approx(backward, rel=1e-6)
+    assert backward > 1.0  # ft/s^2 per unit lever: thrust does act
+
+
+# --- issue 10: each paper number has one home ----------------------------------------------
+# Table 1's f_ice values and Tables 2-3's conditions: they live in pyicing/data/paper_reference.toml.
+_PAPER_NUMBERS = {0.014, 0.095, 0.099, 0.035, 113.0, 8704.0, 15000.0, 4631.0, 7591.0, 101.92}
+
+
+def test_no_paper_number_is_a_literal_outside_its_home():
+    ref = load_paper_reference()
+    assert {abs(v) for v in ref["table1"].values()} >= {0.014, 0.095, 0.099, 0.035}  # the home holds them
+    offenders = []
+    for path in sorted((REPO / "pyicing").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            number = isinstance(node, ast.Constant) and type(node.value) in (int, float)
+            if number and float(abs(node.value)) in _PAPER_NUMBERS:
+                offenders.append(f"{path.relative_to(REPO)}:{node.lineno}: {node.value}")
+    assert not offenders, "paper numbers typed outside pyicing/data/paper_reference.toml:\n" + "\n".join(offenders)
+
+
+def test_the_literal_check_can_fail(tmp_path):
+    tree = ast.parse("AIRSPEED = 113.0\n")
+    values = [n.value for n in ast.walk(tree) if isinstance(n, ast.Constant)]
+    assert any(abs(v) in _PAPER_NUMBERS for v in values)
+
+
+def test_conditions_and_presets_come_from_the_paper_data():
+    ref = load_paper_reference()
+    t3 = conditions.condition("table3")
+    assert (t3["airspeed_kts"], t3["weight_lbs"], t3["altitude_ft"]) == (
+        ref["table3"]["airspeed_kts"],
+        ref["table3"]["weight_lbs"],
+        ref["table3"]["altitude_ft"],
+    )
+    full = Icing.preset("full")
+    assert (full.wing, full.tail) == (ref["case1"]["wing_severity"], ref["case1"]["tail_severity"])
+
+
+def test_every_path_in_this_file_exists():
+    assert (REPO / SCRIPT).is_file() and Path(REPO / "scripts" / "case1-iced.xml").is_file()
