@@ -2,8 +2,8 @@
 
 Each case is a JSBSim script in ``scripts/`` (``jsbsim --root=. --script=scripts/<name>.xml``
 runs it with no Python) and a reset file in ``aircraft/c208b/``. Their trim numbers come
-from :func:`write_case_files`, which trims the model and writes both; a test checks that
-the committed files hold the current trim.
+from :func:`case_files`, which trims the model; ``pyicing generate`` writes them and a test
+checks that the committed files hold the current trim.
 
 :func:`run_case` runs a case's script in JSBSim from Python and returns its output as a
 DataFrame (units in the column names), identical to the standalone run.
@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import os
 import tempfile
 import warnings
 import xml.etree.ElementTree as ElementTree
@@ -31,9 +30,10 @@ from .envelope import EnvelopeMonitor
 from .errors import DivergenceError, EnvelopeWarning, OutputError, UnknownPropertyError
 from .icing import Icing
 from .model import C208B, check_write
+from .outputs import check_output_dir, write_csv
 from .paper import load_paper_reference
-from .paths import jsbsim_root
-from .provenance import comment_lines, file_sha256, provenance
+from .paths import jsbsim_root, resolve_script
+from .provenance import file_sha256, provenance
 from .trim import TrimRequest, TrimResult, trim
 from .units import KTS_TO_FPS
 
@@ -234,7 +234,7 @@ def reset_file_text(t: TrimResult, request: dict, name: str, comment: str) -> st
 
 
 def _reset_text(c: Case, t: TrimResult, request: dict) -> str:
-    comment = f" Trim of case {c.name} ({c.description}), written by pyicing.cases.write_case_files. "
+    comment = f" Trim of case {c.name} ({c.description}), written by pyicing generate. "
     return reset_file_text(t, request, c.reset, comment)
 
 
@@ -258,7 +258,7 @@ def _script_text(c: Case, t: TrimResult) -> str:
     return f"""<?xml version="1.0"?>
 <!--
   {c.description}.
-  Written by pyicing.cases.write_case_files from the model's trim
+  Written by pyicing generate from the model's trim
   ({t.weight_lbs:.0f} lb at {t.cg_fraction:.3f} cbar, alpha {t.alpha_deg:.4f} deg,
   power lever {t.throttle_norm:.6f}, rate of climb {t.rate_of_climb_fpm:.2f} ft/min).
   Run from the repository root: jsbsim with root . and this script.
@@ -286,41 +286,6 @@ def case_files(c: Case) -> dict[Path, str]:
         Path("aircraft") / "c208b" / f"{c.reset}.xml": _reset_text(c, t, request),
         Path(c.script): _script_text(c, t),
     }
-
-
-def write_case_files(root: Path) -> list[Path]:
-    """(Re)write every case's reset file and script below ``root`` (the repository)."""
-    written = []
-    for c in CASES.values():
-        for rel, text in case_files(c).items():
-            (root / rel).write_text(text, encoding="utf-8")
-            written.append(rel)
-    return written
-
-
-def resolve_script(script: str | Path) -> Path:
-    """A script path as given if it exists (relative to the current directory), else below
-    the JSBSim root, as ``jsbsim --script`` takes it; absolute in both cases."""
-    path = Path(script)
-    for candidate in (path, jsbsim_root() / path) if not path.is_absolute() else (path,):
-        if candidate.is_file():
-            return candidate.resolve()
-    raise FileNotFoundError(f"no script {script} (neither in the current directory nor below {jsbsim_root()})")
-
-
-def check_output_dir(out_dir: Path | str) -> Path:
-    """``out_dir`` made absolute, after checking a result can be written there (before any
-    work): not an existing file, not under one, and writable."""
-    directory = Path(out_dir).expanduser().absolute()
-    for parent in (directory, *directory.parents):
-        if parent.exists():
-            if not parent.is_dir():
-                what = "is a file" if parent == directory else f"is under the file {parent}"
-                raise OutputError(f"output directory {directory} {what}")
-            if not os.access(parent, os.W_OK | os.X_OK):
-                raise OutputError(f"output directory {directory}: {parent} is not writable")
-            break
-    return directory
 
 
 def _script_variables(script: Path) -> frozenset[str]:
@@ -360,7 +325,7 @@ def run_script(
     left the envelope is flagged (a warning, ``attrs["envelope"]``), or raises
     :class:`EnvelopeError` with ``strict=True``.
     """
-    path = resolve_script(script)
+    path = resolve_script(script).absolute()
     root = jsbsim_root()
     directory = check_output_dir(out_dir) if out_dir is not None else None
     if end_time_sec is not None and not (math.isfinite(end_time_sec) and end_time_sec > 0):
@@ -440,25 +405,8 @@ def run_script(
             monitor.check()
         warnings.warn(f"{script}: {monitor.status}: {monitor.message}", EnvelopeWarning, stacklevel=2)
     if directory is not None:
-        write_csv(data, directory / output)
+        write_csv(directory / output, data, data.attrs["provenance"])
     return data
-
-
-def write_csv(data: pd.DataFrame, path: Path) -> Path:
-    """Write ``data`` with its provenance as ``#`` comment lines, atomically (a temporary
-    file in the same directory, renamed into place only once whole)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        with open(tmp, "w", encoding="utf-8", newline="") as fh:
-            for line in comment_lines(data.attrs.get("provenance", {})):
-                fh.write(line + "\n")
-            data.to_csv(fh, index=False)
-        os.replace(tmp, path)
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        raise OutputError(f"could not write {path}: {exc}") from exc
-    return path
 
 
 def run_case(

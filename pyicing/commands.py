@@ -4,17 +4,16 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 from collections.abc import Sequence
 from pathlib import Path
 
 from . import conditions
-from .cases import check_output_dir, reset_file_text
-from .errors import OutputError
+from .cases import reset_file_text
 from .formatting import format_icing_derivatives, format_linear, format_trim, format_trim_change
 from .icing import PAPER_CASE_OF_PRESET, PRESETS, Icing
 from .linearize import linearize
 from .model import C208B
+from .outputs import check_output_file, write_text
 from .paper import load_paper_reference
 from .reference import paper_linear_model
 from .trim import TARGETS, TrimRequest, TrimResult, trim
@@ -72,13 +71,6 @@ def _icing_from_args(args: argparse.Namespace) -> tuple[Icing, dict | None]:
     return Icing(wing=args.wing or 0.0, tail=args.tail or 0.0), None
 
 
-def check_output_file(path: Path) -> None:
-    """Refuse, before any work, a file that cannot be written (a folder, or under a file)."""
-    if path.is_dir():
-        raise OutputError(f"{path} is a directory, not a file")
-    check_output_dir(path.absolute().parent)
-
-
 def write_reset_file(path: str, result: TrimResult, request: dict) -> None:
     """A JSBSim initialization file holding a trim point (controls go in the script)."""
     # XML comments may not hold "--", so the request is written as key = value pairs.
@@ -90,10 +82,7 @@ def write_reset_file(path: str, result: TrimResult, request: dict) -> None:
   rate of climb {result.rate_of_climb_fpm:.2f} ft/min. A script using it sets those controls and the
   loading (loading/gross-weight-lbs, loading/cg-fraction-mac) in its <run> section.
 """
-    target = Path(path)
-    tmp = target.with_name(f".{target.name}.tmp")
-    tmp.write_text(reset_file_text(result, request, "c208b trim", comment), encoding="utf-8")
-    os.replace(tmp, target)
+    write_text(path, reset_file_text(result, request, "c208b trim", comment))
 
 
 def _cmd_linear(args: argparse.Namespace) -> int:

@@ -20,10 +20,8 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import string
 import sys
-import tempfile
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from importlib import resources
@@ -31,6 +29,7 @@ from pathlib import Path
 
 from . import cases
 from .errors import OutputError
+from .outputs import write_text
 from .paper import load_paper_reference
 from .paths import jsbsim_root
 
@@ -220,18 +219,6 @@ def _check_writable(base: Path, rel: Path) -> None:
         raise OutputError(f"cannot write {rel}: {target} is a directory")
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def write_files(
     root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Mapping | None = None
 ) -> list[Path]:
@@ -249,7 +236,7 @@ def write_files(
             continue
         for rel, text in produce().items():
             if (wanted is None or rel in wanted) and not _is_current(base / rel, text):
-                _write_atomic(base / rel, text)
+                write_text(base / rel, text)
                 written.append(rel)
     return written
 

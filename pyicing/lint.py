@@ -29,7 +29,7 @@ from .errors import (
     UnknownPropertyError,
 )
 from .model import C208B
-from .paths import AIRCRAFT_NAME, jsbsim_root
+from .paths import AIRCRAFT_NAME, jsbsim_root, resolve_script
 
 # JSBSim's numbers (atof_locale_c: strtod, nothing left over). Python's float() would
 # also take "1_000", "nan" and "inf", which JSBSim refuses.
@@ -164,23 +164,6 @@ def _number(text: str | None) -> float | None:
 def _normal(name: str) -> str:
     """A property path in one spelling: no leading "/", no "[0]" (SimGear's default index)."""
     return name.lstrip("/").replace("[0]", "")
-
-
-def resolve_script(script: str | Path, root: Path | str | None = None) -> Path:
-    """The file a script argument names: as given if it exists, else below the JSBSim root.
-
-    Raises
-    ------
-    FileNotFoundError
-        Neither exists.
-    """
-    root = Path(root) if root is not None else jsbsim_root()
-    path = Path(script)
-    if path.is_file():
-        return path
-    if not path.is_absolute() and (root / path).is_file():
-        return root / path
-    raise FileNotFoundError(f"no script {script} (looked in the current directory and below the JSBSim root {root})")
 
 
 # --- the linter ----------------------------------------------------------------------

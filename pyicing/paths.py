@@ -26,3 +26,20 @@ def jsbsim_root() -> Path:
         f"{_PACKAGE_DIR / 'jsbsim_root'} (installed wheel) nor {_PACKAGE_DIR.parent} "
         "(checkout) holds aircraft/c208b/c208b.xml"
     )
+
+
+def resolve_script(script: str | Path, root: Path | str | None = None) -> Path:
+    """The file a script argument names: as given if it exists, else below the JSBSim root.
+
+    Raises
+    ------
+    FileNotFoundError
+        Neither exists.
+    """
+    root = Path(root) if root is not None else jsbsim_root()
+    path = Path(script)
+    if path.is_file():
+        return path
+    if not path.is_absolute() and (root / path).is_file():
+        return root / path
+    raise FileNotFoundError(f"no script {script} (looked in the current directory and below the JSBSim root {root})")

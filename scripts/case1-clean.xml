@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Cases 1-2, clean: Table 3 climb at the paper's climb power, 700 s.
-  Written by pyicing.cases.write_case_files from the model's trim
+  Written by pyicing generate from the model's trim
   (8704 lb at 0.340 cbar, alpha 4.6070 deg,
   power lever 0.765976, rate of climb 210.00 ft/min).
   Run from the repository root: jsbsim with root . and this script.

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Case 1, fully iced: the same climb at the same power.
-  Written by pyicing.cases.write_case_files from the model's trim
+  Written by pyicing generate from the model's trim
   (8704 lb at 0.340 cbar, alpha 5.4011 deg,
   power lever 0.765976, rate of climb 37.56 ft/min).
   Run from the repository root: jsbsim with root . and this script.

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Case 2, wing 70 % and tail 40 % iced.
-  Written by pyicing.cases.write_case_files from the model's trim
+  Written by pyicing generate from the model's trim
   (8704 lb at 0.340 cbar, alpha 5.1450 deg,
   power lever 0.765976, rate of climb 91.48 ft/min).
   Run from the repository root: jsbsim with root . and this script.

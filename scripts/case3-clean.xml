@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Case 3, clean: 1.5 deg nose-up elevator overshoot for 4 s at the start of the climb, 100 s.
-  Written by pyicing.cases.write_case_files from the model's trim
+  Written by pyicing generate from the model's trim
   (8704 lb at 0.340 cbar, alpha 4.6070 deg,
   power lever 0.765976, rate of climb 210.00 ft/min).
   Run from the repository root: jsbsim with root . and this script.

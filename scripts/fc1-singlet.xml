@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Verification elevator singlet at FC1 (Table 2): -2 deg (nose up) for 1 s at t = 5 s, 60 s, level.
-  Written by pyicing.cases.write_case_files from the model's trim
+  Written by pyicing generate from the model's trim
   (7591 lb at 0.291 cbar, alpha 6.5393 deg,
   power lever 0.314204, rate of climb 0.00 ft/min).
   Run from the repository root: jsbsim with root . and this script.

@@ -27,7 +27,7 @@ def runs():
 
 @pytest.mark.parametrize("name", list(CASES))
 def test_committed_case_files_hold_the_current_trim(name):
-    """Regenerate with `python -c "from pyicing.cases import write_case_files; write_case_files(Path('.'))"`."""
+    """Regenerate with `pyicing generate`."""
     for rel, text in case_files(CASES[name]).items():
         assert (REPO / rel).read_text(encoding="utf-8") == text, f"{rel} is stale"
 

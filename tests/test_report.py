@@ -15,12 +15,13 @@ from PIL import Image
 
 from pyicing.cli import main
 from pyicing.errors import OutputError
+from pyicing.outputs import write_atomic as _atomic
 from pyicing.paper import load_paper_reference
 from pyicing.report import Row, metrics, run_all, targets
 from pyicing.report import commands as report_commands
 from pyicing.report.figures import FIGURES
 from pyicing.report.targets import GOALS, TARGET_ROW_IDS
-from pyicing.report.writers import _atomic, check_out_dir
+from pyicing.report.writers import check_out_dir
 
 # Every published result of the paper (docs/paper-data.md) that a 60 s run can show, by report row.
 EXPECTED_ROWS = (

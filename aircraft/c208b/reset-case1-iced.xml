@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Trim of case case1-iced (Case 1, fully iced: the same climb at the same power), written by pyicing.cases.write_case_files. -->
+<!-- Trim of case case1-iced (Case 1, fully iced: the same climb at the same power), written by pyicing generate. -->
 <initialize name="reset-case1-iced">
   <altitudeMSL unit="FT"> 15000.0 </altitudeMSL>
   <vc unit="KTS"> 113.0 </vc>

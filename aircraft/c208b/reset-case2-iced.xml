@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Trim of case case2-iced (Case 2, wing 70 % and tail 40 % iced), written by pyicing.cases.write_case_files. -->
+<!-- Trim of case case2-iced (Case 2, wing 70 % and tail 40 % iced), written by pyicing generate. -->
 <initialize name="reset-case2-iced">
   <altitudeMSL unit="FT"> 15000.0 </altitudeMSL>
   <vc unit="KTS"> 113.0 </vc>

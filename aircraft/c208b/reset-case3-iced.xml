@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Trim of case case3-iced (Case 3, fully iced: the same overshoot), written by pyicing.cases.write_case_files. -->
+<!-- Trim of case case3-iced (Case 3, fully iced: the same overshoot), written by pyicing generate. -->
 <initialize name="reset-case3-iced">
   <altitudeMSL unit="FT"> 15000.0 </altitudeMSL>
   <vc unit="KTS"> 113.0 </vc>

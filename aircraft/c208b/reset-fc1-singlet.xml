@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Trim of case fc1-singlet (Verification elevator singlet at FC1 (Table 2): -2 deg (nose up) for 1 s at t = 5 s, 60 s, level), written by pyicing.cases.write_case_files. -->
+<!-- Trim of case fc1-singlet (Verification elevator singlet at FC1 (Table 2): -2 deg (nose up) for 1 s at t = 5 s, 60 s, level), written by pyicing generate. -->
 <initialize name="reset-fc1-singlet">
   <altitudeMSL unit="FT"> 4631.0 </altitudeMSL>
   <vt unit="FT/SEC"> 172.02158938024604 </vt>

@@ -3,14 +3,9 @@ temporary name beside its target and moved into place only once complete."""
 
 from __future__ import annotations
 
-import json
-import os
-from collections.abc import Callable
 from pathlib import Path
 
-import pandas as pd
-
-from ..errors import OutputError
+from ..outputs import check_output_dir, write_csv, write_png, write_text
 from ..provenance import comment_lines
 from . import drag_climb
 from .figures import DPI, FIGURES, figure
@@ -24,60 +19,9 @@ CSV_GROUPS = ("jsbsim", "lti")  # the runs written as CSVs, as <case>-<group>.cs
 
 
 def check_out_dir(out_dir: Path | str) -> Path:
-    """Make sure ``out_dir`` is, or can be made, a writable directory, before any work.
-
-    Raises
-    ------
-    OutputError
-        ``out_dir`` is a file, lies under a file, or cannot be created or written.
-    """
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise OutputError(f"output directory {out} is an existing file, not a directory")
-    for parent in out.parents:
-        if parent.exists():
-            if not parent.is_dir():
-                raise OutputError(f"output directory {out} is under {parent}, a file, not a directory")
-            break
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        probe = out / f".pyicing-write-check-{os.getpid()}"
-        probe.write_bytes(b"")
-        probe.unlink()
-    except OSError as exc:
-        raise OutputError(f"output directory {out} cannot be written: {exc.strerror or exc}") from None
-    return out
-
-
-def _atomic(path: Path, write: Callable[[Path], None]) -> None:
-    """``write`` a temporary file beside ``path``; move it onto ``path`` once complete."""
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-
-
-def write_csv(frame: pd.DataFrame, path: Path, prov: dict) -> None:
-    """``frame`` as CSV, headed by ``prov`` as '# key: value' lines."""
-
-    def write(tmp: Path) -> None:
-        with open(tmp, "w", encoding="utf-8", newline="") as fh:
-            fh.write("".join(line + "\n" for line in comment_lines(prov)))
-            frame.to_csv(fh, index=False, lineterminator="\n")
-
-    _atomic(path, write)
-
-
-def write_png(fig, path: Path, prov: dict) -> None:
-    """``fig`` as PNG with ``prov`` (JSON) as its Description."""
-    metadata = {"Description": json.dumps(prov, sort_keys=True)}
-    _atomic(path, lambda tmp: fig.savefig(tmp, format="png", dpi=DPI, metadata=metadata))
-
-
-def write_text(text: str, path: Path) -> None:
-    _atomic(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    """The report's folder, checked and made before any computation (a bad ``--out``
+    fails at once, not after the cases)."""
+    return check_output_dir(out_dir, create=True)
 
 
 def report_text(results: dict, rows: list[Row], judged: list[Target]) -> str:
@@ -135,10 +79,10 @@ def write_report(results: dict, out_dir: Path | str) -> Path:
     prov = results["provenance"]
     for group in CSV_GROUPS:
         for name, data in results[group].items():
-            write_csv(data, out / f"{name}-{group}.csv", data.attrs.get("provenance", prov))
+            write_csv(out / f"{name}-{group}.csv", data, data.attrs.get("provenance", prov))
     for name, title, runs in FIGURES:
-        write_png(figure(results, runs, title), out / name, prov)
+        write_png(out / name, figure(results, runs, title), prov, DPI)
     rows = metrics(results)
     path = out / "report.md"
-    write_text(report_text(results, rows, targets(rows)), path)
+    write_text(path, report_text(results, rows, targets(rows)))
     return path

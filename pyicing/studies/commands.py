@@ -12,11 +12,10 @@ import argparse
 import sys
 from pathlib import Path
 
+from ..outputs import check_output_dir, write_csv
 from .climb import DEFAULT_DURATION_SEC, grid, run_climb_map
 from .overshoot import DEFAULT_RUN_SEC, SURFACES, largest_safe_overshoot, overshoot_grid, run_overshoot
 from .plots import plot_envelope, plot_maps
-from .runner import write_csv
-from .store import check_output_dir
 
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
 _STORE_HELP = (
@@ -145,6 +144,6 @@ def cmd_overshoot(args: argparse.Namespace) -> int:
         return EXIT_INTERRUPTED
     plot_envelope(run.table, Path(args.out) / "overshoot-envelope.png")
     envelope = largest_safe_overshoot(run.table)
-    write_csv(envelope, Path(args.out) / "largest-safe-overshoot.csv", run.table.attrs["provenance"])
+    write_csv(Path(args.out) / "largest-safe-overshoot.csv", envelope, run.table.attrs["provenance"])
     print(envelope.to_string(index=False))
     return 0

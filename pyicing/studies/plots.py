@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import itertools
-import json
-import os
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from ..outputs import write_png
 from .overshoot import largest_safe_overshoot
 
 _MAP_PANELS = (
@@ -24,13 +23,7 @@ _MAP_PANELS = (
 
 
 def _save(fig: Figure, path: Path, prov: dict) -> None:
-    path = Path(path)
-    tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}")
-    try:
-        fig.savefig(tmp, dpi=100, metadata={"Description": json.dumps(prov, sort_keys=True)})
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
+    write_png(path, fig, prov, dpi=100)
 
 
 def plot_maps(table: pd.DataFrame, path: Path) -> None:

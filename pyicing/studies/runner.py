@@ -23,8 +23,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..provenance import comment_lines, provenance
-from .store import Column, Store, check_output_dir, identity, write_atomic
+from ..outputs import check_output_dir, write_csv
+from ..provenance import provenance
+from .store import Column, Store, identity
 
 SCHEDULER_TIMEOUT_SEC = 5.0
 
@@ -125,12 +126,6 @@ def _check_workers(workers) -> int:
     return workers
 
 
-def write_csv(table: pd.DataFrame, path: Path, prov: dict) -> None:
-    """``table`` as CSV with ``prov`` as leading '# key: value' lines, written atomically."""
-    text = "\n".join(comment_lines(prov)) + "\n" + table.to_csv(index=False)
-    write_atomic(path, text)
-
-
 def run_study(
     study: Study,
     points: Sequence,
@@ -186,7 +181,7 @@ def run_study(
         if executor is not None:
             executor.close()
     run.table.attrs["provenance"] = prov
-    write_csv(run.table, out / study.table_name, prov)
+    write_csv(out / study.table_name, run.table, prov)
     return run
 
 

@@ -27,7 +27,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .. import envelope
-from ..errors import OutputError, StoreError
+from ..errors import StoreError
+from ..outputs import check_output_dir, write_text
 from ..provenance import model_sha256, package_version
 
 SCHEMA = 1
@@ -40,29 +41,6 @@ class Column:
 
     name: str
     kind: type
-
-
-def check_output_dir(path: Path) -> Path:
-    """``path`` as a directory that can be created or reused; raises :class:`OutputError`
-    if it, or a folder above it, is an existing file."""
-    path = Path(path)
-    for candidate in (path, *path.parents):
-        if candidate.exists() or candidate.is_symlink():
-            if not candidate.is_dir():
-                where = "is a file" if candidate == path else f"lies under the file {candidate}"
-                raise OutputError(f"output directory {path} {where}; choose a directory")
-            break
-    return path
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same directory."""
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def _pid_alive(pid: int) -> bool:
@@ -158,7 +136,7 @@ class Store:
         self.points.mkdir(parents=True, exist_ok=True)
         if not manifest.exists():
             record = {"identity": self.ident, "provenance": self.provenance}
-            write_atomic(manifest, json.dumps(record, sort_keys=True, indent=1))
+            write_text(manifest, json.dumps(record, sort_keys=True, indent=1))
 
     # --- point files -----------------------------------------------------------------
     def path(self, key: str) -> Path:
@@ -239,7 +217,7 @@ class Store:
             "provenance": self.provenance,
             "computed_by": {"pid": os.getpid(), "host": self.host},
         }
-        write_atomic(self.path(key), json.dumps(record, sort_keys=True))
+        write_text(self.path(key), json.dumps(record, sort_keys=True))
 
     # --- claims ------------------------------------------------------------------------
     def _claim_path(self, key: str) -> Path:
