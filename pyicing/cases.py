@@ -405,7 +405,7 @@ def run_script(
             monitor.check()
         warnings.warn(f"{script}: {monitor.status}: {monitor.message}", EnvelopeWarning, stacklevel=2)
     if directory is not None:
-        write_csv(directory / output, data, data.attrs["provenance"])
+        data.attrs["output_path"] = str(write_csv(directory / output, data, data.attrs["provenance"]))
     return data
 
 

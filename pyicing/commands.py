@@ -163,12 +163,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from .cases import CASES, run_script
 
     overrides = parse_assignments(args.set)
-    script = CASES[args.target].script if args.target in CASES else args.target
+    if args.target in CASES:
+        script = CASES[args.target].script
+    elif args.target.endswith(".xml") or Path(args.target).exists():
+        script = args.target
+    else:
+        raise ValueError(f"{args.target!r} is neither a case ({', '.join(CASES)}) nor a script file (NAME.xml)")
     data = run_script(script, Path(args.out), properties=overrides, strict=args.strict)
-    name = Path(script).with_suffix(".csv").name
     envelope = data.attrs["envelope"]
     print(
-        f"wrote {Path(args.out).absolute() / name} ({len(data)} rows to {data['time_sec'].iloc[-1]:.1f} s; "
+        f"wrote {data.attrs['output_path']} ({len(data)} rows to {data['time_sec'].iloc[-1]:.1f} s; "
         f"envelope: {envelope['status']}{': ' + envelope['message'] if envelope['message'] else ''})"
     )
     return 0

@@ -251,6 +251,7 @@ def _cmd_generate(args: argparse.Namespace) -> int:
             message = f"{len(stale)} generated file(s) stale below {root}; run pyicing generate"
             print(f"pyicing generate: {message}", file=sys.stderr)
             return 1
+        print(f"pyicing generate: every generated file below {root} is current", file=sys.stderr)
         return 0
     for rel in write_files(root):
         print(f"wrote {rel.as_posix()}")

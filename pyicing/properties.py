@@ -46,7 +46,8 @@ class Prop:
             raise OutOfBoundsError(f"{self.name} must be finite, got {value!r}")
         lo, hi = self.bounds
         if not lo <= value <= hi:
-            raise OutOfBoundsError(f"{self.name} = {value!r} is outside [{lo:g}, {hi:g}] {self.unit} ({self.meaning})")
+            unit = "" if self.unit == "-" else f" {self.unit}"
+            raise OutOfBoundsError(f"{self.name} = {value!r} is outside [{lo:g}, {hi:g}]{unit} ({self.meaning})")
         if self.integer and value != round(value):
             raise OutOfBoundsError(f"{self.name} takes whole numbers ({self.meaning}), got {value!r}")
         return value

@@ -53,11 +53,18 @@ def file_sha256(path: Path) -> str:
 
 @cache
 def git_describe() -> str | None:
-    """``git describe --always --dirty`` of the checkout pyicing runs from, if it is one."""
+    """``git describe --always --dirty`` of the checkout pyicing runs from, if it is one.
+
+    Only a package imported from its own source tree (an editable install, or a checkout
+    on the path) is described: an installed copy, even in a virtual environment inside a
+    checkout, is a snapshot that the checkout's HEAD no longer describes."""
+    source_tree = Path(__file__).resolve().parent.parent
+    if not (source_tree / ".git").exists():
+        return None
     try:
         done = subprocess.run(
             ["git", "describe", "--always", "--dirty", "--tags"],
-            cwd=Path(__file__).resolve().parent,
+            cwd=source_tree,
             capture_output=True,
             text=True,
             timeout=10,
@@ -72,7 +79,7 @@ def provenance(parameters: dict | None = None, root: Path | None = None) -> dict
     """The identity of a result: versions, the model's hash and the run's parameters."""
     return {
         "pyicing_version": package_version(),
-        "git_describe": git_describe(),
+        "git_describe": git_describe() or "none (not run from a git checkout)",
         "model_sha256": model_sha256(root),
         "jsbsim_version": jsbsim.__version__,
         "python_version": platform.python_version(),

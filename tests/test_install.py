@@ -94,6 +94,8 @@ def test_installed_run_writes_a_fresh_csv_from_an_empty_directory(installed, tmp
     assert proc.returncode == 0, proc.stderr
     text = stale.read_text(encoding="utf-8")
     assert "# pyicing_version:" in text and "# model_sha256:" in text  # provenance of this run
+    # An installed copy is not described by any checkout's HEAD.
+    assert "# git_describe: none (not run from a git checkout)" in text
     import pandas as pd
 
     data = pd.read_csv(stale, comment="#")

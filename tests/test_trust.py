@@ -247,3 +247,17 @@ def test_conditions_and_presets_come_from_the_paper_data():
 
 def test_every_path_in_this_file_exists():
     assert (REPO / SCRIPT).is_file() and Path(REPO / "scripts" / "case1-iced.xml").is_file()
+
+
+def test_run_names_the_file_it_wrote_and_refuses_an_unknown_case(tmp_path, capsys):
+    # A copy of a script under another name still writes the CSV its <output> names: the
+    # line printed must name that file, not one guessed from the script's name.
+    renamed = tmp_path / "renamed.xml"
+    renamed.write_text((REPO / SCRIPT).read_text(encoding="utf-8"), encoding="utf-8")
+    out = tmp_path / "out"
+    assert main(["run", str(renamed), "--out", str(out)]) == 0
+    assert f"wrote {out / 'c208b-table3-60s.csv'} " in capsys.readouterr().out
+    assert (out / "c208b-table3-60s.csv").is_file() and not (out / "renamed.csv").exists()
+    assert main(["run", "case1-icde", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "neither a case" in err and "case1-iced" in err

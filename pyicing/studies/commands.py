@@ -118,6 +118,12 @@ def _run(runner, points, args, parameter) -> object | None:
             bar.close()
     if run.set_aside is not None:
         print(f"earlier results set aside in {run.set_aside}", file=sys.stderr)
+    resumed = len(run.table) - len(run.computed)
+    print(
+        f"{len(run.computed)} point(s) computed now, {resumed} read from the store "
+        f"(same parameters and model: {args.out}/study.json)",
+        file=sys.stderr,
+    )
     for path in run.damaged:
         print(f"damaged point file set aside and recomputed: {path}", file=sys.stderr)
     return run
