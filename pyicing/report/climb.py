@@ -8,7 +8,7 @@ from ..cases import CASES
 from ..metrics import FINAL_AFTER_SEC, INITIAL_WINDOW_SEC
 from ..paper import load_paper_reference
 from . import drag_climb, trims
-from .rows import Row, elevator_change_deg, final_roc_fpm, initial_roc_fpm
+from .rows import Row, case_runs, elevator_change_deg, final_roc_fpm, initial_roc_fpm
 
 AIRSPEED_DEVIATION_BOUND_KTS = 5.0  # the issue's target (targets.py judges it)
 CLIMB_CASES = (("case1", "case 1"), ("case2", "case 2"))
@@ -100,11 +100,7 @@ def rows(results: dict) -> list[Row]:
 
 def _case_rows(results: dict, case_key: str, label: str) -> list[Row]:
     """One iced case's climb rows, its trims' and the climb its drag increase costs."""
-    ref = load_paper_reference()
-    c = ref[case_key]
-    js, lt = results["jsbsim"], results["lti"]
-    clean_js, clean_lti = js["case1-clean"], lt["case1-clean"]
-    ij, il = js[f"{case_key}-iced"], lt[f"{case_key}-iced"]
+    c, clean_js, clean_lti, ij, il = case_runs(results, case_key)
     climb_sec = _climb_sec()
     lo, hi = INITIAL_WINDOW_SEC
     out: list[Row] = []
@@ -185,10 +181,7 @@ def _case_rows(results: dict, case_key: str, label: str) -> list[Row]:
 def _shortfall_rows(results: dict, case_key: str, label: str) -> list[Row]:
     """The iced altitude at the end of the climb and its shortfall, flown and scaled."""
     ref = load_paper_reference()
-    c = ref[case_key]
-    js, lt = results["jsbsim"], results["lti"]
-    clean_js, clean_lti = js["case1-clean"], lt["case1-clean"]
-    ij, il = js[f"{case_key}-iced"], lt[f"{case_key}-iced"]
+    c, clean_js, clean_lti, ij, il = case_runs(results, case_key)
     climb_sec = _climb_sec()
     # The paper's own climb: 210 ft/min at first, 1,250 ft in 700 s, < 10 ft/min at the
     # end. A loss that shrinks with the climb rate, as the paper's do, costs (initial

@@ -7,9 +7,8 @@ from __future__ import annotations
 import numpy as np
 
 from .. import lti
-from ..paper import load_paper_reference
 from ..units import COUNTS_PER_UNIT_CD, FPS_TO_FPM, G_FTPS2, KTS_TO_FPS
-from .rows import Row
+from .rows import Row, case_runs
 
 TITLE = "Drag against climb"
 SEE = f'see "{TITLE}"'
@@ -46,10 +45,7 @@ def climb_cost_fpm(delta_cd: float, cond: lti.LinearCondition) -> float:
 
 def cost_row(results: dict, case_key: str, label: str) -> Row:
     """The climb ``case_key``'s drag increase costs: the paper's at Table 3, each model's own."""
-    c = load_paper_reference()[case_key]
-    js, lt = results["jsbsim"], results["lti"]
-    ij, il = js[f"{case_key}-iced"], lt[f"{case_key}-iced"]
-    clean_js, clean_lti = js["case1-clean"], lt["case1-clean"]
+    c, clean_js, clean_lti, ij, il = case_runs(results, case_key)
     table3 = results["table3_condition"]
     return Row(
         f"{label} rate of climb the drag increase costs, dD V / W",

@@ -5,16 +5,13 @@ from __future__ import annotations
 
 from ..paper import load_paper_reference
 from ..units import COUNTS_PER_UNIT_CD
-from .rows import Row
+from .rows import Row, case_runs
 
 
 def case_rows(results: dict, case_key: str, label: str) -> list[Row]:
     """Drag increase, trim alpha increase and (case 1) iced trim alpha of ``case_key``."""
     ref = load_paper_reference()
-    c = ref[case_key]
-    js, lt = results["jsbsim"], results["lti"]
-    clean_js, clean_lti = js["case1-clean"], lt["case1-clean"]
-    ij, il = js[f"{case_key}-iced"], lt[f"{case_key}-iced"]
+    c, clean_js, clean_lti, ij, il = case_runs(results, case_key)
     rows = [
         Row(
             f"{label} drag increase",
