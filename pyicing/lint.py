@@ -304,13 +304,20 @@ class _Linter:
         if not path.is_file():
             self.problem(use, "use", f"initialize={initialize!r}: no file {path}")
             return
+        self.referenced(use, "use", f"initialize={initialize!r}", path, "initialize")
+
+    def referenced(self, element: _Node, kind: str, label: str, path: Path, tag: str) -> _Node | None:
+        """The file ``element`` names, parsed, if it is a ``<tag>`` file; else a problem and None."""
         try:
-            init = _parse(path)
+            doc = _parse(path)
         except ScriptError as exc:
-            self.problem(use, "use", f"initialize={initialize!r}: {path} line {exc.line}: {exc}")
-            return
-        if init.tag != "initialize":
-            self.problem(use, "use", f"initialize={initialize!r}: {path} is <{init.tag}>, not an <initialize> file")
+            self.problem(element, kind, f"{label}: {path} line {exc.line}: {exc}")
+            return None
+        if doc.tag != tag:
+            what = "an <initialize> file" if tag == "initialize" else f"<{tag}>"
+            self.problem(element, kind, f"{label}: {path} is <{doc.tag}>, not {what}")
+            return None
+        return doc
 
     def check_run_times(self, run: _Node) -> None:
         times = {}
@@ -427,13 +434,8 @@ class _Linter:
             if path is None:
                 self.problem(output, "output", f"file={fname!r}: no such output definition (JSBSim refuses the script)")
                 return
-            try:
-                doc = _parse(path)
-            except ScriptError as exc:
-                self.problem(output, "output", f"file={fname!r}: {path} line {exc.line}: {exc}")
-                return
-            if doc.tag != "output":
-                self.problem(output, "output", f"file={fname!r}: {path} is <{doc.tag}>, not <output>")
+            doc = self.referenced(output, "output", f"file={fname!r}", path, "output")
+            if doc is None:
                 return
             sources.append((doc, path))
             for key, value in doc.attrib.items():  # Element::MergeAttributes: the script's own win
