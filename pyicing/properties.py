@@ -93,6 +93,9 @@ THROTTLE_CMD = _input("fcs/throttle-cmd-norm", "-", "power lever, 0 flight idle 
 PROP_LEVER_CMD = _input("fcs/advance-cmd-norm", "-", "propeller lever, 0 (1600 rpm) .. 1 (1900 rpm)", 0.0, 1.0)
 
 # --- atmosphere (JSBSim's own inputs) ---------------------------------------------------
+# Plausibility bounds, not data limits: +/-100 R spans every ISA-deviation table of
+# the 208B POH (ISA-54 to ISA+37 C) with room; 200 ft/s (118 kn) is above any wind a
+# light airplane is flown in, 100 ft/s above any vertical gust.
 DELTA_T = _input("atmosphere/delta-T", "R", "temperature offset from ISA", -100.0, 100.0)
 WIND_NORTH = _input("atmosphere/wind-north-fps", "ft/s", "steady wind towards north", -200.0, 200.0)
 WIND_EAST = _input("atmosphere/wind-east-fps", "ft/s", "steady wind towards east", -200.0, 200.0)
@@ -182,7 +185,9 @@ THROTTLE_NORM = _output(
 )
 
 # --- pilot (systems/c208b-pilot.xml) --------------------------------------------
-# Amplitudes within the elevator's travel (+/-30 deg covers it); times non-negative.
+# Amplitudes within the elevator's travel (-25 / +20 deg in aircraft/c208b/c208b.xml:
+# +/-30 covers it, and the elevator summer clips the sum); times non-negative; the climb
+# pilot's target from 40 kn (below any stall speed of the model) to Vmo, 175 KCAS.
 INPUT_SHAPE = _input(
     "pilot/input/shape", "-", "input generator: 0 none, 1 step, 2 singlet, 3 doublet, 4 ramp, 5 table", 0, 5, True
 )
@@ -227,13 +232,16 @@ def _icing_inputs(surface: str) -> tuple[Prop, ...]:
         _input(f"{s}/boot-period-sec", "s", f"{surface} boot period (0: one cycle)", 0.0, INF),
         _input(f"{s}/boot-residual", "-", f"{surface} ice fraction left after a boot cycle", 0.0, 1.0),
         _input(f"{s}/reaccretion-time-sec", "s", f"{surface} time to rebuild the ice after a cycle", 1e-3, INF),
+        # 0 .. 15 deg: the 3-8 deg reported for leading-edge ice shapes (Lee and Bragg),
+        # with room; beyond, the clean stall angles (13.5 and 16 deg) would fall below zero.
         _input(f"{s}/delta-alpha-stall-deg", "deg", f"{surface} stall-angle fall at full ice", 0.0, 15.0),
     )
 
 
 ICING_INPUTS: tuple[Prop, ...] = tuple(p for s in ICING_SURFACES for p in _icing_inputs(s))
 ICING_SEVERITY_CONTROL = "icing/<surface>/severity-final and the ramp (onset-time-sec, transient-time-sec)"
-# f_ice of Table 1 above -1, so that an iced derivative keeps its sign (1 + f > 0).
+# f_ice of Table 1 above -1, so that an iced derivative keeps its sign (1 + f > 0); at
+# most 10 (an elevenfold derivative: far past any icing data, a guard against typos).
 F_ICE_INPUTS: tuple[Prop, ...] = tuple(
     _input(f"icing/f-ice/{k}", "-", f"Table 1 icing factor of {k}", -1.0, 10.0)
     for k in ("CZ0", "CZalpha", "CZq", "CZde", "Cm0", "Cmalpha", "Cmq", "Cmde", "CD")
