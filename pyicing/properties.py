@@ -93,9 +93,9 @@ THROTTLE_CMD = _input("fcs/throttle-cmd-norm", "-", "power lever, 0 flight idle 
 PROP_LEVER_CMD = _input("fcs/advance-cmd-norm", "-", "propeller lever, 0 (1600 rpm) .. 1 (1900 rpm)", 0.0, 1.0)
 
 # --- atmosphere (JSBSim's own inputs) ---------------------------------------------------
-# Plausibility bounds, not data limits: +/-100 R spans every ISA-deviation table of
-# the 208B POH (ISA-54 to ISA+37 C) with room; 200 ft/s (118 kn) is above any wind a
-# light airplane is flown in, 100 ft/s above any vertical gust.
+# Plausibility bounds, not data limits (a guard against a typo such as a temperature in
+# kelvin): +/-100 R is +/-56 C from ISA, wider than any day below 30,000 ft; 200 ft/s
+# (118 kn) is above any wind a light airplane is flown in, 100 ft/s above any updraft.
 DELTA_T = _input("atmosphere/delta-T", "R", "temperature offset from ISA", -100.0, 100.0)
 WIND_NORTH = _input("atmosphere/wind-north-fps", "ft/s", "steady wind towards north", -200.0, 200.0)
 WIND_EAST = _input("atmosphere/wind-east-fps", "ft/s", "steady wind towards east", -200.0, 200.0)
