@@ -27,10 +27,12 @@ AirspeedType = Literal["true", "calibrated", "equivalent"]
 # Search box: the linear aerodynamics hold from -5 to 16 deg alpha; elevator and power
 # lever over their full travel; climb/descent within +/- 20 deg.
 ALPHA_BOUNDS_RAD = (math.radians(-5.0), math.radians(16.0))
-ELEVATOR_BOUNDS = (-1.0, 1.0)
-THROTTLE_BOUNDS = (0.0, 1.0)
+ELEVATOR_BOUNDS = P.ELEVATOR_CMD.bounds  # the controls' full travel, from the catalog
+THROTTLE_BOUNDS = P.THROTTLE_CMD.bounds
+ALTITUDE_BOUNDS_FT = P.IC_ALTITUDE.bounds
 GAMMA_BOUNDS_RAD = (math.radians(-20.0), math.radians(20.0))
-# The wheels hang 4.6 ft below the CG; trim only in free flight.
+# Trim only in free flight: the wheels hang envelope.LIMITS.gear_height_ft (4.6 ft) below
+# the CG; 10 ft keeps them clear with room.
 MIN_HEIGHT_ABOVE_TERRAIN_FT = 10.0
 # Converged when every scaled residual is below this: 1e-7 g of speed change, 1e-7 rad/s
 # of alpha rate and 1e-7 rad/s^2 of pitch acceleration, far below anything a 700 s run
@@ -79,8 +81,9 @@ class TrimRequest:
             raise ValueError(f"airspeed_type must be 'true', 'calibrated' or 'equivalent', got {self.airspeed_type!r}")
         if self.airspeed_kts <= 0.0:
             raise ValueError(f"airspeed_kts must be positive, got {self.airspeed_kts}")
-        if not -1000.0 <= self.altitude_ft <= 30000.0:
-            raise ValueError(f"altitude_ft={self.altitude_ft} outside the model's range [-1000, 30000]")
+        lo, hi = ALTITUDE_BOUNDS_FT
+        if not lo <= self.altitude_ft <= hi:
+            raise ValueError(f"altitude_ft={self.altitude_ft} outside the model's range [{lo:g}, {hi:g}]")
         if self.throttle is not None and not THROTTLE_BOUNDS[0] <= self.throttle <= THROTTLE_BOUNDS[1]:
             raise ValueError(f"throttle={self.throttle} outside [0, 1]")
         if (
