@@ -233,6 +233,33 @@ def reset_file_text(t: TrimResult, request: dict, name: str, comment: str) -> st
 """
 
 
+def trim_reset_text(t: TrimResult, request: dict) -> str:
+    """The reset file of a trim point asked with ``request`` (trim's keyword arguments), as
+    ``pyicing trim --reset-file`` and ``pyicing generate`` (reset-table2/3.xml) write it."""
+    # XML comments may not hold "--", so the request is written as key = value pairs.
+    asked = ", ".join(f"{k} = {v}" for k, v in request.items())
+    comment = f"""
+  Trim point written by pyicing trim ({asked}):
+  {t.weight_lbs:.0f} lb at {t.cg_fraction:.3f} cbar, power lever {t.throttle_norm:.6f},
+  elevator command {t.elevator_cmd_norm:.6f} ({t.elevator_deg:.4f} deg),
+  rate of climb {t.rate_of_climb_fpm:.2f} ft/min. A script using it sets those controls and the
+  loading (loading/gross-weight-lbs, loading/cg-fraction-mac) in its <run> section.
+"""
+    return reset_file_text(t, request, "c208b trim", comment)
+
+
+def trim_properties_text(t: TrimResult, request: dict, indent: str = "    ") -> str:
+    """The ``<run>`` properties a script flying trim point ``t`` sets: the asked loading
+    and the trimmed elevator and power lever, each as the exact double (repr)."""
+    props = {
+        P.GROSS_WEIGHT.name: float(request["weight_lbs"]),
+        P.CG_FRACTION.name: float(request["cg_fraction"]),
+        P.ELEVATOR_CMD.name: t.elevator_cmd_norm,
+        P.THROTTLE_CMD.name: t.throttle_norm,
+    }
+    return "\n".join(f'{indent}<property value="{v!r}">{k}</property>' for k, v in props.items())
+
+
 def _reset_text(c: Case, t: TrimResult, request: dict) -> str:
     comment = f" Trim of case {c.name} ({c.description}), written by pyicing generate. "
     return reset_file_text(t, request, c.reset, comment)

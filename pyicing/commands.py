@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from . import conditions
-from .cases import reset_file_text
+from .cases import trim_reset_text
 from .formatting import format_icing_derivatives, format_linear, format_trim, format_trim_change
 from .icing import PAPER_CASE_OF_PRESET, PRESETS, Icing
 from .linearize import linearize
@@ -73,16 +73,7 @@ def _icing_from_args(args: argparse.Namespace) -> tuple[Icing, dict | None]:
 
 def write_reset_file(path: str, result: TrimResult, request: dict) -> None:
     """A JSBSim initialization file holding a trim point (controls go in the script)."""
-    # XML comments may not hold "--", so the request is written as key = value pairs.
-    asked = ", ".join(f"{k} = {v}" for k, v in request.items())
-    comment = f"""
-  Trim point written by pyicing trim ({asked}):
-  {result.weight_lbs:.0f} lb at {result.cg_fraction:.3f} cbar, power lever {result.throttle_norm:.6f},
-  elevator command {result.elevator_cmd_norm:.6f} ({result.elevator_deg:.4f} deg),
-  rate of climb {result.rate_of_climb_fpm:.2f} ft/min. A script using it sets those controls and the
-  loading (loading/gross-weight-lbs, loading/cg-fraction-mac) in its <run> section.
-"""
-    write_text(path, reset_file_text(result, request, "c208b trim", comment))
+    write_text(path, trim_reset_text(result, request))
 
 
 def _cmd_linear(args: argparse.Namespace) -> int:

@@ -8,7 +8,11 @@ Two kinds of files below the JSBSim root are generated, never edited by hand:
   ``pyicing/data/paper_reference.toml`` (section ``table1``) and each per-surface number
   (:data:`SURFACES`) kept once, with its source;
 - each case's script and reset file (:func:`pyicing.cases.case_files`), which hold a
-  trim (a few seconds to compute).
+  trim (a few seconds to compute);
+- the trim points of Tables 2 and 3 (``aircraft/c208b/reset-table2.xml``,
+  ``reset-table3.xml``) and the hand-made scripts flying the Table 3 trim
+  (``pyicing/templates/scripts/``: the 60 s climb, the doublet, the icing encounter), whose
+  ``<run>`` section gets the trim's loading and controls.
 
 The icing system is generated before the case files are trimmed, so that
 :func:`write_files` trims on the system it has just written. The case files are trimmed
@@ -134,6 +138,29 @@ def icing_system_text(paper: Mapping | None = None) -> str:
     )
 
 
+TRIM_POINTS = ("table2", "table3")
+TRIM_SCRIPTS = ("c208b-table3-60s", "c208b-table3-doublet", "c208b-icing-encounter")  # fly the Table 3 trim
+
+
+def trim_point_files() -> dict[Path, str]:
+    """The reset files of :data:`TRIM_POINTS` and the scripts of :data:`TRIM_SCRIPTS`."""
+    from . import conditions
+    from .model import C208B
+    from .trim import trim
+
+    files: dict[Path, str] = {}
+    trims = {}
+    for name in TRIM_POINTS:
+        request = conditions.condition(name)
+        trims[name] = (trim(C208B(), **request), request)
+        files[Path("aircraft") / "c208b" / f"reset-{name}.xml"] = cases.trim_reset_text(*trims[name])
+    properties = cases.trim_properties_text(*trims["table3"])
+    for name in TRIM_SCRIPTS:
+        text = resources.files("pyicing").joinpath(f"templates/scripts/{name}.xml").read_text(encoding="utf-8")
+        files[Path("scripts") / f"{name}.xml"] = string.Template(text).substitute(trim_properties=properties)
+    return files
+
+
 def _producers(paper: Mapping | None) -> list[tuple[tuple[Path, ...], Callable[[], dict[Path, str]]]]:
     """Each generator with the paths it writes (known without running it, so that a
     check of some files runs only their generators). The icing system comes first."""
@@ -151,6 +178,11 @@ def _producers(paper: Mapping | None) -> list[tuple[tuple[Path, ...], Callable[[
             return files
 
         producers.append((paths, produce))
+    trim_paths = (
+        *(Path("aircraft") / "c208b" / f"reset-{n}.xml" for n in TRIM_POINTS),
+        *(Path("scripts") / f"{n}.xml" for n in TRIM_SCRIPTS),
+    )
+    producers.append((trim_paths, trim_point_files))
     return producers
 
 

@@ -5,7 +5,9 @@
   tail build the paper's full ice over 60 s (UIUC Twin Otter style ramp). At t = 90 s
   the wing boots cycle once: the wing keeps 20 % of its ice, which then rebuilds over
   60 s. 150 s. Shows in the CSV: severities, factors, stall margins, alpha, CL, CD.
-  Trim: pyicing trim, condition table3.
+  GENERATED FILE: do not edit. Written by pyicing generate from
+  pyicing/templates/scripts/c208b-icing-encounter.xml and the Table 3 trim (reset-table3.xml and
+  the controls below).
 -->
 <runscript xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
            xsi:noNamespaceSchemaLocation="http://jsbsim.sf.net/JSBSimScript.xsd"
@@ -13,7 +15,7 @@
   <description>C208B icing encounter at t = 10 s with a wing boot cycle at t = 90 s</description>
   <use aircraft="c208b" initialize="reset-table3"/>
   <run start="0.0" end="150.0" dt="0.008333333333333333">
-    <!-- from pyicing trim, condition table3 -->
+    <!-- the Table 3 trim (pyicing generate) -->
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
     <property value="0.002793523664967732">fcs/elevator-cmd-norm</property>

@@ -3,7 +3,9 @@
   The C208B at Table 3 of the paper (15,000 ft, 113 KCAS, 8704 lb, 0.340 cbar) in the
   steady climb of the paper's cases (210 ft/min), hands off for 60 s.
   Run from the repository root: jsbsim, options root = . and script = this file.
-  Trim (reset-table3.xml and the controls below): pyicing trim, condition table3.
+  GENERATED FILE: do not edit. Written by pyicing generate from
+  pyicing/templates/scripts/c208b-table3-60s.xml and the Table 3 trim (reset-table3.xml and
+  the controls below).
 -->
 <runscript xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
            xsi:noNamespaceSchemaLocation="http://jsbsim.sf.net/JSBSimScript.xsd"
@@ -11,7 +13,7 @@
   <description>C208B steady climb at 15,000 ft, 113 KCAS, 60 s, controls fixed at trim</description>
   <use aircraft="c208b" initialize="reset-table3"/>
   <run start="0.0" end="60.0" dt="0.008333333333333333">
-    <!-- from pyicing trim, condition table3 -->
+    <!-- the Table 3 trim (pyicing generate) -->
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
     <property value="0.002793523664967732">fcs/elevator-cmd-norm</property>

@@ -3,7 +3,9 @@
   Elevator doublet at Table 3 of the paper (15,000 ft, 113 KCAS, 8704 lb, 0.340 cbar,
   the paper's 210 ft/min climb): +0.05 elevator command (about 1 deg, trailing edge
   down) for 2 s from t = 5 s, then -0.05 for 2 s, then back to trim; 60 s.
-  Trim (reset-table3.xml and the controls below): pyicing trim, condition table3.
+  GENERATED FILE: do not edit. Written by pyicing generate from
+  pyicing/templates/scripts/c208b-table3-doublet.xml and the Table 3 trim (reset-table3.xml and
+  the controls below).
   tests/test_regression.py flies it on the model and on an ice-free copy of the model:
   with zero severity the two must agree bit for bit.
 -->
@@ -13,7 +15,7 @@
   <description>C208B elevator doublet in the Table 3 climb, 60 s</description>
   <use aircraft="c208b" initialize="reset-table3"/>
   <run start="0.0" end="60.0" dt="0.008333333333333333">
-    <!-- from pyicing trim, condition table3 -->
+    <!-- the Table 3 trim (pyicing generate) -->
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
     <property value="0.002793523664967732">fcs/elevator-cmd-norm</property>

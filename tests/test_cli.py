@@ -75,8 +75,7 @@ def _reset_value(name: str, tag: str) -> float:
 
 @pytest.mark.parametrize("name", ["table2", "table3"])
 def test_shipped_reset_files_hold_the_current_trim(model, name):
-    """Regenerate with `pyicing trim --condition NAME --reset-file aircraft/c208b/reset-NAME.xml`
-    when the model changes."""
+    """Regenerate with `pyicing generate` when the model changes."""
     t = trim(model, **conditions.condition(name))
     assert _reset_value(name, "alpha") == pytest.approx(t.alpha_deg, abs=1e-9)
     assert _reset_value(name, "gamma") == pytest.approx(t.gamma_deg, abs=1e-9)

@@ -153,3 +153,24 @@ def test_bad_root_or_file_is_refused(tmp_path):
         stale_files(REPO, only=["systems/c208b-pilot.xml"])
     with pytest.raises(ValueError, match="not a directory"):
         _run_cli(["generate", "--check", "--root", str(tmp_path / "absent")])
+
+
+def test_the_trim_points_and_the_scripts_flying_them_are_generated_and_current():
+    """reset-table2/3.xml and the three scripts flying the Table 3 trim come from one trim
+    each: the committed files are what the generator writes, and the scripts' controls are
+    the reset file's trim (read back from the files, not from the generator)."""
+    paths = [
+        Path("aircraft/c208b/reset-table2.xml"),
+        Path("aircraft/c208b/reset-table3.xml"),
+        Path("scripts/c208b-table3-60s.xml"),
+        Path("scripts/c208b-table3-doublet.xml"),
+        Path("scripts/c208b-icing-encounter.xml"),
+    ]
+    assert set(paths) <= set(generate.generated_paths())
+    assert generate.stale_files(REPO, only=paths) == []
+    controls = set()
+    for name in ("c208b-table3-60s", "c208b-table3-doublet", "c208b-icing-encounter"):
+        run = etree.parse(str(REPO / "scripts" / f"{name}.xml")).find("run")
+        values = {p.text.strip(): p.get("value") for p in run.findall("property")}
+        controls.add((values["fcs/elevator-cmd-norm"], values["fcs/throttle-cmd-norm"]))
+    assert len(controls) == 1  # one trim, written once per script
