@@ -151,7 +151,8 @@ def parse_assignments(items: Sequence[str] | None) -> dict[str, float]:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from .cases import CASES, run_script
+    from .cases import CASES
+    from .runs import run_script
 
     overrides = parse_assignments(args.set)
     if args.target in CASES:
