@@ -45,6 +45,11 @@ import math
 from dataclasses import dataclass
 
 STATUSES = ("ok", "stalled", "departed", "diverged", "failed")
+# A long run checks the envelope every 12 JSBSim steps (10 Hz at 120 Hz): the rate the
+# model publishes its stall margins at, and fast against the short period (2.9 rad/s).
+# Every step would double the cost of a run (measured: a 700 s climb, 0.64 s to 1.34 s);
+# runs whose peaks are sharp (overshoots) check every step.
+SAMPLE_EVERY_STEPS = 12
 _RANK = {status: rank for rank, status in enumerate(STATUSES)}
 
 

@@ -19,16 +19,12 @@ import jsbsim
 import numpy as np
 import pandas as pd
 
-from .envelope import EnvelopeMonitor
+from .envelope import SAMPLE_EVERY_STEPS, EnvelopeMonitor
 from .errors import DivergenceError, EnvelopeWarning, OutputError, UnknownPropertyError
 from .model import check_write
 from .outputs import check_output_dir, write_csv
 from .paths import jsbsim_root, resolve_script
 from .provenance import file_sha256, provenance
-
-# The envelope is sampled at 10 Hz (every 12 steps at 120 Hz), the rate of the model's
-# published stall margins; every step would double the cost of a run.
-ENVELOPE_SAMPLE_EVERY = 12
 
 
 def _script_variables(script: Path) -> frozenset[str]:
@@ -106,7 +102,7 @@ def run_script(
         flags: list[int] = []
         step = 0
         while True:
-            if step % ENVELOPE_SAMPLE_EVERY == 0:
+            if step % SAMPLE_EVERY_STEPS == 0:
                 sample_times.append(fdm.get_sim_time())
                 flags.append(int(monitor.update()))
             step += 1

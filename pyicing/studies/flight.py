@@ -10,13 +10,13 @@ import numpy as np
 
 from .. import conditions
 from .. import properties as P
-from ..envelope import EnvelopeMonitor
+from ..envelope import SAMPLE_EVERY_STEPS, EnvelopeMonitor
 from ..errors import TrimError
 from ..icing import Icing
 from ..model import C208B
 from ..trim import TrimResult, trim
 
-SAMPLE_EVERY = 12  # JSBSim steps per recorded sample: 10 Hz at 120 Hz
+SAMPLE_EVERY = SAMPLE_EVERY_STEPS  # recorded and checked at 10 Hz (pyicing.envelope)
 
 
 def request(airspeed_kcas: float) -> dict:
@@ -41,8 +41,8 @@ def trimmed(icing: Icing, airspeed_kcas: float, throttle: float, root: Path | No
 
 
 def record(model: C208B, props: Sequence, duration_sec: float, every: int = SAMPLE_EVERY):
-    """Fly ``duration_sec``, sampling ``props`` every ``every`` steps and checking the
-    envelope every step; returns the samples and the :class:`EnvelopeMonitor`."""
+    """Fly ``duration_sec``, sampling ``props`` and checking the envelope every ``every``
+    steps (and at the end); returns the samples and the :class:`EnvelopeMonitor`."""
     for prop in props:
         model.get(prop)  # checked names, then read from their nodes
     pm = model.fdm.get_property_manager()
@@ -51,8 +51,8 @@ def record(model: C208B, props: Sequence, duration_sec: float, every: int = SAMP
     rows = []
     steps = round(duration_sec / model.fdm.get_delta_t())
     for k in range(steps + 1):
-        monitor.update()
         if k % every == 0 or k == steps:
+            monitor.update()
             rows.append([node.get_double_value() for node in nodes])
         if k < steps and not model.fdm.run():
             break
