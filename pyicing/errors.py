@@ -34,6 +34,9 @@ class TrimError(PyicingError, RuntimeError):
         self.condition = dict(condition)
         self.residuals = dict(residuals)
 
+    def __reduce__(self):  # a study's worker process sends it back pickled
+        return (type(self), (str(self), self.condition, self.residuals))
+
 
 class DivergenceError(PyicingError, RuntimeError):
     """A run produced NaN or infinite values. Carries the first time at which it did."""
@@ -41,6 +44,9 @@ class DivergenceError(PyicingError, RuntimeError):
     def __init__(self, message: str, time_sec: float):
         super().__init__(message)
         self.time_sec = time_sec
+
+    def __reduce__(self):
+        return (type(self), (str(self), self.time_sec))
 
 
 class ReadOnlyPropertyError(PyicingError, ValueError):
@@ -63,6 +69,9 @@ class EnvelopeError(PyicingError, RuntimeError):
         super().__init__(message)
         self.time_sec = time_sec
         self.status = status
+
+    def __reduce__(self):
+        return (type(self), (str(self), self.time_sec, self.status))
 
 
 class OutputError(PyicingError, OSError):

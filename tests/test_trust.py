@@ -17,7 +17,7 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
-from pyicing import conditions
+from pyicing import conditions, errors
 from pyicing import properties as P
 from pyicing.cli import main
 from pyicing.errors import (
@@ -312,3 +312,22 @@ def test_written_files_get_the_mode_a_new_file_would(tmp_path):
         fh.write("x")
     written = write_text(tmp_path / "atomic.txt", "x")
     assert stat.S_IMODE(written.stat().st_mode) == stat.S_IMODE(reference.stat().st_mode)
+
+
+@pytest.mark.parametrize(
+    "error",
+    [
+        errors.TrimError("trim did not converge", {"altitude_ft": 15000.0}, {"udot": 0.3}),
+        errors.DivergenceError("NaN at 3.0 s", 3.0),
+        errors.EnvelopeError("left the envelope", 2.5, "alpha beyond the stall"),
+    ],
+    ids=lambda e: type(e).__name__,
+)
+def test_errors_cross_a_process_boundary_whole(error):
+    """A study's worker sends its exception back pickled; an error that cannot be rebuilt
+    broke the whole pool ("A process in the process pool was terminated abruptly") instead
+    of naming the point's failure."""
+    import pickle
+
+    back = pickle.loads(pickle.dumps(error))
+    assert type(back) is type(error) and str(back) == str(error) and vars(back) == vars(error)
