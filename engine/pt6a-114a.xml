@@ -48,17 +48,22 @@
   <!-- ==================== Constants ==================== -->
   <!-- TCDS A37CE (208B, PT6A-114A): takeoff and maximum continuous power, shp -->
   <property value="675.0">powerplant/param/shp-flat-rating-hp</property>
-  <!-- Estimate: sea-level-static ISA thermodynamic (ITT-limited) power, shp; set by
-       tools/propeller_tables.py so that the limit is 560 shp at 15,000 ft ISA, 142 KTAS -->
-  <property value="911.4">powerplant/param/thermo-power-ref-hp</property>
+  <!-- Fitted: sea-level-static ISA thermodynamic (ITT-limited) power, shp, with the
+       installed efficiency below, to the 208B's published climb, cruise and ceiling
+       (tools/performance_fit.py; 577 shp at 15,000 ft ISA, 142 KTAS) -->
+  <property value="939.0">powerplant/param/thermo-power-ref-hp</property>
   <!-- Estimate: flight-idle power as a fraction of the thermodynamic power
        (50 shp at sea-level-static ISA), = 50 / thermo-power-ref-hp -->
-  <property value="0.054861">powerplant/param/idle-power-fraction</property>
+  <property value="0.053248">powerplant/param/idle-power-fraction</property>
   <!-- Propeller lever range: 1600 rpm (lever 0) to 1900 rpm (lever 1, TCDS A37CE maximum) -->
   <property value="1600.0">powerplant/param/prop-rpm-min</property>
   <property value="300.0">powerplant/param/prop-rpm-range</property>
   <!-- McCauley three-blade propeller, 106 in diameter (208B), ft = 106/12 -->
   <property value="8.833333333333">powerplant/param/prop-diameter-ft</property>
+  <!-- Fitted (tools/performance_fit.py): installed propulsive efficiency, the governed
+       thrust over the isolated propeller table's (slipstream scrubbing of the cowl, pod,
+       nose gear and fuselage; docs/powerplant.md) -->
+  <property value="0.913">powerplant/param/installed-efficiency</property>
   <!-- Estimate: residual jet thrust along the thrust line per shaft hp, lbf/shp
        (54 lbf at 675 shp); see docs/powerplant.md -->
   <property value="0.08">powerplant/param/jet-thrust-lbf-per-hp</property>
@@ -118,7 +123,7 @@
   <property value="0.5">powerplant/param/beta-rate-per-s</property>
   <property value="0.5">powerplant/param/beta-zero-thrust-norm</property>
   <property value="0.6">powerplant/param/reverse-power-fraction</property>
-  <property value="0.549143">powerplant/param/reverse-thrust-factor</property>
+  <property value="0.501365">powerplant/param/reverse-thrust-factor</property>
 
   <!-- 10 Hz (execrate 12 at JSBSim's 120 Hz) in flight, and at every trim or
        linearization evaluation (JSBSim runs every channel while trimming): the thrust
@@ -654,7 +659,8 @@
     </fcs_function>
 
     <fcs_function name="powerplant/prop-efficiency">
-      <description>Propeller efficiency eta = CT J / Cp (0 at J = 0, and where no power is absorbed)</description>
+      <description>Installed propeller efficiency eta = eta_installed CT J / Cp, thrust power
+        over shaft power (0 at J = 0, and where no power is absorbed)</description>
       <function>
         <ifthen>
           <gt>
@@ -663,6 +669,7 @@
           </gt>
           <quotient>
             <product>
+              <p>powerplant/param/installed-efficiency</p>
               <p>powerplant/thrust-coefficient</p>
               <p>powerplant/advance-ratio</p>
             </product>
@@ -674,9 +681,11 @@
     </fcs_function>
 
     <fcs_function name="powerplant/governed-thrust-lbs">
-      <description>Thrust of the propeller in its governed (forward) range, lbf: CT rho n^2 D^4</description>
+      <description>Thrust of the propeller in its governed (forward) range, installed, lbf:
+        eta_installed CT rho n^2 D^4</description>
       <function>
         <product>
+          <p>powerplant/param/installed-efficiency</p>
           <p>powerplant/thrust-coefficient</p>
           <p>atmosphere/rho-slugs_ft3</p>
           <pow>

@@ -136,6 +136,7 @@ def _script_text(c: Case, t: TrimResult) -> str:
         climb_pilot_start_sec=c.climb_pilot_start_sec,
         duration_sec=c.duration_sec,
         output=f"{c.name}.csv",
+        fuel_burn=False,  # the paper's cases hold the weight (its linear models are at one weight)
     )
 
 

@@ -411,6 +411,13 @@ def _fastest_level(
         # one; just below it the level trim's power lever is off its stop.
         upper = v - CRUISE_TOLERANCE_KTS
         if excess(upper) < 0.0:
+            if excess(lo) < 0.0:
+                raise TrimError(
+                    f"no level flight at {power_fraction:g} of the ITT-limited power at {altitude_ft:.0f} ft: "
+                    f"it needs more even at {lo:.0f} KTAS",
+                    {"altitude_ft": altitude_ft, "airspeed_kts": lo, "power_fraction": power_fraction},
+                    {},
+                )
             v = brentq(excess, lo, upper, xtol=CRUISE_TOLERANCE_KTS)
     result = (
         _level_trim(model, altitude_ft, v, weight_lbs, cg_fraction)

@@ -150,12 +150,25 @@ WEIGHT = _output("inertia/weight-lbs", "lbf", "airplane weight", _LOADING)
 CG_X = _output("inertia/cg-x-in", "in", "CG station", _LOADING)
 IYY = _output("inertia/iyy-slugs_ft2", "slug ft^2", "pitch inertia about the CG", _LOADING)
 EMPTY_WEIGHT = _output("inertia/empty-weight-lbs", "lbf", "empty weight", "aircraft/c208b/c208b.xml")
-FUEL_LBS = _output("loading/fuel-lbs", "lbf", "fuel in both tanks (as of the last evaluation)", "the tank contents")
+FUEL_LBS = _output(
+    "loading/fuel-lbs",
+    "lbf",
+    "fuel as loaded: both tanks and the fuel burned since (last evaluation)",
+    "the tank contents",
+)
 # Capacity 1122 lb each (aircraft/c208b/c208b.xml).
 TANK_CONTENTS = (
     _input("propulsion/tank[0]/contents-lbs", "lbf", "fuel in the left wing tank", 0.0, 1122.0),
     _input("propulsion/tank[1]/contents-lbs", "lbf", "fuel in the right wing tank", 0.0, 1122.0),
 )
+# Fuel burn (systems/c208b-loading.xml): on in free flight, off in the paper's cases.
+FUEL_BURN_ENABLED = _input(
+    "propulsion/fuel-burn-enabled", "bool", "1 burns the fuel flow from the tanks, 0 holds the weight", 0, 1, True
+)
+FUEL_USED = _output(
+    "propulsion/engine[0]/fuel-used-lbs", "lbf", "fuel burned since the start", "propulsion/fuel-burn-enabled"
+)
+FUEL_EXHAUSTED = _output("propulsion/fuel-exhausted", "bool", "1 when both tanks are empty", "the tank contents")
 ALTITUDE = _output("position/h-sl-ft", "ft", "altitude above sea level", "ic/h-sl-ft")
 TRUE_AIRSPEED_FPS = _output("velocities/vt-fps", "ft/s", "true airspeed", "ic/vt-fps")
 TRUE_AIRSPEED_KTS = _output("velocities/vtrue-kts", "kn", "true airspeed", "ic/vt-fps")

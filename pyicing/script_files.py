@@ -76,18 +76,22 @@ def flight_script_text(
     output: str,
     written_by: str = "pyicing generate",
     extra: dict[str, float] | None = None,
+    fuel_burn: bool = True,
 ) -> str:
     """A JSBSim script flying trim point ``t`` from the reset file ``reset`` (a name in
     the aircraft's folder, or an absolute path): the trim's loading and controls, the
     ice, the climb pilot and the pilot input as ``<run>`` properties (each the exact
     double), then ``extra`` ones, for ``duration_sec``, its output :data:`COLUMNS` at
     :data:`OUTPUT_RATE_HZ` into ``output``. ``description`` must not hold "--" (XML).
+    ``fuel_burn`` False holds the weight (the paper's cases); True burns the fuel flow, as
+    the model does in free flight.
     """
     props = {
         P.GROSS_WEIGHT.name: t.weight_lbs,
         P.CG_FRACTION.name: t.cg_fraction,
         P.ELEVATOR_CMD.name: t.elevator_cmd_norm,
         P.THROTTLE_CMD.name: t.throttle_norm,
+        P.FUEL_BURN_ENABLED.name: 1.0 if fuel_burn else 0.0,
         **icing.properties(),
         P.CLIMB_PILOT_ENGAGE.name: 1.0 if climb_pilot else 0.0,
         P.CLIMB_PILOT_START.name: climb_pilot_start_sec,

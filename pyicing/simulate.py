@@ -52,6 +52,7 @@ _SET_BY_ARGUMENTS = frozenset(
         P.THROTTLE_CMD.name,
         P.CLIMB_PILOT_ENGAGE.name,
         P.CLIMB_PILOT_START.name,
+        P.FUEL_BURN_ENABLED.name,
         P.CLIMB_PILOT_TARGET.name,
         P.INPUT_SHAPE.name,
         P.INPUT_AMPLITUDE.name,
@@ -122,7 +123,7 @@ def _checked_properties(properties) -> dict[str, float]:
     if own:
         raise ValueError(
             f"properties {own} are set by simulate from its arguments: the start (trim: loading, controls, "
-            "initial conditions), inputs=, icing= and climb_pilot="
+            "initial conditions), inputs=, icing=, climb_pilot= and fuel_burn="
         )
     model = C208B()
     return {str(name): model.check_write(str(name), value) for name, value in properties.items()}
@@ -155,6 +156,7 @@ def simulate(
     *,
     climb_pilot: bool | None = None,
     climb_pilot_start_sec: float | None = None,
+    fuel_burn: bool | None = None,
     properties: Mapping[str, float] | None = None,
     strict: bool = False,
 ) -> pd.DataFrame:
@@ -193,6 +195,10 @@ def simulate(
     climb_pilot_start_sec : float, optional
         When the climb pilot starts holding airspeed (case 3: after the overshoot).
         Default: a case's; 0 from a trim.
+    fuel_burn : bool, optional
+        Burn the powerplant's fuel flow from the tanks, so that the weight falls, as the
+        model does in free flight (``propulsion/fuel-burn-enabled``). Default: off for a
+        case (the paper's cases hold the weight), on from a trim.
     properties : dict, optional
         Other inputs of the model to set before the flight (wind, ``icing/f-ice/*``, ...),
         each through the model's one write check: a name the model does not define, or
@@ -210,7 +216,7 @@ def simulate(
         (:data:`UNITLESS_COLUMNS` have none). ``attrs``: ``case`` (the case's name, or
         None), ``icing`` (flown, a plain dict), ``trim`` (the start: its ``request``,
         trimmed ``values``, ``icing`` and ``case``, plain dicts), ``inputs``,
-        ``climb_pilot``, ``duration_sec``, ``properties``, ``provenance``
+        ``climb_pilot``, ``fuel_burn``, ``duration_sec``, ``properties``, ``provenance``
         (:func:`pyicing.provenance.provenance` of this call) and ``envelope``.
 
     Raises
@@ -251,6 +257,8 @@ def simulate(
         if isinstance(climb_pilot_start_sec, bool) or not isinstance(climb_pilot_start_sec, int | float):
             raise ValueError(f"climb_pilot_start_sec must be a number of seconds, got {climb_pilot_start_sec!r}")
         climb_pilot_start_sec = P.CLIMB_PILOT_START.check(climb_pilot_start_sec)
+    if fuel_burn is not None and not isinstance(fuel_burn, bool):
+        raise ValueError(f"fuel_burn must be True, False or None, got {fuel_burn!r}")
     if the_case is not None:
         duration = the_case.duration_sec if duration_sec is None else _positive_seconds("duration_sec", duration_sec)
         if duration > the_case.duration_sec:
@@ -263,11 +271,13 @@ def simulate(
     extra = _checked_properties(properties)
 
     if the_case is not None:
-        return _fly_case(the_case, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, extra, strict)
-    return _fly_trim(start, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, extra, strict)
+        burn = False if fuel_burn is None else fuel_burn
+        return _fly_case(the_case, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, burn, extra, strict)
+    burn = True if fuel_burn is None else fuel_burn
+    return _fly_trim(start, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, burn, extra, strict)
 
 
-def _fly_case(c, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, extra, strict) -> pd.DataFrame:
+def _fly_case(c, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, burn, extra, strict) -> pd.DataFrame:
     """A case's committed script, with the arguments given written over its own."""
     t = trim_case(c)
     flown_icing = c.icing if icing is None else icing
@@ -285,6 +295,8 @@ def _fly_case(c, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, ext
             overrides[P.CLIMB_PILOT_TARGET.name] = _climb_target_kcas(t)
     if climb_pilot_start_sec is not None:
         overrides[P.CLIMB_PILOT_START.name] = climb_pilot_start_sec
+    if burn:  # the case's script holds the weight
+        overrides[P.FUEL_BURN_ENABLED.name] = 1.0
     overrides.update(extra)
     each_step = flown_inputs.each_step() if isinstance(flown_inputs, ElevatorTable) else None
     data = run_script(
@@ -295,10 +307,10 @@ def _fly_case(c, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, ext
         strict=strict,
     )
     script = {"script": c.script, "script_sha256": file_sha256(jsbsim_root() / c.script)}
-    return _framed(data, c.name, t, flown_icing, flown_inputs, engaged, pilot_start, duration, extra, script)
+    return _framed(data, c.name, t, flown_icing, flown_inputs, engaged, pilot_start, burn, duration, extra, script)
 
 
-def _fly_trim(start, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, extra, strict) -> pd.DataFrame:
+def _fly_trim(start, pilot, duration, icing, climb_pilot, climb_pilot_start_sec, burn, extra, strict) -> pd.DataFrame:
     """A trim, flown from a script and reset file written for it (as the cases' are)."""
     if isinstance(start, TrimRequest):
         flown_icing = Icing() if icing is None else icing
@@ -335,6 +347,7 @@ def _fly_trim(start, pilot, duration, icing, climb_pilot, climb_pilot_start_sec,
             output="simulate.csv",
             written_by="pyicing.simulate",
             extra=script_extra,
+            fuel_burn=burn,
         )
         script.write_text(text, encoding="utf-8")
         data = run_script(
@@ -344,16 +357,17 @@ def _fly_trim(start, pilot, duration, icing, climb_pilot, climb_pilot_start_sec,
             strict=strict,
         )
     origin = {"script": "written by pyicing.simulate from the trim"}
-    return _framed(data, None, t, flown_icing, flown_inputs, engaged, pilot_start, duration, extra, origin)
+    return _framed(data, None, t, flown_icing, flown_inputs, engaged, pilot_start, burn, duration, extra, origin)
 
 
-def _framed(data, case_name, t, icing, inputs, engaged, pilot_start, duration, extra, origin) -> pd.DataFrame:
+def _framed(data, case_name, t, icing, inputs, engaged, pilot_start, burn, duration, extra, origin) -> pd.DataFrame:
     described = {
         "case": case_name,
         "icing": icing.as_dict(),
         "trim": trim_attrs(t),
         "inputs": input_attrs(inputs),
         "climb_pilot": {"engaged": engaged, "start_time_sec": pilot_start},
+        "fuel_burn": burn,
         "duration_sec": duration,
         "properties": dict(extra),
     }

@@ -2,8 +2,8 @@
 <!--
   Case 3, fully iced: the same overshoot.
   Written by pyicing generate from the model's trim
-  (8704 lb at 0.340 cbar, alpha 5.4011 deg,
-  power lever 0.765976, rate of climb 37.56 ft/min).
+  (8704 lb at 0.340 cbar, alpha 5.3986 deg,
+  power lever 0.846194, rate of climb 31.36 ft/min).
   Run from the repository root: jsbsim with root . and this script.
 -->
 <runscript xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -14,8 +14,9 @@
   <run start="0.0" end="100.0" dt="0.008333333333333333">
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
-    <property value="-0.028220997135544528">fcs/elevator-cmd-norm</property>
-    <property value="0.765975975040441">fcs/throttle-cmd-norm</property>
+    <property value="-0.02810302789642611">fcs/elevator-cmd-norm</property>
+    <property value="0.8461936375722197">fcs/throttle-cmd-norm</property>
+    <property value="0.0">propulsion/fuel-burn-enabled</property>
     <property value="1.0">icing/wing/severity-final</property>
     <property value="0.0">icing/wing/onset-time-sec</property>
     <property value="0.0">icing/wing/transient-time-sec</property>

@@ -2,8 +2,8 @@
 <!--
   Verification elevator singlet at FC1 (Table 2): -2 deg (nose up) for 1 s at t = 5 s, 60 s, level.
   Written by pyicing generate from the model's trim
-  (7591 lb at 0.291 cbar, alpha 6.5393 deg,
-  power lever 0.314204, rate of climb 0.00 ft/min).
+  (7591 lb at 0.291 cbar, alpha 6.5366 deg,
+  power lever 0.361645, rate of climb 0.00 ft/min).
   Run from the repository root: jsbsim with root . and this script.
 -->
 <runscript xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -14,8 +14,9 @@
   <run start="0.0" end="60.0" dt="0.008333333333333333">
     <property value="7591.0">loading/gross-weight-lbs</property>
     <property value="0.291">loading/cg-fraction-mac</property>
-    <property value="-0.11675835814954472">fcs/elevator-cmd-norm</property>
-    <property value="0.31420422787263896">fcs/throttle-cmd-norm</property>
+    <property value="-0.11663354266726855">fcs/elevator-cmd-norm</property>
+    <property value="0.3616447077335968">fcs/throttle-cmd-norm</property>
+    <property value="0.0">propulsion/fuel-burn-enabled</property>
     <property value="0.0">icing/wing/severity-final</property>
     <property value="0.0">icing/wing/onset-time-sec</property>
     <property value="0.0">icing/wing/transient-time-sec</property>

@@ -8,14 +8,17 @@
   Fuel: the wing tanks are point masses 1 and 2 of c208b.xml (not JSBSim tanks, which
   JSBSim before 1.2.0, FlightGear 2020.3's included, rejects in an aircraft without a
   JSBSim engine). Their contents are the properties propulsion/tank[0]/contents-lbs and
-  propulsion/tank[1]/contents-lbs, declared here; the Fuel channel copies them into the
-  point masses' weights every frame, as JSBSim's tanks took effect at once.
+  propulsion/tank[1]/contents-lbs, declared here; the Fuel channel burns the fuel flow from
+  them (propulsion/fuel-burn-enabled, 1 by default) and copies them into the point masses'
+  weights every frame, as JSBSim's tanks took effect at once. The loading's gross weight
+  is the weight at loading: the payload stays what was loaded while the fuel burns
+  (propulsion/engine[0]/fuel-used-lbs counts what has been burned).
 
   Constants (their sources are in c208b.xml's mass_balance and pyicing/derivation.py,
   MassModel): empty weight 4900 lb at x = 186.0 in; tanks at x = 203.8 in; leading
   edge of the reference chord at x = 177.6 in; reference chord 64.28 in (5.3566 ft).
 
-  payload weight  = W - W_empty - W_fuel
+  payload weight  = W - W_empty - W_fuel        (W_fuel as loaded: tanks + fuel used)
   payload station = (W x_cg - W_empty x_empty - W_fuel x_fuel) / payload weight
   x_cg            = 177.6 + cg_fraction * 64.28
 
@@ -33,8 +36,101 @@
   <!-- The wing tanks' contents (lb); 500 each, as c208b.xml's fuel point masses. -->
   <property value="500.0">propulsion/tank[0]/contents-lbs</property>
   <property value="500.0">propulsion/tank[1]/contents-lbs</property>
+  <!-- Fuel burn on (1, free flight) or off (0, the weight held: the paper's cases). -->
+  <property value="1">propulsion/fuel-burn-enabled</property>
+  <!-- Fuel burned since the start (JSBSim's engine name; reset it with the loading). -->
+  <property value="0.0">propulsion/engine[0]/fuel-used-lbs</property>
 
   <channel name="Fuel">
+    <!--
+      Fuel burn: the powerplant's fuel flow drawn from both tanks in proportion to their
+      contents (they empty together), over JSBSim's time step simulation/dt. That step is 0
+      while JSBSim or pyicing trims (integration suspended), so trims and linearizations do
+      not burn fuel. Off (propulsion/fuel-burn-enabled 0) the weight is held, as in the
+      paper's cases, whose scripts switch it off. The engine does not flame out when the
+      tanks are empty; propulsion/fuel-exhausted says that they are.
+    -->
+    <fcs_function name="propulsion/fuel-total-lbs">
+      <function>
+        <sum>
+          <property>propulsion/tank[0]/contents-lbs</property>
+          <property>propulsion/tank[1]/contents-lbs</property>
+        </sum>
+      </function>
+    </fcs_function>
+    <fcs_function name="propulsion/fuel-burn-step-lbs">
+      <function>
+        <min>
+          <property>propulsion/fuel-total-lbs</property>
+          <product>
+            <property>propulsion/fuel-burn-enabled</property>
+            <property>powerplant/fuel-flow-pps</property>
+            <property>simulation/dt</property>
+          </product>
+        </min>
+      </function>
+    </fcs_function>
+    <fcs_function name="propulsion/tank[0]/burned-contents-lbs">
+      <function>
+        <ifthen>
+          <gt>
+            <property>propulsion/fuel-burn-step-lbs</property>
+            <value> 0.0 </value>
+          </gt>
+          <product>
+            <property>propulsion/tank[0]/contents-lbs</property>
+            <difference>
+              <value> 1.0 </value>
+              <quotient>
+                <property>propulsion/fuel-burn-step-lbs</property>
+                <property>propulsion/fuel-total-lbs</property>
+              </quotient>
+            </difference>
+          </product>
+          <property>propulsion/tank[0]/contents-lbs</property>
+        </ifthen>
+      </function>
+      <output>propulsion/tank[0]/contents-lbs</output>
+    </fcs_function>
+    <fcs_function name="propulsion/tank[1]/burned-contents-lbs">
+      <function>
+        <ifthen>
+          <gt>
+            <property>propulsion/fuel-burn-step-lbs</property>
+            <value> 0.0 </value>
+          </gt>
+          <product>
+            <property>propulsion/tank[1]/contents-lbs</property>
+            <difference>
+              <value> 1.0 </value>
+              <quotient>
+                <property>propulsion/fuel-burn-step-lbs</property>
+                <property>propulsion/fuel-total-lbs</property>
+              </quotient>
+            </difference>
+          </product>
+          <property>propulsion/tank[1]/contents-lbs</property>
+        </ifthen>
+      </function>
+      <output>propulsion/tank[1]/contents-lbs</output>
+    </fcs_function>
+    <fcs_function name="propulsion/fuel-used-sum-lbs">
+      <function>
+        <sum>
+          <property>propulsion/engine[0]/fuel-used-lbs</property>
+          <property>propulsion/fuel-burn-step-lbs</property>
+        </sum>
+      </function>
+      <output>propulsion/engine[0]/fuel-used-lbs</output>
+    </fcs_function>
+    <fcs_function name="propulsion/fuel-exhausted">
+      <function>
+        <le>
+          <property>propulsion/fuel-total-lbs</property>
+          <value> 0.0 </value>
+        </le>
+      </function>
+    </fcs_function>
     <fcs_function name="loading/left-wing-fuel-lbs">
       <function>
         <property>propulsion/tank[0]/contents-lbs</property>
@@ -50,12 +146,15 @@
   </channel>
 
   <channel name="Loading" execrate="12">
-    <!-- Both wing tanks. -->
+    <!-- The fuel as loaded: both wing tanks and what has been burned since, so that the
+         payload stays what the loading put aboard while the fuel burns (the gross weight
+         asked is the weight at loading; inertia/weight-lbs falls as the fuel burns). -->
     <fcs_function name="loading/fuel-lbs">
       <function>
         <sum>
           <property>propulsion/tank[0]/contents-lbs</property>
           <property>propulsion/tank[1]/contents-lbs</property>
+          <property>propulsion/engine[0]/fuel-used-lbs</property>
         </sum>
       </function>
     </fcs_function>

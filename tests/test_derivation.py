@@ -105,6 +105,15 @@ def test_xml_drag_terms_are_the_derivations(xml, adopted):
     assert k == pytest.approx(_sig4(adopted.induced_drag_factor), rel=1e-9)
 
 
+def test_xml_pod_drag_is_the_buildup(xml):
+    """The cargo pod's zero-lift drag in the XML is pyicing.pod's buildup, to its printed
+    five decimals (tests/test_pod.py checks the buildup's formulas)."""
+    from pyicing.pod import pod_drag
+
+    (cd0_pod,) = _values(xml, "aero/coefficient/CD0_pod_wf")
+    assert cd0_pod == pytest.approx(round(pod_drag().delta_cd0, 5), abs=1e-12)
+
+
 def test_xml_mass_properties_are_the_derivations(xml, adopted):
     inertias = empty_inertias(adopted)
     for tag, key in (("ixx", "ixx"), ("iyy", "iyy"), ("izz", "izz")):

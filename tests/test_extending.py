@@ -97,12 +97,12 @@ LEVEL_POWER = Study(
 
 
 def test_a_new_study_runs_resumes_and_is_keyed_on_the_generic_store(tmp_path):
-    points = [SpeedPoint(v) for v in (100.0, 120.0, 140.0)]
+    points = [SpeedPoint(v) for v in (100.0, 115.0, 130.0)]
     first = run_study(LEVEL_POWER, points, {"altitude": "table3"}, tmp_path, workers=1)
     # Physics, not our output: beyond the minimum-power speed the power for level flight
-    # grows with speed. The model's level trims at 90-140 KCAS fit CD = 0.037 + 0.043 CL^2,
+    # grows with speed. The model's level trims fit CD = 0.039 + 0.043 CL^2 (docs/model.md),
     # whose minimum power is at CL = sqrt(3 CD0 / k) = 1.6; 100 KCAS flies at CL 0.91, so
-    # the lever rises monotonically from 100 to 140 KCAS.
+    # the lever rises monotonically from 100 to 130 KCAS (near the top speed at 15,000 ft).
     levers = first.table.set_index("airspeed_kcas")["power_lever"]
     assert levers.is_monotonic_increasing and all(0.0 < v < 1.0 for v in levers)
     assert sorted(first.computed) == sorted(p.key for p in points)

@@ -124,6 +124,15 @@ def test_full_ice_leaves_the_alpha_per_elevator_and_lowers_the_flight_path_respo
     assert _ratio(linear_by_icing, "full", "Z_alpha") == pytest.approx(0.90, abs=0.01)
 
 
+def _drag_components() -> list[str]:
+    """The drag axis's functions, read from the XML (so that a new term is covered), by the
+    name after aero/coefficient/; each must name its surface (_wf or _ht)."""
+    tree = etree.parse(str(REPO / "aircraft" / "c208b" / "c208b.xml"))
+    names = [f.get("name").removeprefix("aero/coefficient/") for f in tree.iterfind(".//axis[@name='DRAG']/function")]
+    assert names and all(n.endswith(("_wf", "_ht")) for n in names), names
+    return names
+
+
 @pytest.mark.parametrize(("wing", "tail"), [(1.0, 1.0), (1.0, 0.0), (0.0, 1.0), (0.7, 0.4)])
 def test_drag_rises_15_percent_shared_by_the_components(model, wing, tail):
     """Section VI: +15 % total drag when fully iced, shared by each component's drag.
@@ -131,10 +140,7 @@ def test_drag_rises_15_percent_shared_by_the_components(model, wing, tail):
     stays the same at the fixed state, isolating the drag increment."""
     trim(model, **conditions.condition("table3"))
     model.evaluate()
-    components = {
-        name: model.get(f"aero/coefficient/{name}")
-        for name in ("CD0_wf", "CDi_wf", "CDbeta_wf", "CDflap_wf", "CDstall_wf", "CD0_ht", "CDde_ht")
-    }
+    components = {name: model.get(f"aero/coefficient/{name}") for name in _drag_components()}
     wing_drag = sum(v for k, v in components.items() if k.endswith("_wf"))
     tail_drag = sum(v for k, v in components.items() if k.endswith("_ht"))
     clean_cd = model.get(P.CD)

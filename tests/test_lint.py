@@ -8,6 +8,7 @@ each message claims is checked on JSBSim itself at the end.
 from __future__ import annotations
 
 import argparse
+import re
 import tempfile
 from pathlib import Path
 
@@ -238,7 +239,8 @@ def test_power_lever_beyond_its_travel(tmp_path, c208b):
     if not hasattr(C208B, "check_write"):
         pytest.skip("C208B.check_write (the model's bounds) is not there yet")
     # Physics: the power lever runs from flight idle (0) to maximum power (1); 5 is no position of it.
-    path, line = _variant(tmp_path, 'value="0.765975975040441"', 'value="5.0"')
+    (lever,) = re.findall(r'value="([^"]+)">fcs/throttle-cmd-norm<', DOUBLET_TEXT)  # the trimmed lever
+    path, line = _variant(tmp_path, f'value="{lever}"', 'value="5.0"')
     problem = _one(lint_script(path, model=c208b))
     assert (problem.line, problem.element, problem.property) == (line, "run/property", "fcs/throttle-cmd-norm")
     with pytest.raises(OutOfBoundsError) as refused:

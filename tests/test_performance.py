@@ -38,10 +38,13 @@ POH = perf.poh()
 #   Earth at latitude 0 (0.35 % less effective gravity, about 0.7 % of the climb rate); 5 for
 #   the climb speed (the POH flies its schedule, the model its best speed: the optimum is flat
 #   within a few ft/min for +/-5 kn).
-# * maximum cruise speed: 0.5 rounding; the maximum cruise power, not published in the
-#   sources here, is the model's ITT-limited power times 0.93 +/- 0.02 (poh_reference.toml,
-#   docs/performance.md): +/-1.4 kn at 10,000 ft and +/-2.3 kn at 20,000 ft on the model;
-#   0.5 for the CG and the Earth. So 2.5 kn at 10,000 ft and 3.5 kn at 20,000 ft.
+# * maximum cruise speed: 0.5 rounding; 0.5 for the CG and the Earth; the maximum cruise
+#   power, not published in the sources here, is taken as the model's one power rating
+#   (cruise_power_fraction 1.0 in poh_reference.toml, docs/performance.md "Maximum cruise
+#   power"): at 10,000 ft that is the 1865 ft-lbf torque limit either way (the POH's cruise
+#   torque is set to its gauge's 10-20 ft-lbf, about 0.5 kn), 1.5 kn in all; at 20,000 ft
+#   the ITT limits it, and the POH's 25 C lower cruise ITT could make it up to 7 % less
+#   (4.5 kn on the model): 2.5 kn is kept for it, 3.5 kn in all.
 # * service ceiling, 500 ft: 50 rounding; the climb's 25 ft/min carried up to the ceiling,
 #   where the model's best climb rate falls 0.057 ft/min per ft (252 ft/min at 22,000 ft,
 #   138 at 24,000): 440 ft.
@@ -49,7 +52,7 @@ TOLERANCE = {
     "stall_flaps_up": 1.5,
     "stall_flaps_full": 1.5,
     "max_rate_of_climb_sea_level": 25.0,
-    "max_cruise_10000_ft": 2.5,
+    "max_cruise_10000_ft": 1.5,
     "max_cruise_20000_ft": 3.5,
     "service_ceiling": 500.0,
 }
@@ -59,14 +62,11 @@ TOLERANCE = {
 MISSES = {
     "stall_flaps_full": "measured 63.0 KCAS against 61: the flap lift increment (an estimate, CLflap_wf 0.85 at "
     "30 deg) gives CLmax 2.32 with full flap; 61 KCAS needs 2.47 (+0.15)",
-    "max_rate_of_climb_sea_level": "measured 1099 ft/min at 98 KCAS against 925: +174 ft/min is 46 thrust hp "
-    "(150 lbf) at 675 shp; no drag the cruise figures allow closes it: an installed propulsive efficiency "
-    "about 9 % below the propeller table's does (docs/performance.md)",
-    "max_cruise_10000_ft": "measured 181.6 KTAS at 634 shp against 175: the model lacks the cargo pod's drag "
-    "(about 21 counts by a component buildup) and its propulsive efficiency is high (docs/performance.md)",
-    "service_ceiling": "measured 24,670 ft against 22,800: the same excess of climb power as at sea level "
-    "(docs/performance.md)",
 }
+# The climb, the two cruise speeds and the ceiling are met by a fit of two powerplant constants
+# (tools/performance_fit.py: the installed efficiency and the ITT-limited power) with the drag
+# fixed beforehand (the Appendix's polar and the pod's buildup): four figures, two parameters,
+# so these tests can fail; the stall speeds and the Appendix comparison are not fitted at all.
 
 # Bounds of a test where a search must land (the model's own, not the POH's): a stall at
 # the XML's clean stall angle within the bisection's resolution.
@@ -110,7 +110,7 @@ def test_the_published_figures_carry_their_source_and_condition():
     assert c.weight_lbs == 8750.0 and c.delta_t_isa_r == 0.0
     # The ratings the cruise power is built from: TCDS A37CE's ITT limits, cruise below climb.
     assert c.max_cruise_itt_c < c.max_climb_itt_c
-    assert 0.0 < c.cruise_power_fraction < 1.0
+    assert 0.0 < c.cruise_power_fraction <= 1.0
 
 
 @pytest.mark.parametrize(
@@ -187,14 +187,28 @@ def test_the_best_climb_is_a_maximum_over_airspeed():
 def test_the_cruise_is_level_at_the_maximum_cruise_power(altitude_ft):
     model = C208B()
     cruise = perf.max_cruise_speed(model, altitude_ft=altitude_ft)
-    assert cruise.trim.gamma_deg == pytest.approx(0.0, abs=1e-9)
+    # Level: at full power the speed is where the climb rate crosses zero, found to 0.01 kn;
+    # at about 50 ft/min per kn that is 0.5 ft/min, 0.002 deg of flight path at 175 KTAS.
+    assert cruise.trim.gamma_deg == pytest.approx(0.0, abs=0.005)
     # Its power is the cruise rating at that state, read back from the powerplant.
     assert cruise.power_hp == pytest.approx(perf.cruise_power_hp(model), abs=0.5)
-    assert cruise.power_hp < model.get(P.SHAFT_POWER_AVAILABLE)
-    # At full power the same search gives the faster maximum level speed, at the stop.
+    assert cruise.power_hp <= model.get(P.SHAFT_POWER_AVAILABLE) + 0.5
+    # With the cruise rating equal to the model's power rating (the TOML's 1.0), the maximum
+    # level speed at full power is the same speed; a lower rating is slower.
     full = perf.max_level_speed(model, altitude_ft=altitude_ft)
     assert full.trim.throttle_norm == 1.0 and abs(full.trim.rate_of_climb_fpm) < 1.0
-    assert full.true_airspeed_kts > cruise.true_airspeed_kts
+    assert full.true_airspeed_kts == pytest.approx(cruise.true_airspeed_kts, abs=2 * perf.CRUISE_TOLERANCE_KTS)
+    lower = perf.max_cruise_speed(model, altitude_ft=altitude_ft, power_fraction=0.85)
+    assert lower.power_hp < cruise.power_hp and lower.true_airspeed_kts < cruise.true_airspeed_kts
+
+
+def test_a_cruise_power_too_low_for_level_flight_is_one_clear_error():
+    # 0.3 of the ITT-limited power at 20,000 ft is about 145 shp. Level flight needs at least
+    # the minimum power: with the polar CD = 0.039 + 0.043 CL^2 at CL = sqrt(3 CD0/K) = 1.6,
+    # 8750 lb and 20,000 ft ISA (0.001267 slug/ft^3) that is 176 ft/s and 817 lbf of drag,
+    # 261 thrust hp: more than 145 shp gives at any propeller efficiency.
+    with pytest.raises(TrimError, match=r"no level flight at 0\.3 of the ITT-limited power at 20000 ft"):
+        perf.max_cruise_speed(C208B(), altitude_ft=20_000.0, power_fraction=0.3)
 
 
 def test_the_service_ceiling_is_where_the_best_climb_is_100_ft_per_min():
@@ -242,7 +256,7 @@ def test_the_command_json_holds_each_figure_and_its_source(capsys, monkeypatch, 
 # The acceptance targets of the real-Super-Cargomaster work (at 8750 lb, ISA): stall speeds
 # within 3 KCAS, the sea-level maximum climb within 5 %, maximum cruise within 4 KTAS,
 # the service ceiling within 1,000 ft. Looser than TOLERANCE above (which is built from
-# the POH's rounding); the model misses three of them today, each for the reason in MISSES.
+# the POH's rounding); the model meets all of them.
 ACCEPTANCE = {
     "stall_flaps_up": lambda published: 3.0,
     "stall_flaps_full": lambda published: 3.0,
@@ -251,7 +265,7 @@ ACCEPTANCE = {
     "max_cruise_20000_ft": lambda published: 4.0,
     "service_ceiling": lambda published: 1000.0,
 }
-ACCEPTANCE_MISSES = ("max_rate_of_climb_sea_level", "max_cruise_10000_ft", "service_ceiling")
+ACCEPTANCE_MISSES: tuple[str, ...] = ()
 
 
 def _acceptance_param(key: str):

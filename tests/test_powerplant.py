@@ -358,7 +358,9 @@ def test_outputs_self_consistent(fdm, alt_ft, ktas, throttle, advance):
     assert r["thrust-lbs"] == pytest.approx(r["prop-thrust-lbs"] + r["jet-thrust-lbs"], rel=1e-12)
     assert r["advance-ratio"] == pytest.approx(v / (n * d), rel=1e-6)
     assert r["power-coefficient"] == pytest.approx(p / (rho * n**3 * d**5), rel=1e-6)
-    assert r["prop-thrust-lbs"] == pytest.approx(r["thrust-coefficient"] * rho * n**2 * d**4, rel=1e-6)
+    # The table's CT is the isolated propeller's; installed, the thrust is eta_installed times it.
+    installed = fdm["powerplant/param/installed-efficiency"]
+    assert r["prop-thrust-lbs"] == pytest.approx(installed * r["thrust-coefficient"] * rho * n**2 * d**4, rel=1e-6)
     # The JSBSim velocity is the commanded true airspeed (IC), to 1e-6.
     assert v == pytest.approx(ktas * FPS_PER_KT, rel=1e-6)
 
@@ -468,8 +470,8 @@ def _lever_history(fdm, seconds=60.0, seed=7):
 
 
 # Conditions: the paper's (Table 3 climb at 15,000 ft and 142 KTAS, the Appendix's FC1
-# at 4,631 ft and 102 KTAS), sea-level static and fast, high altitude; levers from the
-# cases' trims (0.314, 0.766, 1) to the edges of the lever ranges.
+# at 4,631 ft and 102 KTAS), sea-level static and fast, high altitude; levers inside their
+# travel (0.314 and 0.766 were the cases' trims before the drag and propeller fit) and at its edges.
 EXACT_POINTS = [
     (15000.0, 142.0, 0.765975975040441, 1.0),
     (15000.0, 142.0, 1.0, 1.0),

@@ -52,13 +52,20 @@ RPM_LBFT_PER_HP = 1.0 / HP_PER_LBFT_RPM  # 5252.113 ... (exact definition)
 #   specific work as constant gives power ~ delta/sqrt(theta).  Evaluated with
 #   inlet total conditions (isentropic ram, no inlet loss): delta_t/sqrt(theta_t)
 #   = delta/sqrt(theta) * (1 + 0.2 M^2)^(3.5 - 0.5).
-# P_ref (the sea-level-static ISA thermodynamic power) is not public.  It is set
-# so that at 15,000 ft ISA, 142 KTAS (about 113 KCAS, the 208B climb schedule),
-# the thermodynamic limit is THERMO_TARGET_HP, the middle of the 500-600 shp band
-# that 208B climb charts and pilots report there (engine ITT/torque limited).
-THERMO_CAL_ALT_FT = 15000.0
-THERMO_CAL_KTAS = 142.0
-THERMO_TARGET_HP = 560.0  # estimate, see above
+# P_ref (the sea-level-static ISA thermodynamic power) is not public.  It is fitted,
+# with INSTALLED_EFFICIENCY below, to the 208B's published climb, cruise and ceiling
+# figures by tools/performance_fit.py (docs/performance.md, "The fit"): 939 shp, which
+# gives 577 shp at 15,000 ft ISA, 142 KTAS (about 113 KCAS, the 208B climb schedule),
+# inside the 500-600 shp band that 208B climb charts and pilots report there.
+THERMO_POWER_REF_HP = 939.0  # fitted, see above
+
+# --- Installed propulsive efficiency: fitted (tools/performance_fit.py).  The thrust
+# table below is the isolated propeller's; installed, the slipstream scrubs the blunt
+# cowl, the cargo pod, the nose gear and the fuselage, and the cowl blocks the blade
+# roots.  The sea-level climb is at the 675 shp flat rating, so only thrust (or drag)
+# sets it: the published 925 ft/min needs the governed thrust x 0.913.  It multiplies
+# the governed (forward and windmilling) thrust, not the reverse or feathered thrust.
+INSTALLED_EFFICIENCY = 0.913  # fitted, see above
 
 # --- Flight idle: engineering estimate.  50 shp at sea-level static ISA (about
 # 140 ft-lbf at 1900 rpm, a few percent of the rating), lapsing with altitude like
@@ -206,10 +213,8 @@ def thermo_lapse(delta: float, theta: float, mach: float) -> float:
 
 
 def thermo_power_ref_hp() -> float:
-    """Sea-level-static thermodynamic power P_ref, rounded to 0.1 shp."""
-    atm = isa(THERMO_CAL_ALT_FT)
-    mach = THERMO_CAL_KTAS * FPS_PER_KT / atm["a_fps"]
-    return round(THERMO_TARGET_HP / thermo_lapse(atm["delta"], atm["theta"], mach), 1)
+    """Sea-level-static thermodynamic power P_ref (fitted, 0.1 shp)."""
+    return THERMO_POWER_REF_HP
 
 
 # ---------------------------------------------------------------------------
@@ -357,7 +362,7 @@ def reverse_thrust_factor(ct_printed: np.ndarray, p_ref: float, idle_fraction: f
     d = PROP_DIAMETER_FT
     p_ft_lbf_s = idle_fraction * p_ref * 550.0
     cp = p_ft_lbf_s / (RHO_SL * n**3 * d**5)
-    t_gov = bilinear(J_GRID, CP_GRID, ct_printed, 0.0, cp) * RHO_SL * n**2 * d**4
+    t_gov = INSTALLED_EFFICIENCY * bilinear(J_GRID, CP_GRID, ct_printed, 0.0, cp) * RHO_SL * n**2 * d**4
     t_ideal = (2.0 * RHO_SL * math.pi / 4.0 * d * d * p_ft_lbf_s**2) ** (1.0 / 3.0)
     w = BETA_ZERO_THRUST_NORM
     return (1.0 - w) / w * t_gov / t_ideal
@@ -391,6 +396,7 @@ def compute_tables() -> dict:
             "prop-rpm-min": PROP_RPM_MIN,
             "prop-rpm-range": PROP_RPM_MAX - PROP_RPM_MIN,
             "prop-diameter-ft": round(PROP_DIAMETER_FT, 12),
+            "installed-efficiency": INSTALLED_EFFICIENCY,
             "jet-thrust-lbf-per-hp": JET_THRUST_LBF_PER_SHP,
             "psfc-lb_hp_hr": PSFC_LB_PER_SHP_HR,
             "prop-disk-area-ft2": round(math.pi / 4.0 * PROP_DIAMETER_FT**2, 9),

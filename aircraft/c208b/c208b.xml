@@ -102,8 +102,9 @@
       JSBSim engine, and this one has none (docs/powerplant.md).
       systems/c208b-loading.xml copies propulsion/tank[0]/contents-lbs and
       propulsion/tank[1]/contents-lbs (declared there, default 500 lb: keep them equal to
-      the weights below) into these weights every frame.
-      Nothing burns fuel (the powerplant only publishes a fuel flow).
+      the weights below) into these weights every frame, and burns the powerplant's fuel
+      flow from them while propulsion/fuel-burn-enabled is 1 (the default; the paper's
+      cases set 0 and hold the weight).
     -->
     <pointmass name="left-wing-fuel">
       <weight unit="LBS"> 500.0 </weight>
@@ -579,6 +580,14 @@
         <product>
           <property>aero/qbar-area</property>
           <value> 0.03348 </value>
+          <property>icing/wing/k-CD</property>
+        </product>
+      </function>
+      <function name="aero/coefficient/CD0_pod_wf">
+        <description>Zero-lift drag of the underbelly cargo pod, 21 counts (component buildup, Raymer ch. 12; pyicing/pod.py, docs/performance.md)</description>
+        <product>
+          <property>aero/qbar-area</property>
+          <value> 0.00208 </value>
           <property>icing/wing/k-CD</property>
         </product>
       </function>

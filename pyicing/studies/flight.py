@@ -34,6 +34,7 @@ def trimmed(icing: Icing, airspeed_kcas: float, throttle: float, root: Path | No
     """A fresh model with ``icing``, trimmed in the Table 3 climb at ``throttle``."""
     model = C208B(root=root)
     icing.apply(model)
+    model.set(P.FUEL_BURN_ENABLED, 0)  # the paper's climb cases hold the weight, and so do their studies
     req = request(airspeed_kcas)
     req.pop("rate_of_climb_fpm", None)
     req["throttle"] = throttle
