@@ -149,6 +149,7 @@ def _cmd_linear(args: argparse.Namespace) -> int:
 
 def _cmd_derive(args: argparse.Namespace) -> int:
     from .derivation import adopt, empty_inertias
+    from .pod import pod_drag
 
     m = adopt()
     f1, f2 = m.implied
@@ -184,6 +185,10 @@ def _cmd_derive(args: argparse.Namespace) -> int:
     print(f"{'downwash gradient':<26}{m.geometry.downwash_gradient:>24.5g}")
     print("\nMass properties")
     for key, value in empty_inertias(m).items():
+        print(f"{key:<26}{value:>24.5g}")
+    pod = pod_drag()
+    print("\nCargo pod, component buildup at 175 KTAS, 10,000 ft (pyicing/pod.py; aero/coefficient/CD0_pod_wf)")
+    for key, value in pod.__dict__.items():
         print(f"{key:<26}{value:>24.5g}")
     return 0
 

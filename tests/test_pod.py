@@ -37,3 +37,11 @@ def test_the_pod_is_tens_of_counts():
     assert d.total_ft2 == pytest.approx(total, rel=1e-12)
     # the drag coefficient falls with the Reynolds number (a faster, lower flight)
     assert pod.pod_drag(0.0, 175.0).delta_cd0 < pod.pod_drag(0.0, 98.0).delta_cd0
+
+
+def test_pyicing_derive_prints_the_buildup(capsys):
+    from pyicing.cli import main
+
+    assert main(["derive"]) == 0
+    out = capsys.readouterr().out
+    assert "Cargo pod" in out and f"{pod.pod_drag().delta_cd0:.5g}" in out
