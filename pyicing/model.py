@@ -169,6 +169,8 @@ def writable_input(
     """
     if _is_directory(fdm, name):
         raise ReadOnlyPropertyError(f"{name!r} is a directory of properties, not a value")
+    if name in P.UNSERVED_JSBSIM_COMMANDS:
+        raise ReadOnlyPropertyError(f"{name!r}: {P.UNSERVED_JSBSIM_COMMANDS[name]}")
     interface = P.model_interface(Path(aircraft_xml).resolve())
     prop = P.BY_NAME.get(name)
     writable = fdm.get_property_manager().get_node(name).get_attribute(jsbsim.Attribute.WRITE)

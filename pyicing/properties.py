@@ -352,6 +352,19 @@ _CONTROLLED_BY_PREFIX = (
 )
 
 
+# JSBSim's own trim and linearization triggers, which this aircraft cannot serve: its
+# powerplant is a system, not a JSBSim engine (docs/powerplant.md). A write is refused with
+# the reason and what to use instead, before JSBSim is asked.
+UNSERVED_JSBSIM_COMMANDS = {
+    "simulation/do_linearization": "JSBSim's own linearization (FGLinearization) crashes the process on this "
+    "aircraft: it reads the first JSBSim engine's thruster unchecked, and the C208B's powerplant is a system, "
+    "not a JSBSim engine; linearize with `pyicing linear` or pyicing.linearize",
+    "simulation/do_simple_trim": "JSBSim's own trim does not move this aircraft's power lever (it reports a "
+    "throttle that the powerplant, a system rather than a JSBSim engine, never reads), so it trims only where the "
+    "power already fits; trim with `pyicing trim` (or fly from its reset files)",
+}
+
+
 def controlled_by(name: str) -> str:
     """What to set instead of the output ``name`` ("" when nothing is known)."""
     if name in BY_NAME and BY_NAME[name].controlled_by:

@@ -331,3 +331,31 @@ def test_errors_cross_a_process_boundary_whole(error):
 
     back = pickle.loads(pickle.dumps(error))
     assert type(back) is type(error) and str(back) == str(error) and vars(back) == vars(error)
+
+
+@pytest.mark.parametrize(
+    ("name", "instead"),
+    [("simulation/do_linearization", "pyicing linear"), ("simulation/do_simple_trim", "pyicing trim")],
+)
+def test_jsbsims_own_trim_and_linearization_are_refused_with_the_reason(name, instead):
+    with pytest.raises(ReadOnlyPropertyError, match=instead) as refused:
+        C208B().set(name, 1.0)
+    assert "a system" in str(refused.value) and "JSBSim engine" in str(refused.value)  # the reason
+
+
+def test_jsbsims_own_linearization_still_crashes_on_an_aircraft_without_an_engine():
+    """The reason the refusal above gives, checked: FGLinearization dies with SIGSEGV on the
+    C208B (jsbsim 1.3.3 reads GetEngine(0)->GetThruster() unchecked). If a JSBSim release
+    fixes that, this fails and the message must change."""
+    import signal
+    import subprocess
+    import sys
+
+    code = (
+        "import jsbsim, sys\n"
+        f"fdm = jsbsim.FGFDMExec({str(REPO)!r}); fdm.set_debug_level(0)\n"
+        "fdm.load_model('c208b'); fdm['ic/h-sl-ft'] = 15000; fdm['ic/vc-kts'] = 113; fdm.run_ic()\n"
+        "jsbsim.FGLinearization(fdm)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, timeout=120, check=False)
+    assert done.returncode == -signal.SIGSEGV, (done.returncode, done.stderr[-500:])
