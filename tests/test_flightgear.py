@@ -844,7 +844,9 @@ def test_ice_changes_alpha_at_trim_as_pyicings_trim_predicts(flight, case, wing,
     """After 75 s with the power lever held and the climb pilot holding 113 KCAS, the
     airplane flies a steady descent: a trim at that lever and speed with the flight path
     free, pyicing's TrimRequest(throttle=...). Its alpha, and its change from the clean
-    hold, agree with pyicing's within 0.1 deg (measured: within 0.002)."""
+    hold, agree with pyicing's within 0.1 deg (measured: 0.016 for case 1, because FlightGear
+    flies free and burns about 16 lb of fuel while pyicing trims at the loaded weight; within
+    0.002 trimmed at the weight flown)."""
     rows = flight[case]
     assert rows[-1]["wing"] == pytest.approx(wing) and rows[-1]["tail"] == pytest.approx(tail)
     window = _window(rows, WINDOW_SEC)
