@@ -41,12 +41,13 @@
   <!-- Fuel burned since the start (JSBSim's engine name; reset it with the loading). -->
   <property value="0.0">propulsion/engine[0]/fuel-used-lbs</property>
 
-  <channel name="Fuel">
+  <channel name="Fuel" execrate="12">
     <!--
       Fuel burn: the powerplant's fuel flow drawn from both tanks in proportion to their
-      contents (they empty together), over JSBSim's time step simulation/dt. That step is 0
-      while JSBSim or pyicing trims (integration suspended), so trims and linearizations do
-      not burn fuel. Off (propulsion/fuel-burn-enabled 0) the weight is held, as in the
+      contents (they empty together), over the channel's time step simulation/channel-dt
+      (12 of JSBSim's steps: the channel runs at 10 Hz, as the loading does; the weight
+      changes by 0.01 lb a step). That step is 0 while JSBSim or pyicing trims (integration
+      suspended), so trims and linearizations do not burn fuel. Off (propulsion/fuel-burn-enabled 0) the weight is held, as in the
       paper's cases, whose scripts switch it off. The engine does not flame out when the
       tanks are empty; propulsion/fuel-exhausted says that they are.
     -->
@@ -65,7 +66,7 @@
           <product>
             <property>propulsion/fuel-burn-enabled</property>
             <property>powerplant/fuel-flow-pps</property>
-            <property>simulation/dt</property>
+            <property>simulation/channel-dt</property>
           </product>
         </min>
       </function>

@@ -774,6 +774,7 @@ def flight(assembled, request, tmp_path_factory) -> dict:
             before = sample()
             record["boot_command"] = client.run("nasal", script='c208b.boot_cycle("wing")')
             record["boot_time"] = client.get_float("/fdm/jsbsim/icing/wing/boot-time-sec")
+            record["boot_read_at"] = sample()["t"]  # FlightGear flew on meanwhile, in real time
             record["boots"] = (before, fly(2.0)[-1])
             record["crashed"] = client.get("/sim/crashed")
             client.exit()
@@ -897,7 +898,9 @@ def test_the_engine_instruments_show_the_powerplants_properties(flight):
 def test_the_icing_dialog_opens_and_its_boot_command_sheds_the_wing_ice(flight):
     assert flight["dialog"] and flight["boot_command"]
     before, after = flight["boots"]
-    assert flight["boot_time"] == pytest.approx(before["t"], abs=0.5)
+    # The boots fired between the sample before the command and the one after reading their
+    # time (two property round trips on a loaded machine can take more than a second).
+    assert before["t"] <= flight["boot_time"] <= flight["boot_read_at"]
     # Full wing ice, cycled: 20 % left (boot-residual), rebuilt over 60 s.
     assert before["wing"] == pytest.approx(1.0) and after["wing"] < 0.4
     assert after["tail"] == pytest.approx(1.0)

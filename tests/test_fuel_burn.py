@@ -42,13 +42,16 @@ def table3_flight():
 
 
 def test_the_fuel_burned_is_the_integral_of_the_fuel_flow(table3_flight):
-    """Independent of the XML's bookkeeping: the recorded flow times the step, summed in
-    Python, is what left the tanks (to round-off: 3,600 steps of about 1e-3 lb)."""
+    """Independent of the XML's bookkeeping: the flow recorded at every step, integrated in
+    Python, is what left the tanks. The XML burns at 10 Hz (the flow of every 12th step held
+    for 12 steps); the flow changes by under 1e-4 of itself in 0.1 s of this flight, so the
+    two integrals agree to 1e-4 (and the bookkeeping itself to round-off)."""
     _, start, _, _, run = table3_flight
     burned = float(np.sum(run["powerplant/fuel-flow-pps"]) * DT_SEC)
     left, right = (run[p.name][-1] for p in P.TANK_CONTENTS)
-    assert burned == pytest.approx(sum(start.values()) - left - right, rel=1e-9)
-    assert run[P.FUEL_USED.name][-1] == pytest.approx(burned, rel=1e-9)
+    from_tanks = sum(start.values()) - left - right
+    assert from_tanks == pytest.approx(burned, rel=1e-4)
+    assert run[P.FUEL_USED.name][-1] == pytest.approx(from_tanks, rel=1e-12)
     # about 340 lb/h at the Table 3 climb power (PSFC 0.64 lb/shp/h): a few lb in 30 s
     assert 1.0 < burned < 5.0
     # both tanks drain alike (loaded alike)
@@ -58,7 +61,8 @@ def test_the_fuel_burned_is_the_integral_of_the_fuel_flow(table3_flight):
 def test_the_weight_falls_by_the_fuel_burned_and_the_payload_stays(table3_flight):
     _, _, weight, payload, run = table3_flight
     assert run[P.WEIGHT.name][-1] == pytest.approx(weight - run[P.FUEL_USED.name][-1], abs=1e-6)
-    assert np.all(np.diff(run[P.WEIGHT.name]) < 0.0)
+    steps = np.diff(run[P.WEIGHT.name])
+    assert np.all(steps <= 0.0) and np.count_nonzero(steps) == pytest.approx(len(steps) / 12, abs=1)  # 10 Hz
     # the loaded payload, not refilled by the loading (to the round-off of its bookkeeping)
     assert np.allclose(run["payload"], payload, rtol=0.0, atol=1e-9)
 
