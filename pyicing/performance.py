@@ -237,6 +237,27 @@ def _loading(weight_lbs: float | None, cg_fraction: float | None, stall: bool = 
     return (c.weight_lbs if weight_lbs is None else weight_lbs, default_cg if cg_fraction is None else cg_fraction)
 
 
+def _trim_at(
+    model: C208B,
+    altitude_ft: float,
+    airspeed_kts: float,
+    airspeed_type: str,
+    weight_lbs: float,
+    cg_fraction: float,
+    **target: float,
+) -> TrimResult:
+    """A trim at the figure's loading and airspeed, with ``target`` (a power lever or a flight path)."""
+    return trim(
+        model,
+        altitude_ft=altitude_ft,
+        airspeed_kts=airspeed_kts,
+        airspeed_type=airspeed_type,
+        weight_lbs=weight_lbs,
+        cg_fraction=cg_fraction,
+        **target,
+    )
+
+
 def _bisect_lowest(ok: Callable[[float], bool], lo: float, hi: float, tolerance: float) -> float:
     """The lowest x in [lo, hi] with ``ok(x)``, for a predicate false below it and true above."""
     if not ok(hi):
@@ -285,15 +306,7 @@ def stall_speed(
     def idle_trim(kcas: float) -> TrimResult | None:
         """The idle trim at ``kcas``, or None where there is none below the stall angle."""
         try:
-            result = trim(
-                model,
-                altitude_ft=altitude_ft,
-                airspeed_kts=kcas,
-                airspeed_type="calibrated",
-                weight_lbs=weight_lbs,
-                cg_fraction=cg_fraction,
-                throttle=0.0,
-            )
+            result = _trim_at(model, altitude_ft, kcas, "calibrated", weight_lbs, cg_fraction, throttle=0.0)
         except TrimError:
             return None
         return result if model.get(P.WING_STALL_MARGIN) >= 0.0 else None
@@ -311,15 +324,7 @@ def stall_speed(
 
 
 def _climb_trim(model: C208B, altitude_ft: float, kcas: float, weight_lbs: float, cg_fraction: float) -> TrimResult:
-    return trim(
-        model,
-        altitude_ft=altitude_ft,
-        airspeed_kts=kcas,
-        airspeed_type="calibrated",
-        weight_lbs=weight_lbs,
-        cg_fraction=cg_fraction,
-        throttle=1.0,
-    )
+    return _trim_at(model, altitude_ft, kcas, "calibrated", weight_lbs, cg_fraction, throttle=1.0)
 
 
 def max_rate_of_climb(
@@ -366,15 +371,7 @@ def max_rate_of_climb(
 
 
 def _level_trim(model: C208B, altitude_ft: float, ktas: float, weight_lbs: float, cg_fraction: float) -> TrimResult:
-    return trim(
-        model,
-        altitude_ft=altitude_ft,
-        airspeed_kts=ktas,
-        airspeed_type="true",
-        weight_lbs=weight_lbs,
-        cg_fraction=cg_fraction,
-        gamma_deg=0.0,
-    )
+    return _trim_at(model, altitude_ft, ktas, "true", weight_lbs, cg_fraction, gamma_deg=0.0)
 
 
 def _fastest_level(
@@ -382,16 +379,11 @@ def _fastest_level(
 ) -> Cruise:
     """The fastest level trim at the cruise power ``power_fraction`` defines (1: full power)."""
 
+    def full_power(ktas: float) -> TrimResult:
+        return _trim_at(model, altitude_ft, ktas, "true", weight_lbs, cg_fraction, throttle=1.0)
+
     def full_power_climb(ktas: float) -> float:
-        return trim(
-            model,
-            altitude_ft=altitude_ft,
-            airspeed_kts=ktas,
-            airspeed_type="true",
-            weight_lbs=weight_lbs,
-            cg_fraction=cg_fraction,
-            throttle=1.0,
-        ).rate_of_climb_fpm
+        return full_power(ktas).rate_of_climb_fpm
 
     lo, hi = CRUISE_SEARCH_KTAS
     if full_power_climb(lo) <= 0.0:
@@ -419,19 +411,7 @@ def _fastest_level(
                     {},
                 )
             v = brentq(excess, lo, upper, xtol=CRUISE_TOLERANCE_KTS)
-    result = (
-        _level_trim(model, altitude_ft, v, weight_lbs, cg_fraction)
-        if power_fraction < 1.0
-        else trim(
-            model,
-            altitude_ft=altitude_ft,
-            airspeed_kts=v,
-            airspeed_type="true",
-            weight_lbs=weight_lbs,
-            cg_fraction=cg_fraction,
-            throttle=1.0,
-        )
-    )
+    result = _level_trim(model, altitude_ft, v, weight_lbs, cg_fraction) if power_fraction < 1.0 else full_power(v)
     return Cruise(
         true_airspeed_kts=result.true_airspeed_kts,
         power_hp=model.get(P.SHAFT_POWER),
