@@ -19,10 +19,10 @@ How each figure is measured (docs/performance.md):
 * **maximum rate of climb**: the best rate of climb over calibrated airspeed at full
   power (the model's one rating is its climb rating, docs/powerplant.md);
 * **maximum cruise speed**: the fastest level trim at the POH's maximum cruise power.
-  The powerplant system has one ITT limit (the climb rating); the maximum cruise power
-  is the least of its torque-limited power and ``cruise_power_fraction`` of its
-  ITT-limited power (``powerplant/thermo-power-hp``), a fraction the TOML states with its
-  derivation. :func:`max_level_speed` is the same at full power;
+  The powerplant system has one ITT-limited rating; the maximum cruise power is the
+  least of its torque-limited power and ``cruise_power_fraction`` of its ITT-limited
+  power (``powerplant/thermo-power-hp``), a fraction the TOML states with its reason
+  (1.0, a choice). :func:`max_level_speed` is the same at full power;
 * **service ceiling**: the altitude at which the maximum rate of climb is 100 ft/min.
 
 Examples
