@@ -23,6 +23,9 @@ ground                 no wheel on the        XML ground_reactions: contact poin
                        ground (``gear/wow``)  the reference line (the CG is on it)
                        and the CG at least
                        4.58 ft above it
+propeller blades       not in BETA or         208B POH Section 2: the BETA range and reverse are
+                       reverse in flight      prohibited in flight; the model's reverse thrust is
+                                              a static calibration (engine/pt6a-114a.xml)
 =====================  =====================  ===================================================
 
 Statuses (:data:`STATUSES`), the worst of a run winning:
@@ -116,6 +119,7 @@ _NODES = {
     "h_sl": "position/h-sl-ft",
     "h_agl": "position/h-agl-ft",
     "wow": "gear/wow",
+    "beta_blade": "powerplant/beta/blade-norm",
 }
 
 _WORST_KEYS = (
@@ -250,6 +254,11 @@ class EnvelopeMonitor:
             return f"calibrated airspeed {v['vc']:.1f} kt above Vmo {lim.vmo_kcas:g} kt {at}"
         if v["wow"] > 0.5 or v["h_agl"] < lim.gear_height_ft:
             return f"on the ground (height {v['h_agl']:.1f} ft, gear {lim.gear_height_ft:.2f} ft) {at}"
+        if v["beta_blade"] > 0.0:
+            return (
+                f"propeller blades in BETA or reverse in flight (powerplant/beta/blade-norm {v['beta_blade']:.2f}; "
+                f"the POH prohibits it, and the model's reverse thrust is a static calibration) {at}"
+            )
         return ""
 
     # --- results -------------------------------------------------------------------

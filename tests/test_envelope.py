@@ -36,6 +36,7 @@ CALM = {
     "position/h-sl-ft": 15000.0,
     "position/h-agl-ft": 15000.0,
     "gear/wow": 0.0,
+    "powerplant/beta/blade-norm": 0.0,
 }
 
 
@@ -110,6 +111,7 @@ def test_missing_nodes_are_named():
         ({"velocities/vc-kts": 180.0}, "departed", "above Vmo 175 kt"),
         ({"gear/wow": 1.0}, "departed", "on the ground"),
         ({"position/h-agl-ft": 3.0}, "departed", "on the ground (height 3.0 ft"),
+        ({"powerplant/beta/blade-norm": 0.3}, "departed", "propeller blades in BETA or reverse in flight"),
         ({"aero/alpha-deg": math.nan}, "diverged", "aero/alpha-deg is nan"),
         ({"velocities/vt-fps": math.inf}, "diverged", "velocities/vt-fps is inf"),
         ({"velocities/q-rad_sec": 50.0}, "diverged", "body rate 50.0 rad/s"),
