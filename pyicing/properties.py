@@ -161,6 +161,33 @@ TANK_CONTENTS = (
     _input("propulsion/tank[0]/contents-lbs", "lbf", "fuel in the left wing tank", 0.0, 1122.0),
     _input("propulsion/tank[1]/contents-lbs", "lbf", "fuel in the right wing tank", 0.0, 1122.0),
 )
+# The ice-identification display (systems/c208b-identify.xml), written by
+# pyicing.identify.stall.publish: per quantity an estimate and its 95 % interval (-est, -lo, -hi
+# before the unit), and each surface's identifiability.
+_IDENTIFY_DISPLAY_ROWS = (
+    ("identify/wing-severity", "", "-", "identified wing-fuselage ice severity", 0.0, 1.0),
+    ("identify/tail-severity", "", "-", "identified horizontal-tail ice severity", 0.0, 1.0),
+    ("identify/wing-alpha-stall", "-deg", "deg", "predicted iced wing stall angle of attack", 0.0, 30.0),
+    (
+        "identify/tail-alpha-stall",
+        "-deg",
+        "deg",
+        "predicted iced tail stall angle of its own angle of attack",
+        0.0,
+        30.0,
+    ),
+    ("identify/stall-speed", "-kcas", "kn", "predicted 1 g stall speed at the current weight", 0.0, 240.0),
+)
+IDENTIFY_DISPLAY: tuple[Prop, ...] = (
+    *(
+        _input(f"{stem}-{bound}{suffix}", unit, f"{meaning} ({what})", lo, hi)
+        for stem, suffix, unit, meaning, lo, hi in _IDENTIFY_DISPLAY_ROWS
+        for bound, what in (("est", "estimate"), ("lo", "95 % interval, low end"), ("hi", "95 % interval, high end"))
+    ),
+    _input("identify/wing-identifiable", "bool", "1 when the wing's severity was identifiable", 0, 1, True),
+    _input("identify/tail-identifiable", "bool", "1 when the tail's severity was identifiable", 0, 1, True),
+)
+
 # Fuel burn (systems/c208b-loading.xml): on in free flight, off in the paper's cases.
 FUEL_BURN_ENABLED = _input(
     "propulsion/fuel-burn-enabled", "bool", "1 burns the fuel flow from the tanks, 0 holds the weight", 0, 1, True
@@ -326,6 +353,7 @@ F_ICE_INPUTS: tuple[Prop, ...] = tuple(
 CATALOG: tuple[Prop, ...] = (
     *(v for v in dict(globals()).values() if isinstance(v, Prop)),
     *TANK_CONTENTS,
+    *IDENTIFY_DISPLAY,
     *ICING_INPUTS,
     *F_ICE_INPUTS,
 )

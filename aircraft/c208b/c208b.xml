@@ -216,6 +216,7 @@
   <system file="../../engine/pt6a-114a"/>
   <system file="c208b-pilot"/>
   <system file="c208b-outputs"/>
+  <system file="c208b-identify"/>
 
   <flight_control name="C208B flight controls">
     <!--
