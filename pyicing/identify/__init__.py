@@ -12,20 +12,24 @@ short stretch of flight data (docs/identify.md).
   bounds corrected for colored residuals;
 * :mod:`~pyicing.identify.result`: the frozen result every estimator returns;
 * :mod:`~pyicing.identify.experiment`: a simulated identification flight (truth kept apart);
-* :mod:`~pyicing.identify.commands`: ``pyicing identify``.
-
-Not done yet (later steps): a recursive estimator that updates the result as the flight
-goes (it reads :class:`~pyicing.identify.sensors.SensorStream` and returns
-:class:`~pyicing.identify.result.IdentificationResult`), the pilot-facing stall predictions
-from an estimate, and the identification study.
+* :mod:`~pyicing.identify.equations`: the JSBSim model evaluated at a measured state (the
+  equation error's model);
+* :mod:`~pyicing.identify.recursive`: the recursive estimator (a Kalman filter on the two
+  severities during ordinary flight, turbulence the only excitation, while ice accretes),
+  and a simulated encounter to run it on;
+* :mod:`~pyicing.identify.stall`: the pilot-facing predictions from an estimate: the iced
+  wing and tail stall angles and the stall speed, with intervals, as display properties;
+* :mod:`~pyicing.identify.commands`: ``pyicing identify`` (``--recursive`` for an encounter).
 """
 
 from __future__ import annotations
 
 from .experiment import Experiment, simulate_experiment
 from .maneuver import IDENTIFICATION_CONDITION, MAX_RECORD_SEC, METHODS, Maneuver, identify_maneuver
+from .recursive import RecursiveIdentification, Tuning, identify_recursive, simulate_encounter
 from .result import LOCATION_THRESHOLD, IdentificationResult, SurfaceEstimate, locate
 from .sensors import GRADES, SensorSuite, grade
+from .stall import StallPrediction, predict_stall
 from .turbulence import LEVELS, Turbulence
 
 __all__ = [
@@ -38,11 +42,17 @@ __all__ = [
     "Experiment",
     "IdentificationResult",
     "Maneuver",
+    "RecursiveIdentification",
     "SensorSuite",
+    "StallPrediction",
     "SurfaceEstimate",
+    "Tuning",
     "Turbulence",
     "grade",
     "identify_maneuver",
+    "identify_recursive",
     "locate",
+    "predict_stall",
+    "simulate_encounter",
     "simulate_experiment",
 ]

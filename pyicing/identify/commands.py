@@ -1,16 +1,34 @@
-"""``pyicing identify``: fly a maneuver with ice set, measure it, and identify the ice."""
+"""``pyicing identify``: fly a maneuver with ice set, measure it, and identify the ice; or,
+with ``--recursive``, fly an ice encounter in turbulence and run the recursive estimator on
+it (the detection time beside the truth); ``--stall`` adds the stall predictions."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 
 from ..errors import EXIT_OK
+from ..icing import Icing, Ramp
 from .experiment import simulate_experiment
 from .maneuver import DEFAULT_INPUT_SEC, MAX_RECORD_SEC, METHODS, SHAPES, Maneuver, identify_maneuver
+from .recursive import (
+    ALARM_HOLD_SEC,
+    ALARM_SEVERITY,
+    DEFAULT_RAMP,
+    MIN_RECORD_SEC,
+    RecursiveIdentification,
+    alarm_time,
+    crossing_time,
+    identify_recursive,
+    simulate_encounter,
+)
 from .result import IdentificationResult, locate
 from .sensors import GRADES
+from .stall import StallPrediction, predict_stall
 from .turbulence import LEVELS
+
+RECURSIVE_DURATION_SEC = 180.0  # the default encounter: the ramp and 90 s of full ice after it
 
 
 def _seed(text: str) -> str:
@@ -24,14 +42,51 @@ def register(sub) -> None:
     """Add ``identify`` to the command line."""
     p = sub.add_parser(
         "identify",
-        help="fly a maneuver with the ice given, measure it with a sensor grade, and identify the ice",
+        help="fly a maneuver (or, --recursive, an ice encounter) with the ice given, measure it, identify the ice",
         description="Trim the C208B with the true ice given (15,000 ft, 125 KCAS, level, Table 3's loading), fly "
         "the maneuver in the turbulence given, make the measurements of the sensor grade, and estimate the wing "
         "and tail severities from them (pyicing.identify.identify_maneuver), with 95 % intervals and the location. "
-        "Severities: 0 clean .. 1 the paper's full ice.",
+        "Severities: 0 clean .. 1 the paper's full ice. With --recursive: trim clean, fly with the controls held "
+        "while the ice builds along a ramp to the severities given, in turbulence, and run the recursive estimator "
+        "(pyicing.identify.identify_recursive) on the measurements; prints when the estimate and the truth crossed "
+        f"{ALARM_SEVERITY:g}. --stall: the iced stall angles and the stall speed at the weight flown, from the "
+        "estimate.",
     )
-    p.add_argument("--true-wing-severity", type=float, default=0.0, help="wing ice flown, 0 .. 1")
-    p.add_argument("--true-tail-severity", type=float, default=0.0, help="tail ice flown, 0 .. 1")
+    p.add_argument(
+        "--true-wing-severity",
+        type=float,
+        help="wing ice flown, 0 .. 1 (default: 0 for a maneuver; 1, reached along the ramp, for --recursive)",
+    )
+    p.add_argument(
+        "--true-tail-severity",
+        type=float,
+        help="tail ice flown, 0 .. 1 (default: 0 for a maneuver; 1, reached along the ramp, for --recursive)",
+    )
+    p.add_argument(
+        "--recursive",
+        action="store_true",
+        help="fly an ice encounter (controls held, the turbulence the excitation) and run the recursive estimator",
+    )
+    p.add_argument(
+        "--duration-sec",
+        type=float,
+        default=RECURSIVE_DURATION_SEC,
+        help=f"--recursive: seconds flown, at least {MIN_RECORD_SEC:g}",
+    )
+    p.add_argument(
+        "--ramp-onset-sec", type=float, default=DEFAULT_RAMP.onset_time_sec, help="--recursive: the ice starts, s"
+    )
+    p.add_argument(
+        "--ramp-transient-sec",
+        type=float,
+        default=DEFAULT_RAMP.transient_time_sec,
+        help="--recursive: seconds from the onset to the severities given (0: a step)",
+    )
+    p.add_argument(
+        "--stall",
+        action="store_true",
+        help="also predict the iced stall angles and the stall speed (KCAS) at the weight flown, with intervals",
+    )
     p.add_argument("--maneuver", choices=tuple(SHAPES), default="doublet", help="elevator input shape")
     p.add_argument(
         "--amplitude-deg",
@@ -52,7 +107,11 @@ def register(sub) -> None:
         default=MAX_RECORD_SEC,
         help=f"seconds of flight the estimate takes, at most {MAX_RECORD_SEC:g}",
     )
-    p.add_argument("--turbulence", choices=tuple(LEVELS), default="none", help="JSBSim Milspec turbulence level")
+    p.add_argument(
+        "--turbulence",
+        choices=tuple(LEVELS),
+        help="JSBSim Milspec turbulence level (default: none for a maneuver, moderate for --recursive)",
+    )
     p.add_argument("--sensor-grade", choices=tuple(GRADES), default="research", help="sensors measuring the flight")
     p.add_argument("--noise-free", action="store_true", help="the grade's sample rates without noise or bias")
     p.add_argument(
@@ -69,6 +128,8 @@ def register(sub) -> None:
 
 
 def _identify(args) -> int:
+    if args.recursive:
+        return _recursive(args)
     maneuver = Maneuver(
         args.maneuver,
         args.amplitude_deg,
@@ -76,26 +137,127 @@ def _identify(args) -> int:
         record_sec=args.record_sec,
     )
     experiment = simulate_experiment(
-        args.true_wing_severity,
-        args.true_tail_severity,
+        0.0 if args.true_wing_severity is None else args.true_wing_severity,
+        0.0 if args.true_tail_severity is None else args.true_tail_severity,
         maneuver=maneuver,
-        turbulence=args.turbulence,
+        turbulence=args.turbulence or "none",
         sensor_grade=args.sensor_grade,
         seed=int(args.seed),
         noise=not args.noise_free,
     )
     result = identify_maneuver(experiment.measurements, method=args.method, pitch_gust=not args.no_pitch_gust)
     truth = experiment.truth_dict()
+    stall = predict_stall(result) if args.stall else None
     if args.json:
         document = {
             "truth": {**truth, "location": locate(truth["wing_severity"], truth["tail_severity"])},
             "maneuver": maneuver.as_dict(),
             "result": result.as_dict(),
         }
+        if stall is not None:
+            document["stall"] = stall.as_dict() | {"properties": stall.properties()}
         print(json.dumps(document, indent=2))
     else:
         print(format_identification(result, truth))
+        if stall is not None:
+            print(format_stall(stall))
     return EXIT_OK
+
+
+def _recursive(args) -> int:
+    """``--recursive``: everything checked before the flight."""
+    duration = args.duration_sec
+    if not (math.isfinite(duration) and duration >= MIN_RECORD_SEC):
+        raise ValueError(f"--duration-sec must be at least {MIN_RECORD_SEC:g} s (the estimator's shortest record)")
+    ramp = Ramp(args.ramp_onset_sec, args.ramp_transient_sec)
+    icing = Icing(
+        wing=1.0 if args.true_wing_severity is None else args.true_wing_severity,
+        tail=1.0 if args.true_tail_severity is None else args.true_tail_severity,
+        ramp=ramp,
+    )
+    flown = simulate_encounter(
+        duration,
+        icing=icing,
+        turbulence=args.turbulence or "moderate",
+        sensor_grade=args.sensor_grade,
+        seed=int(args.seed),
+        noise=not args.noise_free,
+    )
+    run = identify_recursive(flown.measurements)
+    stall = predict_stall(run.result) if args.stall else None
+    times = flown.truth.index.to_numpy(dtype=float)
+    detection = {}
+    for surface in ("wing", "tail"):
+        true = crossing_time(times, flown.truth[f"{surface}_severity"].to_numpy())
+        estimated = alarm_time(run.history, surface)
+        detection[surface] = {
+            "true_crossing_sec": true,
+            "estimate_crossing_sec": estimated,
+            "delay_sec": estimated - true,
+            "alarm_sec": alarm_time(run.history, surface, hold_sec=ALARM_HOLD_SEC),
+        }
+    if args.json:
+        document = {
+            "truth": flown.truth_dict(),
+            "detection": detection,
+            "estimator_sec": run.estimator_sec,
+            "simulated_sec": duration,
+            "result": run.result.as_dict(),
+        }
+        if stall is not None:
+            document["stall"] = stall.as_dict() | {"properties": stall.properties()}
+        print(json.dumps(document, indent=2, default=_json_number))
+    else:
+        print(format_recursive(run, detection, duration))
+        if stall is not None:
+            print(format_stall(stall))
+    return EXIT_OK
+
+
+def _json_number(value):
+    return None if isinstance(value, float) and not math.isfinite(value) else value
+
+
+def _seconds(value: float) -> str:
+    return f"{value:.1f} s" if math.isfinite(value) else "never"
+
+
+def format_recursive(run: RecursiveIdentification, detection: dict, simulated_sec: float) -> str:
+    """The recursive run: the detection beside the truth, the final estimate, the speed."""
+    lines = [
+        f"{'surface':<10}{'truth crossed ' + format(ALARM_SEVERITY, 'g'):>20}{'estimate crossed':>20}"
+        f"{'delay':>10}{'alarm (> ' + format(ALARM_HOLD_SEC, 'g') + ' s)':>20}"
+    ]
+    for surface, d in detection.items():
+        delay = f"{d['delay_sec']:+.1f} s" if math.isfinite(d["delay_sec"]) else "-"
+        lines.append(
+            f"{surface:<10}{_seconds(d['true_crossing_sec']):>20}{_seconds(d['estimate_crossing_sec']):>20}"
+            f"{delay:>10}{_seconds(d['alarm_sec']):>20}"
+        )
+    lines.append("at the end of the record:")
+    lines.append(format_identification(run.result))
+    ratio = simulated_sec / run.estimator_sec if run.estimator_sec > 0 else math.inf
+    lines.append(f"estimator: {run.estimator_sec:.2f} s for {simulated_sec:g} s flown ({ratio:.0f}x real time)")
+    return "\n".join(lines)
+
+
+def format_stall(stall: StallPrediction) -> str:
+    """The stall predictions as a table: estimate and 95 % interval."""
+    rows = [
+        ("wing stall angle of attack, deg", stall.wing_alpha_stall_deg, stall.wing_identifiable),
+        ("tail stall angle (its own AoA), deg", stall.tail_alpha_stall_deg, stall.tail_identifiable),
+    ]
+    if stall.stall_speed_kcas is not None:
+        rows.append(("stall speed (1 g, idle), KCAS", stall.stall_speed_kcas, stall.wing_identifiable))
+    lines = [f"{'stall prediction':<38}{'estimate':>10}{'95 % interval':>20}"]
+    for name, value, known in rows:
+        interval = f"[{value.lo:.1f}, {value.hi:.1f}]"
+        lines.append(f"{name:<38}{value.est:>10.1f}{interval:>20}" + ("" if known else "  (not identifiable)"))
+    lines.append(
+        f"at {stall.weight_lbs:g} lb, CG {stall.cg_fraction:g} cbar, {stall.altitude_ft:g} ft, "
+        f"flaps {stall.flaps_norm:g}"
+    )
+    return "\n".join(lines)
 
 
 def format_identification(result: IdentificationResult, truth: dict | None = None) -> str:

@@ -26,83 +26,24 @@ condition leaves a round-off of about 6e-14 ft/s, whose sign makes ``psiw`` 0 or
 pitch gust's sign relative to the vertical gust differs between runs (measured). The
 equation error of :mod:`pyicing.identify.maneuver` takes that sign from the data.
 
-The properties are JSBSim's own inputs, written through the model's one write check
-(:meth:`pyicing.model.C208B.check_write`), which needs them in the catalog
-(:mod:`pyicing.properties`). Until they are, :data:`PENDING_CATALOG_ENTRIES` holds the
-entries proposed for it, and :func:`pending_catalog_entries` adds them for the time of a
-``with`` block (tests, the benchmark): the writes still go through the same check.
+The properties are JSBSim's own inputs, in the catalog (:mod:`pyicing.properties`:
+``TURB_TYPE``, ``TURB_MILSPEC_SEVERITY``, ``TURB_MILSPEC_WINDSPEED_20FT``,
+``TURB_RANDOM_SEED``), and written through the model's one write check
+(:meth:`pyicing.model.C208B.check_write`).
 """
 
 from __future__ import annotations
 
-import contextlib
-from collections.abc import Iterator
 from dataclasses import dataclass
 
 from .. import properties as P
 
-TURB_TYPE = "atmosphere/turb-type"
-SEVERITY = "atmosphere/turbulence/milspec/severity"
-WINDSPEED_20FT = "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps"
-RANDOM_SEED = "atmosphere/randomseed"
+TURB_TYPE = P.TURB_TYPE.name
+SEVERITY = P.TURB_MILSPEC_SEVERITY.name
+WINDSPEED_20FT = P.TURB_MILSPEC_WINDSPEED_20FT.name
+RANDOM_SEED = P.TURB_RANDOM_SEED.name
 MILSPEC = 3  # FGWinds::tType: 0 none, 1 standard, 2 Culp, 3 Milspec, 4 Tustin
 MAX_SEED = 2**31 - 1  # FGWinds takes an int
-
-# The catalog entries these writes need (name, unit, meaning, bounds): proposed for
-# pyicing/properties.py, with their source.
-PENDING_CATALOG_ENTRIES: tuple[P.Prop, ...] = (
-    P.Prop(
-        TURB_TYPE,
-        "-",
-        "turbulence model (JSBSim FGWinds): 0 none, 1 standard, 2 Culp, 3 Milspec (Dryden, MIL-F-8785C), 4 Tustin",
-        True,
-        (0, 4),
-        True,
-    ),
-    P.Prop(
-        SEVERITY,
-        "-",
-        "Milspec/Tustin intensity above 2000 ft AGL: MIL-F-8785C Fig. 7 exceedance curve, "
-        "0 off, 3 light (1e-2), 4 moderate (1e-3), 6 severe (1e-5)",
-        True,
-        (0, 7),
-        True,
-    ),
-    P.Prop(
-        WINDSPEED_20FT,
-        "ft/s",
-        "Milspec/Tustin intensity below 1000 ft AGL: wind speed at 20 ft, 25 light, 50 moderate, 75 severe",
-        True,
-        (0.0, 200.0),
-    ),
-    P.Prop(RANDOM_SEED, "-", "seed of FGWinds' own random numbers (the turbulence)", True, (0, MAX_SEED), True),
-)
-
-
-@contextlib.contextmanager
-def pending_catalog_entries() -> Iterator[None]:
-    """Within the block, the catalog holds :data:`PENDING_CATALOG_ENTRIES` that it lacks
-    (none once pyicing/properties.py has them), so the write check accepts the
-    turbulence properties; every other entry, and the check itself, are unchanged."""
-    added = [p for p in PENDING_CATALOG_ENTRIES if p.name not in P.BY_NAME]
-    for p in added:
-        P.BY_NAME[p.name] = p
-    try:
-        yield
-    finally:
-        for p in added:
-            P.BY_NAME.pop(p.name, None)
-
-
-def require_catalog() -> None:
-    """Raise ``ValueError`` (before any work) if the catalog cannot write the turbulence yet."""
-    missing = [p.name for p in PENDING_CATALOG_ENTRIES if p.name not in P.BY_NAME]
-    if missing:
-        raise ValueError(
-            f"turbulence needs the catalog entries {missing} in pyicing/properties.py "
-            "(proposed in pyicing.identify.turbulence.PENDING_CATALOG_ENTRIES; not added yet), "
-            "or a 'with pending_catalog_entries():' block"
-        )
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,270 @@
+"""Benchmark of the recursive ice estimator against the issue's targets.
+
+    python bench/identify_recursive.py [--seeds 5] [--hours 1] [--turbulence moderate]
+                                       [--sensor-grade research] [--out out/bench-identify-recursive]
+
+Three measurements, on one process (one core), each flight flown with
+``pyicing.identify.recursive.simulate_encounter`` (15,000 ft, 125 KCAS, Table 3's loading,
+controls held, research sensors) and estimated with ``identify_recursive`` (default tuning):
+
+* **detection**: ``--seeds`` encounters of the model's ramp to full ice on both surfaces
+  (onset 30 s, 60 s to full ice), 180 s each, in ``--turbulence``. Target: the estimate
+  crosses 0.3 within 60 s of the true severity doing so (``met``: either side; ``early``:
+  before the truth) (the true severity is the
+  ``icing/<surface>/severity`` JSBSim flew, recorded beside the measurements).
+* **false alarms**: ``--hours`` simulated hours of clean flight (seeds after the
+  detection's) in the same turbulence. Target: no false alarm, an estimate above 0.3 for
+  more than 5 s. Counted for the raw estimate and for the estimate while its surface is
+  flagged identifiable (what a display would show as a number).
+* **speed**: the estimator's time against the simulated time, measured in the same runs
+  (the flights themselves are not counted), as processor time (the one core's work, which
+  another process on the machine does not change) and wall-clock time. Target: at least
+  100x real time on one core, judged on the slowest run's processor time.
+
+Prints one table per measurement and writes them as CSV under ``--out`` (with provenance).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from pyicing.icing import Icing
+from pyicing.identify.recursive import (
+    ALARM_HOLD_SEC,
+    ALARM_SEVERITY,
+    DEFAULT_RAMP,
+    Tuning,
+    alarm_time,
+    crossing_time,
+    identify_recursive,
+    simulate_encounter,
+)
+from pyicing.identify.turbulence import LEVELS
+from pyicing.outputs import check_output_dir, write_csv
+from pyicing.provenance import provenance
+
+DETECTION_TARGET_SEC = 60.0
+SPEED_TARGET = 100.0
+SURFACES = ("wing", "tail")
+
+
+def alarms(history: pd.DataFrame, surface: str, only_identifiable: bool) -> tuple[int, float]:
+    """The number of alarms (estimate above 0.3 for more than 5 s; a new one after the estimate
+    falls back) and the longest time above, s."""
+    above = history[f"{surface}_severity"].to_numpy() > ALARM_SEVERITY
+    if only_identifiable:
+        above &= history[f"{surface}_identifiable"].to_numpy(dtype=bool)
+    times = history.index.to_numpy(dtype=float)
+    count, longest, start, counted = 0, 0.0, None, False
+    for t, up in zip(times, above, strict=True):
+        if up:
+            start = t if start is None else start
+            longest = max(longest, t - start)
+            if t - start > ALARM_HOLD_SEC and not counted:
+                count, counted = count + 1, True
+        else:
+            start, counted = None, False
+    return count, longest
+
+
+def detection(seeds: list[int], level: str, grade: str, tuning: Tuning) -> tuple[pd.DataFrame, tuple]:
+    rows, first = [], None
+    duration = DEFAULT_RAMP.onset_time_sec + DEFAULT_RAMP.transient_time_sec + 90.0
+    for seed in seeds:
+        flown = simulate_encounter(duration, turbulence=level, sensor_grade=grade, seed=seed)
+        run = identify_recursive(flown.measurements, tuning=tuning)
+        first = first or (flown, run)
+        times = flown.truth.index.to_numpy(dtype=float)
+        for surface in SURFACES:
+            true = crossing_time(times, flown.truth[f"{surface}_severity"].to_numpy())
+            estimated = alarm_time(run.history, surface)
+            sustained = alarm_time(run.history, surface, hold_sec=ALARM_HOLD_SEC)
+            delay = estimated - true
+            rows.append(
+                {
+                    "seed": seed,
+                    "surface": surface,
+                    "true_crossing_sec": true,
+                    "estimate_crossing_sec": estimated,
+                    "delay_sec": delay,
+                    "alarm_sec": sustained,
+                    "met": bool(math.isfinite(delay) and abs(delay) <= DETECTION_TARGET_SEC),
+                    "early": bool(math.isfinite(delay) and delay < 0.0),
+                    "final_estimate": float(run.history[f"{surface}_severity"].iloc[-1]),
+                    "final_sigma": float(run.history[f"{surface}_sigma"].iloc[-1]),
+                    "identifiable_at_end": bool(run.history[f"{surface}_identifiable"].iloc[-1]),
+                    "simulated_sec": duration,
+                    "estimator_sec": run.estimator_sec,
+                    "estimator_cpu_sec": run.estimator_cpu_sec,
+                }
+            )
+    return pd.DataFrame(rows), first
+
+
+def false_alarms(seeds: list[int], hours: float, level: str, grade: str, tuning: Tuning) -> tuple[pd.DataFrame, tuple]:
+    rows, first = [], None
+    for seed in seeds:
+        flown = simulate_encounter(3600.0 * hours, icing=Icing(), turbulence=level, sensor_grade=grade, seed=seed)
+        run = identify_recursive(flown.measurements, tuning=tuning)
+        first = first or (flown, run)
+        h = run.history
+        for surface in SURFACES:
+            raw, raw_longest = alarms(h, surface, only_identifiable=False)
+            shown, shown_longest = alarms(h, surface, only_identifiable=True)
+            rows.append(
+                {
+                    "seed": seed,
+                    "surface": surface,
+                    "hours": hours,
+                    "alarms": raw,
+                    "longest_above_sec": raw_longest,
+                    "alarms_identifiable": shown,
+                    "longest_above_identifiable_sec": shown_longest,
+                    "max_estimate": float(h[f"{surface}_severity"].max()),
+                    "p99_estimate": float(np.percentile(h[f"{surface}_severity"], 99)),
+                    "identifiable_pct": 100.0 * float(h[f"{surface}_identifiable"].mean()),
+                    "envelope": flown.truth.attrs["envelope"]["status"],
+                    "simulated_sec": 3600.0 * hours,
+                    "estimator_sec": run.estimator_sec,
+                    "estimator_cpu_sec": run.estimator_cpu_sec,
+                }
+            )
+    return pd.DataFrame(rows), first
+
+
+def figure(encounter: tuple, clean: tuple | None, path: Path, prov: dict) -> None:
+    """The worked example: the ramp encounter of the first seed (estimates with their 95 %
+    intervals, the truth, the alarm level) and the first clean hour's wing estimate."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from pyicing.outputs import write_figure
+
+    panels = 3 if clean is not None else 2
+    fig, axes = plt.subplots(panels, 1, figsize=(8.0, 2.6 * panels), constrained_layout=True)
+    flown, run = encounter
+    h, truth = run.history, flown.truth
+    for ax, surface in zip(axes[:2], SURFACES, strict=True):
+        est, sigma = h[f"{surface}_severity"], h[f"{surface}_sigma"]
+        ax.fill_between(
+            h.index, (est - 1.96 * sigma).clip(0, 1), (est + 1.96 * sigma).clip(0, 1), alpha=0.25, label="95 % interval"
+        )
+        ax.plot(h.index, est, label=f"{surface} estimate")
+        ax.plot(truth.index, truth[f"{surface}_severity"], "k--", label="truth (JSBSim's severity)")
+        held = ~h[f"{surface}_identifiable"].to_numpy(dtype=bool)
+        if held.any():
+            ax.fill_between(h.index, 0, 1, where=held, color="0.85", alpha=0.5, label="not identifiable (held)")
+        ax.axhline(ALARM_SEVERITY, color="r", lw=0.8, label="alarm level 0.3")
+        crossing = alarm_time(h, surface)
+        if math.isfinite(crossing):
+            ax.axvline(crossing, color="r", ls=":", lw=0.8)
+        ax.set_ylim(-0.02, 1.05)
+        ax.set_ylabel(f"{surface} severity")
+        ax.legend(loc="upper left", fontsize=7, ncol=3)
+    axes[0].set_title(
+        f"Ramp to full ice (onset {DEFAULT_RAMP.onset_time_sec:g} s, {DEFAULT_RAMP.transient_time_sec:g} s), "
+        f"{flown.turbulence.level} turbulence, {flown.sensors.name} sensors, seed {flown.seed}",
+        fontsize=9,
+    )
+    axes[1].set_xlabel("time, s")
+    if clean is not None:
+        flown, run = clean
+        h = run.history
+        ax = axes[2]
+        ax.plot(h.index / 60.0, h["wing_severity"], lw=0.5, label="wing estimate")
+        ax.axhline(ALARM_SEVERITY, color="r", lw=0.8, label="alarm level 0.3")
+        ax.set_ylim(-0.02, 0.5)
+        ax.set_xlabel("time, min")
+        ax.set_ylabel("wing severity")
+        alarms_found = alarms(h, "wing", only_identifiable=False)[0]
+        ax.set_title(
+            f"Clean flight, {flown.turbulence.level} turbulence, seed {flown.seed}: {alarms_found} false alarms, "
+            f"largest wing estimate {h['wing_severity'].max():.2f}",
+            fontsize=9,
+        )
+        ax.legend(loc="upper left", fontsize=7)
+    write_figure(path, fig, prov, dpi=150)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--seeds", type=int, default=5, help="ramp encounters flown (default 5)")
+    parser.add_argument("--hours", type=float, default=1.0, help="simulated hours of clean flight (default 1)")
+    parser.add_argument("--clean-seeds", type=int, default=1, help="clean flights of --hours each (default 1)")
+    parser.add_argument("--turbulence", choices=tuple(LEVELS), default="moderate", help="level (default moderate)")
+    parser.add_argument("--sensor-grade", default="research", help="sensor grade (default research)")
+    parser.add_argument(
+        "--no-pitch-gust", action="store_true", help="no pitch-gust reconstruction (Tuning.pitch_gust False)"
+    )
+    parser.add_argument("--severity-rate", type=float, default=Tuning().severity_rate, help="Tuning.severity_rate")
+    parser.add_argument("--bias-time-sec", type=float, default=Tuning().bias_time_sec, help="Tuning.bias_time_sec, s")
+    parser.add_argument("--figure", type=Path, help="also write the worked example's figure there (png)")
+    parser.add_argument("--out", type=Path, default=Path("out/bench-identify-recursive"), help="output folder")
+    args = parser.parse_args(argv)
+    if args.seeds < 1 or args.clean_seeds < 0 or not args.hours > 0:
+        parser.error("--seeds must be >= 1, --clean-seeds >= 0 and --hours > 0")
+    out = check_output_dir(args.out, create=True)
+    tuning = Tuning(
+        severity_rate=args.severity_rate, bias_time_sec=args.bias_time_sec, pitch_gust=not args.no_pitch_gust
+    )
+    started = time.perf_counter()
+    detected, encounter = detection(list(range(1, args.seeds + 1)), args.turbulence, args.sensor_grade, tuning)
+    clean_seeds = list(range(1000, 1000 + args.clean_seeds))
+    clean, clean_run = false_alarms(clean_seeds, args.hours, args.turbulence, args.sensor_grade, tuning)
+    wall = time.perf_counter() - started
+    runs = pd.concat(
+        [
+            detected[detected.surface == "wing"][["simulated_sec", "estimator_sec", "estimator_cpu_sec"]],
+            clean[clean.surface == "wing"][["simulated_sec", "estimator_sec", "estimator_cpu_sec"]],
+        ]
+    )
+    speed = pd.DataFrame(
+        [
+            {
+                "runs": len(runs),
+                "simulated_sec": float(runs.simulated_sec.sum()),
+                "estimator_sec": float(runs.estimator_sec.sum()),
+                "estimator_cpu_sec": float(runs.estimator_cpu_sec.sum()),
+                "ratio_wall": float(runs.simulated_sec.sum() / runs.estimator_sec.sum()),
+                "ratio_cpu": float(runs.simulated_sec.sum() / runs.estimator_cpu_sec.sum()),
+                "slowest_ratio_cpu": float((runs.simulated_sec / runs.estimator_cpu_sec).min()),
+                "met": bool((runs.simulated_sec / runs.estimator_cpu_sec).min() >= SPEED_TARGET),
+            }
+        ]
+    )
+    print(
+        f"{wall:.0f} s wall on one process; {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"Python {platform.python_version()}; turbulence {args.turbulence}, sensors {args.sensor_grade}; "
+        f"tuning {tuning.as_dict()}"
+    )
+    print(f"\ndetection (target: crossing 0.3 within {DETECTION_TARGET_SEC:g} s of the truth)")
+    shown = detected.drop(columns=["simulated_sec", "estimator_cpu_sec"])
+    print(shown.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+    print(f"\nfalse alarms in clean flight (an alarm: estimate above 0.3 for more than {ALARM_HOLD_SEC:g} s)")
+    shown = clean.drop(columns=["simulated_sec", "estimator_cpu_sec"])
+    print(shown.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    print(f"\nspeed (target: at least {SPEED_TARGET:g}x real time, the estimator alone, one core)")
+    print(speed.to_string(index=False, float_format=lambda v: f"{v:.1f}"))
+    arguments = {k: str(v) if isinstance(v, Path) else v for k, v in vars(args).items()}
+    prov = provenance({"script": "bench/identify_recursive.py", "arguments": arguments})
+    for name, table in (("detection", detected), ("false-alarms", clean), ("speed", speed)):
+        write_csv(out / f"{name}.csv", table, prov)
+    if args.figure is not None:
+        figure(encounter, clean_run, args.figure, prov)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
