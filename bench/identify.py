@@ -1,21 +1,22 @@
 """Benchmark of the maneuver-based ice identification against the issue's target.
 
     python bench/identify.py [--cases 200] [--turbulence light moderate] [--workers 2]
-                             [--sensor-grade research] [--out out/bench-identify] [--pending-catalog] [--fresh]
+                             [--sensor-grade research] [--maneuver 3-2-1-1] [--amplitude-deg -3]
+                             [--out out/bench-identify] [--fresh]
 
 For each turbulence level, ``--cases`` true ice distributions (wing, tail each uniform on
-[0, 1], drawn from ``--seed``) are flown (the default maneuver of pyicing.identify: a
--3 deg doublet of 2 s, 10 s recorded, 15,000 ft, 125 KCAS) and identified with
-``identify_maneuver`` (method ``auto``). Prints per level: the severity error RMS per
-surface (target <= 0.10 in light turbulence), the share of cases whose location (clean /
-wing only / tail only / both, threshold 0.2) is right (target >= 95 %), the share of
-errors within 2 sigma per surface, the method ``auto`` kept, and the time per case.
+[0, 1], drawn from ``--seed``) are flown (``--maneuver`` at ``--amplitude-deg``, by default
+pyicing.identify's default maneuver, a -3 deg 3-2-1-1 of 3.5 s; the doublet lasts 2 s; 10 s
+recorded, 15,000 ft, 125 KCAS) and identified with ``identify_maneuver`` (method ``auto``).
+Prints per level: the severity error RMS per surface (target <= 0.10 in light turbulence),
+the share of cases whose location (clean / wing only / tail only / both, threshold 0.2) is
+right (target >= 95 %), the share of errors within 2 sigma per surface, the method ``auto``
+kept, and the time per case. The issue's figures (docs/identify-study.md) are those of
+the default, the 3-2-1-1.
 
 Cases run on the generic resumable study runner (pyicing.studies.runner: a local
 process pool, one file per case under ``--out``): an interrupted run resumes, a larger
-``--cases`` adds cases to those done. ``--pending-catalog`` writes the turbulence through
-the catalog entries proposed in pyicing.identify.turbulence until pyicing/properties.py
-has them (the same write check; recorded in the store's parameters). The store is keyed on
+``--cases`` adds cases to those done. The store is keyed on
 the parameters and the model, not on the estimator's code: after changing the estimator,
 run with ``--fresh`` (the old results are set aside).
 """
@@ -34,7 +35,8 @@ import numpy as np
 import pandas as pd
 
 from pyicing.identify import Maneuver, identify_maneuver, locate, simulate_experiment
-from pyicing.identify.turbulence import LEVELS, pending_catalog_entries, require_catalog
+from pyicing.identify.maneuver import SHAPES
+from pyicing.identify.turbulence import LEVELS
 from pyicing.studies.runner import Study, run_study
 from pyicing.studies.store import Column
 
@@ -77,15 +79,14 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
     """Fly and identify one case (a module-level function: pickled to the workers)."""
     started = time.perf_counter()
     maneuver = Maneuver.from_dict(parameters["maneuver"])
-    with pending_catalog_entries() if parameters["pending_catalog"] else _nothing():
-        experiment = simulate_experiment(
-            point.wing,
-            point.tail,
-            maneuver=maneuver,
-            turbulence=point.turbulence,
-            sensor_grade=parameters["sensor_grade"],
-            seed=point.seed,
-        )
+    experiment = simulate_experiment(
+        point.wing,
+        point.tail,
+        maneuver=maneuver,
+        turbulence=point.turbulence,
+        sensor_grade=parameters["sensor_grade"],
+        seed=point.seed,
+    )
     result = identify_maneuver(experiment.measurements, method=parameters["method"])
     return {
         "case": float(point.case),
@@ -105,14 +106,6 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         "run_sec": time.perf_counter() - started,
         "message": result.message,
     }
-
-
-class _nothing:
-    def __enter__(self):
-        return None
-
-    def __exit__(self, *exc):
-        return False
 
 
 STUDY = Study("identify-benchmark", COLUMNS, "identify-benchmark.csv", identify_case)
@@ -156,21 +149,21 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--turbulence", nargs="+", choices=tuple(LEVELS), default=["light", "moderate"], help="levels")
     parser.add_argument("--sensor-grade", default="research", help="sensor grade (default research)")
     parser.add_argument("--method", default="auto", help="estimator (default auto)")
+    parser.add_argument("--maneuver", choices=tuple(SHAPES), default=Maneuver().shape, help="input shape")
+    parser.add_argument(
+        "--amplitude-deg", type=float, default=Maneuver().amplitude_deg, help="input amplitude, deg (negative pulls)"
+    )
     parser.add_argument("--seed", type=int, default=2024, help="seed of the true distributions (default 2024)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default every core)")
     parser.add_argument("--out", type=Path, default=Path("out/bench-identify"), help="the study store")
-    parser.add_argument("--pending-catalog", action="store_true", help="the proposed turbulence catalog entries")
     parser.add_argument("--fresh", action="store_true", help="set the store's results aside and start again")
     args = parser.parse_args(argv)
-    maneuver = Maneuver()
+    maneuver = Maneuver(args.maneuver, args.amplitude_deg)
     parameters = {
         "maneuver": maneuver.as_dict(),
         "sensor_grade": args.sensor_grade,
         "method": args.method,
-        "pending_catalog": bool(args.pending_catalog),
     }
-    if not args.pending_catalog and any(level != "none" for level in args.turbulence):
-        require_catalog()
     points = cases(args.cases, args.turbulence, args.seed)
     started = time.perf_counter()
     run = run_study(STUDY, points, parameters, args.out, workers=args.workers, fresh=args.fresh)

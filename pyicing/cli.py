@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from . import commands, flightgear, generate, lint, performance
 from .errors import COMPUTATION_ERRORS, EXIT_COMPUTATION, EXIT_USAGE, EnvelopeWarning, PyicingError
 from .identify import commands as identify_commands
+from .identify import study as identify_study
 from .provenance import package_version
 from .report import commands as report_commands
 from .studies import commands as study_commands
@@ -121,6 +122,7 @@ def build_parser() -> argparse.ArgumentParser:
     flightgear.register(sub)
     performance.register(sub)
     identify_commands.register(sub)
+    identify_study.register(sub)
     parser.old_spellings_used = []  # (old, new) of each old spelling parsed
     _add_old_spellings(sub, parser.old_spellings_used)
     return parser

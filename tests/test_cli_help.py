@@ -30,7 +30,7 @@ import pytest
 from pyicing.cli import OLD_SPELLINGS, build_parser, main
 
 UNIT_SUFFIXES = ("sec", "ft", "kts", "deg", "fpm", "lbs", "hz", "dpi", "norm", "mac", "severity", "severities")
-COUNTS = frozenset({"--wing-steps", "--tail-steps", "--workers"})
+COUNTS = frozenset({"--wing-steps", "--tail-steps", "--workers", "--cases"})
 NOT_WALKED = frozenset({"-h", "--help", "--version"})
 
 

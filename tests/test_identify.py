@@ -34,14 +34,7 @@ from pyicing.identify import maneuver as maneuver_module
 from pyicing.identify.flight import SENSED_COLUMNS, check_rate
 from pyicing.identify.result import IdentificationResult
 from pyicing.identify.sensors import RESEARCH
-from pyicing.identify.turbulence import (
-    PENDING_CATALOG_ENTRIES,
-    RANDOM_SEED,
-    SEVERITY,
-    TURB_TYPE,
-    Turbulence,
-    pending_catalog_entries,
-)
+from pyicing.identify.turbulence import RANDOM_SEED, SEVERITY, TURB_TYPE, WINDSPEED_20FT, Turbulence
 from pyicing.inputs import input_history_table
 from pyicing.model import C208B
 
@@ -125,26 +118,21 @@ def test_bad_sensor_requests_are_refused():
 
 def test_the_write_check_governs_the_turbulence_properties():
     model = C208B()
-    before = dict(P.BY_NAME)
     props = Turbulence("light", 5).properties()
+    # FGWinds.h's table: Milspec is type 3, light is severity index 3 (docs/identify.md, Turbulence).
     assert props[TURB_TYPE] == 3.0 and props[SEVERITY] == 3.0 and props[RANDOM_SEED] == 5.0
-    if TURB_TYPE not in before:  # until pyicing/properties.py has the entries
-        with pytest.raises(ReadOnlyPropertyError):
-            model.check_write(TURB_TYPE, 3.0)
-    with pending_catalog_entries():
-        checked = {name: C208B().check_write(name, value) for name, value in props.items()}
-        assert checked == props
-        with pytest.raises(ValueError, match="outside"):
-            C208B().check_write(SEVERITY, 9.0)
-    assert P.BY_NAME == before  # the block leaves the catalog as it found it
-    assert {p.name for p in PENDING_CATALOG_ENTRIES} == set(props)
+    assert set(props) == {TURB_TYPE, SEVERITY, WINDSPEED_20FT, RANDOM_SEED}
+    assert all(name in P.BY_NAME for name in props)  # the catalog's entries
+    checked = {name: model.check_write(name, value) for name, value in props.items()}
+    assert checked == props
+    with pytest.raises(ValueError, match="outside"):
+        model.check_write(SEVERITY, 9.0)  # the catalog's bounds: 0 .. 7
+    with pytest.raises(ReadOnlyPropertyError):
+        model.check_write("atmosphere/q-turb-rad_sec", 0.01)  # the pitch gust FGWinds computes: an output
 
 
-def test_turbulence_without_the_catalog_entries_fails_before_any_work(monkeypatch):
+def test_an_unknown_turbulence_level_fails_before_any_work(monkeypatch):
     monkeypatch.setattr(experiment_module, "trim", _no_work)
-    if TURB_TYPE not in P.BY_NAME:
-        with pytest.raises(ValueError, match="catalog entries"):
-            simulate_experiment(0.5, 0.5, turbulence="light")
     with pytest.raises(ValueError, match="turbulence must be one of"):
         simulate_experiment(0.5, 0.5, turbulence="heavy")
 
@@ -175,6 +163,11 @@ def test_bad_input_is_refused_before_any_work(monkeypatch, calm_both):
         identify_maneuver(measurements, method="kalman")
     with pytest.raises(ValueError, match="lack the channels"):
         identify_maneuver(measurements.drop(columns=["nz_g"]))
+    # The equation error's evaluations take the measured attitude and lateral state.
+    with pytest.raises(ValueError, match="lack the channels"):
+        identify_maneuver(measurements.drop(columns=["beta_deg"]), method="equation-error")
+    with pytest.raises(ValueError, match="kinematics must be True or False"):
+        identify_maneuver(measurements, kinematics="yes")
     bare = measurements.copy()
     bare.attrs = {}
     with pytest.raises(ValueError, match="flight condition"):
@@ -200,23 +193,21 @@ def test_research_sensors_in_light_turbulence_errors_within_the_intervals():
     """Ten seeds at (0.7, 0.4): each surface within 2 sigma in at least 8, location right in at least 8."""
     wing, tail = 0.7, 0.4
     within, right = np.zeros(2), 0
-    with pending_catalog_entries():
-        for seed in range(10):
-            experiment = simulate_experiment(wing, tail, turbulence="light", sensor_grade="research", seed=seed)
-            result = identify_maneuver(experiment.measurements)
-            errors = np.abs(np.array(result.severities) - [wing, tail])
-            within += errors <= 2.0 * np.array([result.wing.sigma, result.tail.sigma])
-            right += result.location == locate(wing, tail)
+    for seed in range(10):
+        experiment = simulate_experiment(wing, tail, turbulence="light", sensor_grade="research", seed=seed)
+        result = identify_maneuver(experiment.measurements)
+        errors = np.abs(np.array(result.severities) - [wing, tail])
+        within += errors <= 2.0 * np.array([result.wing.sigma, result.tail.sigma])
+        right += result.location == locate(wing, tail)
     assert within.min() >= 8, within
     assert right >= 8, right
 
 
 @pytest.mark.slow
 def test_the_same_seed_gives_the_same_result_bit_for_bit():
-    with pending_catalog_entries():
-        a = simulate_experiment(0.3, 0.6, turbulence="light", seed=4)
-        b = simulate_experiment(0.3, 0.6, turbulence="light", seed=4)
-        c = simulate_experiment(0.3, 0.6, turbulence="light", seed=5)
+    a = simulate_experiment(0.3, 0.6, turbulence="light", seed=4)
+    b = simulate_experiment(0.3, 0.6, turbulence="light", seed=4)
+    c = simulate_experiment(0.3, 0.6, turbulence="light", seed=5)
     assert a.measurements.equals(b.measurements) and a.truth.equals(b.truth)
     assert not a.truth.equals(c.truth)  # another seed, another turbulence
     ra = identify_maneuver(a.measurements, method="equation-error")

@@ -19,6 +19,8 @@ short stretch of flight data (docs/identify.md).
   and a simulated encounter to run it on;
 * :mod:`~pyicing.identify.stall`: the pilot-facing predictions from an estimate: the iced
   wing and tail stall angles and the stall speed, with intervals, as display properties;
+* :mod:`~pyicing.identify.study`: the identification study on the studies' runner and store
+  (``pyicing identify-study``);
 * :mod:`~pyicing.identify.commands`: ``pyicing identify`` (``--recursive`` for an encounter).
 """
 
@@ -30,17 +32,20 @@ from .recursive import RecursiveIdentification, Tuning, identify_recursive, simu
 from .result import LOCATION_THRESHOLD, IdentificationResult, SurfaceEstimate, locate
 from .sensors import GRADES, SensorSuite, grade
 from .stall import StallPrediction, predict_stall
+from .study import IDENTIFY_STUDY, IdentifyPoint, run_identify_study, study_grid
 from .turbulence import LEVELS, Turbulence
 
 __all__ = [
     "GRADES",
     "IDENTIFICATION_CONDITION",
+    "IDENTIFY_STUDY",
     "LEVELS",
     "LOCATION_THRESHOLD",
     "MAX_RECORD_SEC",
     "METHODS",
     "Experiment",
     "IdentificationResult",
+    "IdentifyPoint",
     "Maneuver",
     "RecursiveIdentification",
     "SensorSuite",
@@ -53,6 +58,8 @@ __all__ = [
     "identify_recursive",
     "locate",
     "predict_stall",
+    "run_identify_study",
     "simulate_encounter",
     "simulate_experiment",
+    "study_grid",
 ]

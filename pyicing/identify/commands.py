@@ -87,7 +87,12 @@ def register(sub) -> None:
         action="store_true",
         help="also predict the iced stall angles and the stall speed (KCAS) at the weight flown, with intervals",
     )
-    p.add_argument("--maneuver", choices=tuple(SHAPES), default="doublet", help="elevator input shape")
+    p.add_argument(
+        "--maneuver",
+        choices=tuple(SHAPES),
+        default=Maneuver().shape,
+        help="elevator input shape (default: %(default)s)",
+    )
     p.add_argument(
         "--amplitude-deg",
         type=float,

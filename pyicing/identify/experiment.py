@@ -19,7 +19,7 @@ from ..trim import TrimRequest, trim
 from .flight import fly
 from .maneuver import IDENTIFICATION_CONDITION, Maneuver
 from .sensors import SensorSuite, grade
-from .turbulence import MAX_SEED, Turbulence, require_catalog
+from .turbulence import MAX_SEED, Turbulence
 
 
 @dataclass(frozen=True)
@@ -72,8 +72,7 @@ def simulate_experiment(
     maneuver : Maneuver, optional
         Default: :class:`Maneuver` () (a -3 deg doublet of 2 s at 1 s, 10 s recorded).
     turbulence : str
-        ``none``, ``light``, ``moderate`` or ``severe`` (:mod:`pyicing.identify.turbulence`;
-        its properties must be in the catalog: see there).
+        ``none``, ``light``, ``moderate`` or ``severe`` (:mod:`pyicing.identify.turbulence`).
     sensor_grade : str or SensorSuite
         ``research`` or ``production`` (:data:`pyicing.identify.sensors.GRADES`), or a suite.
     seed : int
@@ -97,8 +96,6 @@ def simulate_experiment(
         suite = suite.noiseless()
     sensor_seed, turbulence_seed = seeds(seed)
     air = Turbulence(turbulence, turbulence_seed)
-    if not air.is_calm:
-        require_catalog()
     if not isinstance(condition, TrimRequest):
         raise ValueError(f"condition must be a TrimRequest, got {condition!r}")
     model = C208B()

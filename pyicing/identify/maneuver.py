@@ -15,7 +15,9 @@ bound corrected for colored residuals):
   its response and dominates the residuals (docs/identify.md, "Method").
 * **equation error** (``method="equation-error"``): for candidate severities the model is
   evaluated (JSBSim, dt = 0, :meth:`pyicing.model.C208B.evaluate`) at every measured
-  state (alpha from the vane, pitch rate, airspeed, altitude, elevator, power lever): its
+  state (alpha from the vane, pitch rate, airspeed, altitude, elevator, power lever; the
+  pitch attitude, bank, sideslip, roll and yaw rates, which move the inertial alpha-dot
+  the pitch gust is reconstructed from): its
   specific forces nz, nx and its pitch acceleration are compared with the accelerometers'
   and with the gyro's pitch rate differentiated. The measured air-relative state carries
   the gust, so turbulence does not accumulate; the pitch gust the vane cannot see (the
@@ -39,14 +41,13 @@ import pandas as pd
 from scipy.signal import savgol_filter
 
 from .. import conditions
-from .. import properties as P
 from ..columns import TIME_INDEX
 from ..icing import Icing
 from ..inputs import ElevatorTable
 from ..model import C208B
 from ..provenance import provenance
 from ..trim import TrimRequest, trim
-from . import solver
+from . import equations, solver
 from .flight import SIM_RATE_HZ, check_rate, fly
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
 
@@ -80,6 +81,10 @@ _EE_MEASURED = (
     "elevator_deg",
     "power_lever_norm",
 )
+# And, with ``kinematics=True`` (the default), the attitude and the lateral state the
+# evaluations are set to: they move the model's inertial alpha-dot (gravity and the
+# p-beta, r-beta terms) through which the pitch gust is reconstructed.
+_EE_KINEMATICS = ("theta_deg", "phi_deg", "beta_deg", "p_rad_sec", "r_rad_sec")
 # The air-data calibration biases the equation error considers (their RMS from the sensors'
 # description in the measurements' attrs): airspeed scales the dynamic pressure, alpha
 # moves the state along the lift curve.
@@ -118,10 +123,12 @@ class Maneuver:
     before it) and lasting ``input_duration_sec`` (default 2 s for a doublet, 3.5 s for a
     3-2-1-1); each change of level takes ``rise_time_sec`` (a pilot's or an autopilot's
     input is not a step, and a sampled record of a step is not the step). The record is
-    ``record_sec`` long, at most 10 s.
+    ``record_sec`` long, at most 10 s. The default is the 3-2-1-1: on the same 200 cases in
+    light turbulence it identifies the tail to 0.089 RMS against the doublet's 0.110 at the
+    same stall margin (docs/identify-study.md).
     """
 
-    shape: str = "doublet"
+    shape: str = "3-2-1-1"
     amplitude_deg: float = -3.0
     start_time_sec: float = 1.0
     input_duration_sec: float | None = None
@@ -289,7 +296,14 @@ class _EquationError:
     interpolated onto them), smoothed by one Savitzky-Golay filter; the measured pitch
     acceleration is the same filter's derivative of the pitch rate."""
 
-    def __init__(self, measurements: pd.DataFrame, condition: TrimRequest, maneuver: Maneuver, pitch_gust: bool):
+    def __init__(
+        self,
+        measurements: pd.DataFrame,
+        condition: TrimRequest,
+        maneuver: Maneuver,
+        pitch_gust: bool,
+        kinematics: bool = True,
+    ):
         times = measurements.index.to_numpy(dtype=float)
         q = measurements["q_rad_sec"].to_numpy(dtype=float)
         grid = times[np.isfinite(q)]
@@ -302,7 +316,7 @@ class _EquationError:
             valid = np.isfinite(values)
             return np.interp(grid, times[valid], values[valid])
 
-        raw = {name: channel(name) for name in _EE_MEASURED}
+        raw = {name: channel(name) for name in _EE_MEASURED + (_EE_KINEMATICS if kinematics else ())}
         # Airspeed and altitude as the air-data system measures them: the airmass-relative
         # speed, gusts included. (Its calibration bias scales the dynamic pressure, which a
         # lift slope cannot be told from: 1 kt at 125 kt is about 0.17 of wing severity.)
@@ -315,6 +329,22 @@ class _EquationError:
             "altitude_ft": smooth(altitude, dt)[keep],
             "elevator_deg": smooth(raw["elevator_deg"], dt)[keep],
         }
+        n = len(self.states["alpha_rad"])
+        for name, key, scale in (
+            ("theta_deg", "theta_rad", math.pi / 180.0),
+            ("phi_deg", "phi_rad", math.pi / 180.0),
+            ("beta_deg", "beta_rad", math.pi / 180.0),
+            ("p_rad_sec", "p_rad_sec", 1.0),
+            ("r_rad_sec", "r_rad_sec", 1.0),
+        ):
+            self.states[key] = scale * smooth(raw[name], dt)[keep] if kinematics else np.zeros(n)
+        if kinematics:
+            # The flight-path angle that gives the measured pitch attitude with the vane's
+            # alpha and beta and the measured bank (JSBSim's initial-condition relation).
+            a, b, f, t = (self.states[k] for k in ("alpha_rad", "beta_rad", "phi_rad", "theta_rad"))
+            self.states["gamma_rad"] = equations.flight_path_angle(a, b, f, t)
+        else:
+            self.states["gamma_rad"] = np.zeros(n)
         self.power_lever = float(np.mean(raw["power_lever_norm"]))
         self.alphadot_vane = smooth(np.radians(raw["alpha_deg"]), dt, 1)[keep]
         self.measured = np.column_stack(
@@ -328,35 +358,27 @@ class _EquationError:
         self.window = window
 
     def _evaluate(self, theta, q_gust: np.ndarray) -> np.ndarray:
-        model = C208B()
-        Icing(wing=float(theta[0]), tail=float(theta[1])).apply(model)
-        model.set_loading(self.weight_lbs, self.cg_fraction)
-        model.set(P.ELEVATOR_CMD, 0.0)
-        model.set(P.THROTTLE_CMD, self.power_lever)
+        model = equations.prepared_model(theta, self.weight_lbs, self.cg_fraction, self.power_lever)
         s = self.states
-        out = np.empty((len(q_gust), 5))
-        for k in range(len(q_gust)):
-            model.set(P.REPLAY_ELEVATOR, s["elevator_deg"][k])
-            model.set(P.IC_ALTITUDE, s["altitude_ft"][k])
-            model.set(P.IC_CALIBRATED_AIRSPEED, s["calibrated_airspeed_kts"][k])
-            model.set(P.IC_BETA, 0.0)
-            model.set(P.IC_PHI, 0.0)
-            model.set(P.IC_P, 0.0)
-            model.set(P.IC_R, 0.0)
-            # The aerodynamics see the airmass-relative pitch rate: the gyro's less the gust's.
-            model.set(P.IC_Q, s["q_rad_sec"][k] - q_gust[k])
-            model.set(P.IC_GAMMA, 0.0)  # the specific forces and moments do not depend on it
-            model.set(P.IC_ALPHA, s["alpha_rad"][k])
-            model.evaluate()
-            weight = model.get(P.WEIGHT)
-            out[k] = (
-                -model.get("forces/fbz-total-lbs") / weight,
-                model.get("forces/fbx-total-lbs") / weight,
-                model.get(P.QDOT),
-                model.get(P.ALPHADOT),
-                model.get(P.TRUE_AIRSPEED_FPS),
-            )
-        return out
+        # The aerodynamics see the airmass-relative pitch rate: the gyro's less the gust's.
+        return np.array(
+            [
+                equations.evaluate_state(
+                    model,
+                    s["alpha_rad"][k],
+                    s["q_rad_sec"][k] - q_gust[k],
+                    s["calibrated_airspeed_kts"][k],
+                    s["altitude_ft"][k],
+                    s["elevator_deg"][k],
+                    p_rad_sec=s["p_rad_sec"][k],
+                    r_rad_sec=s["r_rad_sec"][k],
+                    beta_rad=s["beta_rad"][k],
+                    phi_rad=s["phi_rad"][k],
+                    gamma_rad=s["gamma_rad"][k],
+                )
+                for k in range(len(q_gust))
+            ]
+        ).reshape(len(q_gust), len(equations.OUTPUTS))
 
     def update_gust(self, theta) -> None:
         """Reconstruct the pitch gust at ``theta``.
@@ -477,6 +499,7 @@ def identify_maneuver(
     maneuver: Maneuver | dict | None = None,
     method: str = "auto",
     pitch_gust: bool = True,
+    kinematics: bool = True,
     start: tuple[float, float] = (0.5, 0.5),
     threshold: float = LOCATION_THRESHOLD,
 ) -> IdentificationResult:
@@ -499,6 +522,11 @@ def identify_maneuver(
         ``auto`` (default), ``output-error`` or ``equation-error`` (module docstring).
     pitch_gust : bool
         The equation error reconstructs the pitch gust from the vane (default True).
+    kinematics : bool
+        The equation error evaluates the model at the measured pitch attitude, bank,
+        sideslip, roll and yaw rates (default True; False: wings level, no sideslip, zero
+        flight path, the estimator of commit f5d4a42); they move the inertial alpha-dot the
+        pitch gust is reconstructed from (docs/identify-study.md).
     start : tuple of float
         First guess of (wing, tail) severity (default 0.5, 0.5).
     threshold : float
@@ -520,8 +548,9 @@ def identify_maneuver(
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    if not isinstance(pitch_gust, bool):
-        raise ValueError(f"pitch_gust must be True or False, got {pitch_gust!r}")
+    for name, flag in (("pitch_gust", pitch_gust), ("kinematics", kinematics)):
+        if not isinstance(flag, bool):
+            raise ValueError(f"{name} must be True or False, got {flag!r}")
     threshold = _number("threshold", threshold)
     if not 0.0 < threshold < 1.0:
         raise ValueError(f"threshold must lie in (0, 1), got {threshold!r}")
@@ -535,7 +564,10 @@ def identify_maneuver(
     if maneuver is None and "maneuver" not in attrs:
         raise ValueError("give the maneuver (maneuver=Maneuver(...)): the measurements do not carry it")
     flown = maneuver if isinstance(maneuver, Maneuver) else Maneuver.from_dict(maneuver or attrs["maneuver"])
-    needed = {"output-error": (*OUTPUT_ERROR_CHANNELS, "elevator_deg"), "equation-error": _EE_MEASURED}
+    needed = {
+        "output-error": (*OUTPUT_ERROR_CHANNELS, "elevator_deg"),
+        "equation-error": _EE_MEASURED + (_EE_KINEMATICS if kinematics else ()),
+    }
     channels = tuple(dict.fromkeys(c for m in needed if method in (m, "auto") for c in needed[m]))
     _checked_measurements(measurements, flown, channels)
 
@@ -544,6 +576,7 @@ def identify_maneuver(
             "function": "pyicing.identify.identify_maneuver",
             "method": method,
             "pitch_gust": pitch_gust,
+            "kinematics": kinematics,
             "start": list(first),
             "threshold": threshold,
             "condition": asdict(request),
@@ -557,7 +590,7 @@ def identify_maneuver(
         }
     )
     if method in ("equation-error", "auto"):
-        ee = _EquationError(measurements, request, flown, pitch_gust)
+        ee = _EquationError(measurements, request, flown, pitch_gust, kinematics)
         consider = ee.considered(_bias_rms(attrs))
         ee.update_gust(first)
         ee_solution = solver.solve(ee.predict, ee.measured, first, consider=consider)
