@@ -15,7 +15,7 @@ import pandas as pd
 
 from ..icing import Icing
 from ..model import C208B
-from ..trim import TrimRequest, trim
+from ..trim import TrimRequest, TrimResult, trim
 from .flight import fly
 from .maneuver import IDENTIFICATION_CONDITION, Maneuver
 from .sensors import SensorSuite, grade
@@ -50,6 +50,34 @@ def seeds(seed: int) -> tuple[np.random.SeedSequence, int]:
         raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
     sensors, atmosphere = np.random.SeedSequence(int(seed)).spawn(2)
     return sensors, int(atmosphere.generate_state(1)[0]) % MAX_SEED
+
+
+@dataclass(frozen=True)
+class FlightSetup:
+    """What an identification flight is flown and measured with (:func:`setup_flight`)."""
+
+    suite: SensorSuite
+    sensor_seed: np.random.SeedSequence
+    air: Turbulence
+    start: TrimResult
+
+
+def setup_flight(
+    icing: Icing, sensor_grade: str | SensorSuite, turbulence: str, seed: int, condition: TrimRequest, noise: bool
+) -> FlightSetup:
+    """The sensors (noiseless if ``noise`` is False), their seeds and the turbulence from
+    ``seed``, each checked, then the trim with ``icing`` at ``condition``: the common start of
+    the maneuver experiment and the recursive estimator's encounter."""
+    suite = sensor_grade if isinstance(sensor_grade, SensorSuite) else grade(sensor_grade)
+    if not noise:
+        suite = suite.noiseless()
+    sensor_seed, turbulence_seed = seeds(seed)
+    air = Turbulence(turbulence, turbulence_seed)
+    if not isinstance(condition, TrimRequest):
+        raise ValueError(f"condition must be a TrimRequest, got {condition!r}")
+    model = C208B()
+    icing.apply(model)
+    return FlightSetup(suite, sensor_seed, air, trim(model, condition))
 
 
 def simulate_experiment(
@@ -91,25 +119,17 @@ def simulate_experiment(
     flown = Maneuver() if maneuver is None else maneuver
     if not isinstance(flown, Maneuver):
         raise ValueError(f"maneuver must be a Maneuver, got {flown!r}")
-    suite = sensor_grade if isinstance(sensor_grade, SensorSuite) else grade(sensor_grade)
-    if not noise:
-        suite = suite.noiseless()
-    sensor_seed, turbulence_seed = seeds(seed)
-    air = Turbulence(turbulence, turbulence_seed)
-    if not isinstance(condition, TrimRequest):
-        raise ValueError(f"condition must be a TrimRequest, got {condition!r}")
-    model = C208B()
-    icing.apply(model)
-    start = trim(model, condition)
+    setup = setup_flight(icing, sensor_grade, turbulence, seed, condition, noise)
+    suite, air = setup.suite, setup.air
     truth = fly(
-        start,
+        setup.start,
         flown.elevator_table(),
         flown.record_sec,
         icing,
         rate_hz=suite.max_rate_hz,
         properties=air.properties() or None,
     )
-    measurements = suite.measure(truth, sensor_seed)
+    measurements = suite.measure(truth, setup.sensor_seed)
     measurements.attrs = {
         "condition": asdict(condition),
         "maneuver": flown.as_dict(),

@@ -41,7 +41,6 @@ import pandas as pd
 from scipy.signal import savgol_filter
 
 from .. import conditions
-from ..columns import TIME_INDEX
 from ..icing import Icing
 from ..inputs import ElevatorTable
 from ..model import C208B
@@ -50,6 +49,7 @@ from ..trim import TrimRequest, trim
 from . import equations, solver
 from .flight import SIM_RATE_HZ, check_rate, fly
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
+from .sensors import checked_times
 
 MAX_RECORD_SEC = 10.0  # the maneuver-based estimator takes at most this much flight
 MIN_STEADY_SEC = 0.5  # steady flight before the input: the references are taken there
@@ -208,16 +208,8 @@ def _request(condition) -> TrimRequest:
 
 
 def _checked_measurements(measurements: pd.DataFrame, maneuver: Maneuver, channels: tuple[str, ...]) -> pd.DataFrame:
-    if not isinstance(measurements, pd.DataFrame) or measurements.index.name != TIME_INDEX:
-        raise ValueError(f"measurements must be a DataFrame indexed by {TIME_INDEX} (pyicing.identify.sensors)")
-    missing = [c for c in channels if c not in measurements.columns]
-    if missing:
-        raise ValueError(f"the measurements lack the channels {missing}")
-    times = measurements.index.to_numpy(dtype=float)
-    if len(times) < 2 or not np.all(np.diff(times) > 0):
-        raise ValueError(f"the measurements' {TIME_INDEX} must be strictly increasing")
-    steps = times * SIM_RATE_HZ
-    if np.abs(steps - np.round(steps)).max() > 1e-6 or np.round(steps[0]) != 0:
+    times, steps = checked_times(measurements, channels)
+    if steps[0] != 0:
         raise ValueError(f"the measurements must start at t = 0 on the simulation's 1/{SIM_RATE_HZ} s steps")
     span = times[-1] - times[0]
     if span > MAX_RECORD_SEC + 1e-9:

@@ -69,15 +69,14 @@ from scipy.signal import savgol_filter
 from ..columns import TIME_INDEX
 from ..icing import Icing, Ramp
 from ..inputs import ElevatorTable
-from ..model import C208B
 from ..provenance import provenance
-from ..trim import TrimRequest, trim
+from ..trim import TrimRequest
 from . import equations, solver
-from .experiment import seeds
+from .experiment import setup_flight
 from .flight import SIM_RATE_HZ, check_rate, fly
 from .maneuver import IDENTIFICATION_CONDITION, SMOOTHING_SEC
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
-from .sensors import SensorSuite, grade
+from .sensors import SensorSuite, checked_times
 from .turbulence import Turbulence
 
 METHOD = "recursive"
@@ -186,18 +185,7 @@ def _checked(measurements: pd.DataFrame, tuning: Tuning) -> tuple[np.ndarray, di
     """The gyro's sample times and each measured channel's (times, values); ValueError for
     a record too short, a channel missing, NaN or infinite samples where its rate says one
     is due, rates that do not divide 120 Hz or are irregular."""
-    if not isinstance(measurements, pd.DataFrame) or measurements.index.name != TIME_INDEX:
-        raise ValueError(f"measurements must be a DataFrame indexed by {TIME_INDEX} (pyicing.identify.sensors)")
-    missing = [c for c in MEASURED if c not in measurements.columns]
-    if missing:
-        raise ValueError(f"the measurements lack the channels {missing}")
-    times = measurements.index.to_numpy(dtype=float)
-    if len(times) < 2 or not np.all(np.diff(times) > 0):
-        raise ValueError(f"the measurements' {TIME_INDEX} must be strictly increasing")
-    steps = times * SIM_RATE_HZ
-    if np.abs(steps - np.round(steps)).max() > 1e-6:
-        raise ValueError(f"the measurements' times must lie on the simulation's 1/{SIM_RATE_HZ} s steps")
-    steps = np.round(steps).astype(np.int64)
+    times, steps = checked_times(measurements, MEASURED)
     span = float(times[-1] - times[0])
     if span < MIN_RECORD_SEC:
         raise ValueError(
@@ -727,20 +715,12 @@ def simulate_encounter(
     ice = Icing(wing=1.0, tail=1.0, ramp=DEFAULT_RAMP) if icing is None else icing
     if not isinstance(ice, Icing):
         raise ValueError(f"icing must be an Icing, got {ice!r}")
-    suite = sensor_grade if isinstance(sensor_grade, SensorSuite) else grade(sensor_grade)
-    if not noise:
-        suite = suite.noiseless()
-    sensor_seed, turbulence_seed = seeds(seed)
-    air = Turbulence(turbulence, turbulence_seed)
-    if not isinstance(condition, TrimRequest):
-        raise ValueError(f"condition must be a TrimRequest, got {condition!r}")
-    model = C208B()
-    ice.apply(model)
-    start = trim(model, condition)
     if elevator is not None and not isinstance(elevator, ElevatorTable):
         raise ValueError(f"elevator must be an ElevatorTable or None, got {elevator!r}")
-    truth = fly(start, elevator, duration, ice, rate_hz=suite.max_rate_hz, properties=air.properties() or None)
-    measurements = suite.measure(truth, sensor_seed)
+    setup = setup_flight(ice, sensor_grade, turbulence, seed, condition, noise)
+    suite, air = setup.suite, setup.air
+    truth = fly(setup.start, elevator, duration, ice, rate_hz=suite.max_rate_hz, properties=air.properties() or None)
+    measurements = suite.measure(truth, setup.sensor_seed)
     measurements.attrs = {
         "condition": asdict(condition),
         "sensors": suite.as_dict(),

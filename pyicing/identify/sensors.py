@@ -228,3 +228,21 @@ def grade(name: str) -> SensorSuite:
         return GRADES[name]
     except (KeyError, TypeError):
         raise ValueError(f"unknown sensor grade {name!r}; the grades are {', '.join(GRADES)}") from None
+
+
+def checked_times(measurements: pd.DataFrame, channels) -> tuple[np.ndarray, np.ndarray]:
+    """A measurement frame's sample times and their simulation steps (1/120 s), after the
+    checks every estimator makes first: a DataFrame indexed by ``time_sec``, holding
+    ``channels``, strictly increasing, on the simulation's steps; ValueError otherwise."""
+    if not isinstance(measurements, pd.DataFrame) or measurements.index.name != TIME_INDEX:
+        raise ValueError(f"measurements must be a DataFrame indexed by {TIME_INDEX} (pyicing.identify.sensors)")
+    missing = [c for c in channels if c not in measurements.columns]
+    if missing:
+        raise ValueError(f"the measurements lack the channels {missing}")
+    times = measurements.index.to_numpy(dtype=float)
+    if len(times) < 2 or not np.all(np.diff(times) > 0):
+        raise ValueError(f"the measurements' {TIME_INDEX} must be strictly increasing")
+    steps = times * SIM_RATE_HZ
+    if np.abs(steps - np.round(steps)).max() > 1e-6:
+        raise ValueError(f"the measurements' times must lie on the simulation's 1/{SIM_RATE_HZ} s steps")
+    return times, np.round(steps).astype(np.int64)
