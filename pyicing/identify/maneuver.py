@@ -196,7 +196,9 @@ class Maneuver:
             raise ValueError(f"maneuver: {exc}") from None
 
 
-def _request(condition) -> TrimRequest:
+def as_request(condition) -> TrimRequest:
+    """The flight condition an estimator is given (a TrimRequest, or its fields as a dict,
+    as the measurements' attrs carry it); ValueError for anything else."""
     if isinstance(condition, TrimRequest):
         return condition
     if isinstance(condition, dict):
@@ -204,7 +206,7 @@ def _request(condition) -> TrimRequest:
             return TrimRequest(**condition)
         except TypeError as exc:
             raise ValueError(f"condition: {exc}") from None
-    raise ValueError(f"condition must be a TrimRequest (the flight condition trimmed at), got {condition!r}")
+    raise ValueError(f"condition must be a TrimRequest (the flight condition and loading flown), got {condition!r}")
 
 
 def _checked_measurements(measurements: pd.DataFrame, maneuver: Maneuver, channels: tuple[str, ...]) -> pd.DataFrame:
@@ -552,7 +554,7 @@ def identify_maneuver(
     attrs = getattr(measurements, "attrs", {}) or {}
     if condition is None and "condition" not in attrs:
         raise ValueError("give the flight condition (condition=TrimRequest(...)): the measurements do not carry it")
-    request = _request(condition if condition is not None else attrs["condition"])
+    request = as_request(condition if condition is not None else attrs["condition"])
     if maneuver is None and "maneuver" not in attrs:
         raise ValueError("give the maneuver (maneuver=Maneuver(...)): the measurements do not carry it")
     flown = maneuver if isinstance(maneuver, Maneuver) else Maneuver.from_dict(maneuver or attrs["maneuver"])

@@ -74,7 +74,7 @@ from ..trim import TrimRequest
 from . import equations, solver
 from .experiment import setup_flight
 from .flight import SIM_RATE_HZ, check_rate, fly
-from .maneuver import IDENTIFICATION_CONDITION, SMOOTHING_SEC
+from .maneuver import IDENTIFICATION_CONDITION, SMOOTHING_SEC, as_request
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
 from .sensors import SensorSuite, checked_times
 from .turbulence import Turbulence
@@ -223,17 +223,6 @@ def _checked(measurements: pd.DataFrame, tuning: Tuning) -> tuple[np.ndarray, di
     if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
         raise ValueError(f"the update rate, {tuning.update_rate_hz:g} Hz, must divide the gyro's {gyro_rate:g} Hz")
     return channels["q_rad_sec"][0], channels
-
-
-def _request(condition) -> TrimRequest:
-    if isinstance(condition, TrimRequest):
-        return condition
-    if isinstance(condition, dict):
-        try:
-            return TrimRequest(**condition)
-        except TypeError as exc:
-            raise ValueError(f"condition: {exc}") from None
-    raise ValueError(f"condition must be a TrimRequest (the loading flown), got {condition!r}")
 
 
 # --- the filter --------------------------------------------------------------------------
@@ -461,7 +450,7 @@ def identify_recursive(
     grid, channels = _checked(measurements, tuning)
     if condition is None and "condition" not in attrs:
         raise ValueError("give the loading (condition=TrimRequest(...)): the measurements do not carry it")
-    request = _request(condition if condition is not None else attrs["condition"])
+    request = as_request(condition if condition is not None else attrs["condition"])
     clock, cpu = time.perf_counter(), time.process_time()
     data = _Smoothed(grid, channels)
     gyro_every = round(data.dt * SIM_RATE_HZ)  # simulation steps between two gyro samples
