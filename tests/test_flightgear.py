@@ -89,9 +89,12 @@ def test_the_aircraft_file_names_its_systems_in_systems_and_each_is_there(folder
     """FlightGear's JSBSim (2020.3, FGFCS::FindFullPathName) and jsbsim 1.3 both look for a
     system file beside the aircraft file first: Systems/NAME resolves there in both."""
     names = [s.get("file") for s in ElementTree.parse(folder / "c208b.xml").getroot().iter("system")]
-    assert names == [
-        f"Systems/{n}" for n in ("c208b-loading", "c208b-icing", "pt6a-114a", "c208b-pilot", "c208b-outputs")
+    # The repository's aircraft file names them from systems/ and engine/, in this order.
+    ours = [
+        s.get("file") for s in ElementTree.parse(REPO / "aircraft" / "c208b" / "c208b.xml").getroot().iter("system")
     ]
+    assert ours[:5] == ["c208b-loading", "c208b-icing", "../../engine/pt6a-114a", "c208b-pilot", "c208b-outputs"]
+    assert names == [f"Systems/{n.rsplit('/', 1)[-1]}" for n in ours]
     for name in names:
         assert (folder / f"{name}.xml").is_file(), name
     # Each a copy of the repository's file, byte for byte.
