@@ -56,6 +56,8 @@ COLUMNS = (
     Column("evaluations", float),
     Column("status", str),
     Column("run_sec", float),
+    Column("estimator_sec", float),
+    Column("record_sec", float),
     Column("message", str),
 )
 
@@ -87,7 +89,9 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         sensor_grade=parameters["sensor_grade"],
         seed=point.seed,
     )
+    estimating = time.process_time()  # the estimator alone, on its one core
     result = identify_maneuver(experiment.measurements, method=parameters["method"])
+    estimator_sec = time.process_time() - estimating
     return {
         "case": float(point.case),
         "turbulence": point.turbulence,
@@ -104,6 +108,8 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         "evaluations": float(result.evaluations),
         "status": str(experiment.truth.attrs["envelope"]["status"]),  # the flight's envelope status
         "run_sec": time.perf_counter() - started,
+        "estimator_sec": estimator_sec,
+        "record_sec": float(maneuver.record_sec),
         "message": result.message,
     }
 
@@ -138,6 +144,9 @@ def summary(table: pd.DataFrame) -> pd.DataFrame:
                 "not_converged": int((~group["converged"].astype(bool)).sum()),
                 "envelope_not_ok": int((group["status"] != "ok").sum()),
                 "sec_per_case": float(group["run_sec"].mean()),
+                # the speed target (>= 100x real time on one core): data seconds per
+                # estimator processor second, the median case
+                "estimator_x_real_time": float((group["record_sec"] / group["estimator_sec"]).median()),
             }
         )
     return pd.DataFrame(rows)
