@@ -3,12 +3,18 @@ properties that hold a trim, and a script flying it with the pilot, its input an
 
 from __future__ import annotations
 
+import tempfile
+from collections.abc import Callable, Mapping
+from pathlib import Path
 from xml.sax.saxutils import quoteattr
+
+import pandas as pd
 
 from . import properties as P
 from .columns import COLUMNS, DT_S, OUTPUT_RATE_HZ
 from .icing import Icing
 from .inputs import SHAPES, PilotInput
+from .runs import run_script
 from .trim import TrimResult
 from .units import KTS_TO_FPS
 
@@ -125,3 +131,50 @@ def flight_script_text(
   </output>
 </runscript>
 """
+
+
+def fly_trim(
+    t: TrimResult,
+    *,
+    caller: str,
+    icing: Icing,
+    pilot_input: PilotInput,
+    duration_sec: float,
+    climb_pilot: bool = False,
+    climb_pilot_start_sec: float = 0.0,
+    extra: dict[str, float] | None = None,
+    fuel_burn: bool = True,
+    properties: Mapping[str, float] | None = None,
+    each_step: Callable | None = None,
+    strict: bool = False,
+) -> pd.DataFrame:
+    """Fly trim point ``t`` from a reset file and a script written for it in a temporary
+    folder (:func:`reset_file_text`, :func:`flight_script_text`), through
+    :func:`pyicing.runs.run_script` (``properties``, ``each_step``, ``strict`` as there):
+    the one way a trim is flown, for ``caller`` (``simulate``, ``identify``: it names the
+    files and says who wrote them). The rest is :func:`flight_script_text`'s."""
+    request = t.request.as_kwargs() if t.request is not None else {}
+    with tempfile.TemporaryDirectory(prefix=f"pyicing-{caller}-") as tmp:
+        reset = Path(tmp) / f"reset-{caller}.xml"
+        comment = f" Trim point of a pyicing.{caller} flight, written from the trim. "
+        reset.write_text(reset_file_text(t, request, f"pyicing {caller}", comment), encoding="utf-8")
+        script = Path(tmp) / f"{caller}.xml"
+        text = flight_script_text(
+            t,
+            name=f"C208B {caller}",
+            description=f"A flight of pyicing.{caller} from a trim",
+            reset=str(reset),
+            icing=icing,
+            pilot_input=pilot_input,
+            climb_pilot=climb_pilot,
+            climb_pilot_start_sec=climb_pilot_start_sec,
+            duration_sec=duration_sec,
+            output=f"{caller}.csv",
+            written_by=f"pyicing.{caller}",
+            extra=extra,
+            fuel_burn=fuel_burn,
+        )
+        script.write_text(text, encoding="utf-8")
+        return run_script(
+            script, properties=dict(properties) if properties else None, each_step=each_step, strict=strict
+        )

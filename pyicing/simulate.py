@@ -19,9 +19,7 @@ JSBSim back; it computes no force.
 from __future__ import annotations
 
 import math
-import tempfile
 from collections.abc import Mapping
-from pathlib import Path
 
 import pandas as pd
 
@@ -34,7 +32,7 @@ from .model import C208B
 from .paths import jsbsim_root
 from .provenance import file_sha256, provenance
 from .runs import run_script
-from .script_files import flight_script_text, reset_file_text
+from .script_files import fly_trim
 from .trim import TrimRequest, TrimResult, trim
 
 __all__ = ["DEFAULT_DURATION_SEC", "UNITLESS_COLUMNS", "ElevatorTable", "PilotInput", "simulate"]
@@ -328,34 +326,20 @@ def _fly_trim(start, pilot, duration, icing, climb_pilot, climb_pilot_start_sec,
         script_extra[P.CLIMB_PILOT_TARGET.name] = _climb_target_kcas(t)
     if isinstance(flown_inputs, ElevatorTable):
         script_extra[P.REPLAY_ELEVATOR.name] = flown_inputs.pilot_elevator_deg[0]
-    request = t.request.as_kwargs() if t.request is not None else {}
-    with tempfile.TemporaryDirectory(prefix="pyicing-simulate-") as tmp:
-        reset = Path(tmp) / "reset-simulate.xml"
-        comment = " Trim point of a pyicing.simulate flight, written from the trim. "
-        reset.write_text(reset_file_text(t, request, "pyicing simulate", comment), encoding="utf-8")
-        script = Path(tmp) / "simulate.xml"
-        text = flight_script_text(
-            t,
-            name="C208B simulate",
-            description="A flight of pyicing.simulate from a trim",
-            reset=str(reset),
-            icing=flown_icing,
-            pilot_input=flown_inputs if isinstance(flown_inputs, PilotInput) else PilotInput(),
-            climb_pilot=engaged,
-            climb_pilot_start_sec=pilot_start,
-            duration_sec=duration,
-            output="simulate.csv",
-            written_by="pyicing.simulate",
-            extra=script_extra,
-            fuel_burn=burn,
-        )
-        script.write_text(text, encoding="utf-8")
-        data = run_script(
-            script,
-            properties=extra or None,
-            each_step=flown_inputs.each_step() if isinstance(flown_inputs, ElevatorTable) else None,
-            strict=strict,
-        )
+    data = fly_trim(
+        t,
+        caller="simulate",
+        icing=flown_icing,
+        pilot_input=flown_inputs if isinstance(flown_inputs, PilotInput) else PilotInput(),
+        duration_sec=duration,
+        climb_pilot=engaged,
+        climb_pilot_start_sec=pilot_start,
+        extra=script_extra,
+        fuel_burn=burn,
+        properties=extra,
+        each_step=flown_inputs.each_step() if isinstance(flown_inputs, ElevatorTable) else None,
+        strict=strict,
+    )
     origin = {"script": "written by pyicing.simulate from the trim"}
     return _framed(data, None, t, flown_icing, flown_inputs, engaged, pilot_start, burn, duration, extra, origin)
 

@@ -23,9 +23,7 @@ during a 3 deg doublet).
 from __future__ import annotations
 
 import math
-import tempfile
 from collections.abc import Mapping
-from pathlib import Path
 
 import jsbsim
 import numpy as np
@@ -36,8 +34,7 @@ from ..columns import DT_S, TIME_INDEX
 from ..icing import Icing
 from ..inputs import ElevatorTable, PilotInput
 from ..provenance import provenance
-from ..runs import run_script
-from ..script_files import flight_script_text, reset_file_text
+from ..script_files import fly_trim
 from ..trim import TrimResult
 
 SIM_RATE_HZ = round(1.0 / DT_S)  # 120 Hz: the rate every recording rate divides
@@ -155,28 +152,16 @@ def fly(
             replay(fdm)
 
     extra = {P.REPLAY_ELEVATOR.name: elevator.pilot_elevator_deg[0]} if elevator is not None else None
-    request = start.request.as_kwargs()
-    with tempfile.TemporaryDirectory(prefix="pyicing-identify-") as tmp:
-        reset = Path(tmp) / "reset-identify.xml"
-        comment = " Trim point of a pyicing.identify flight, written from the trim. "
-        reset.write_text(reset_file_text(start, request, "pyicing identify", comment), encoding="utf-8")
-        script = Path(tmp) / "identify.xml"
-        text = flight_script_text(
-            start,
-            name="C208B identify",
-            description="A flight of pyicing.identify from a trim",
-            reset=str(reset),
-            icing=flown_icing,
-            pilot_input=PilotInput(),
-            climb_pilot=False,
-            climb_pilot_start_sec=0.0,
-            duration_sec=float(duration_sec),
-            output="identify.csv",
-            written_by="pyicing.identify",
-            extra=extra,
-        )
-        script.write_text(text, encoding="utf-8")
-        data = run_script(script, properties=dict(properties) if properties else None, each_step=each_step)
+    data = fly_trim(
+        start,
+        caller="identify",
+        icing=flown_icing,
+        pilot_input=PilotInput(),
+        duration_sec=float(duration_sec),
+        extra=extra,
+        properties=properties,
+        each_step=each_step,
+    )
     columns = [TIME_INDEX, *SENSED_COLUMNS, *(c for c, _ in TRUTH)]
     frame = pd.DataFrame(np.asarray(rows, dtype=float), columns=columns).set_index(TIME_INDEX)
     frame.index = np.round(frame.index.to_numpy() * SIM_RATE_HZ) / SIM_RATE_HZ  # exact multiples of 1/120 s
