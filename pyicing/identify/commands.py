@@ -38,6 +38,17 @@ def _seed(text: str) -> str:
     return text
 
 
+def _severity(text: str) -> float:
+    """A severity option's value, 0 .. 1 (argparse names the option on a bad one)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"a severity is a number from 0 to 1, got {text!r}") from None
+    if not 0.0 <= value <= 1.0:  # also refuses NaN
+        raise argparse.ArgumentTypeError(f"a severity is a number from 0 to 1, got {text!r}")
+    return value
+
+
 def register(sub) -> None:
     """Add ``identify`` to the command line."""
     p = sub.add_parser(
@@ -54,12 +65,12 @@ def register(sub) -> None:
     )
     p.add_argument(
         "--true-wing-severity",
-        type=float,
+        type=_severity,
         help="wing ice flown, 0 .. 1 (default: 0 for a maneuver; 1, reached along the ramp, for --recursive)",
     )
     p.add_argument(
         "--true-tail-severity",
-        type=float,
+        type=_severity,
         help="tail ice flown, 0 .. 1 (default: 0 for a maneuver; 1, reached along the ramp, for --recursive)",
     )
     p.add_argument(
