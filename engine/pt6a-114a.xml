@@ -77,7 +77,7 @@
        table: 32 hp at idle N1 and low propeller speed, 0.1-5 hp near governed speed) -->
   <property value="1.0">powerplant/param/windmill-advance-ratio</property>
   <!-- Estimate: that idle deficit fades out over the first 20 % of power lever (zero from
-       0.2 on: every trimmed lever of the paper's cases, 0.31 and above, is unaffected) -->
+       0.2 on: every trimmed lever of the paper's cases, 0.36 and above, is unaffected) -->
   <property value="0.2">powerplant/param/windmill-fade-lever-norm</property>
   <!-- Gas-generator speed Ng, %: idle 52 % (208B POH: "a static, 52 % idle condition");
        at the thermodynamic (maximum climb ITT) limit 100 % (estimate); the published
@@ -92,7 +92,7 @@
   <property value="0.3">powerplant/param/gg-rate-per-s</property>
   <!-- ITT, deg C: idle 550 (estimate: JSBSim's PC-7 PT6A ITT_N1 table, 547 at idle N1;
        below the 685 idle limit PT6A POHs list); at the thermodynamic limit 765 (208B POH
-       maximum climb ITT, the rating P_thermo is calibrated to); maximum 805 (TCDS A37CE,
+       maximum climb ITT, the rating P_thermo stands for); maximum 805 (TCDS A37CE,
        POH: takeoff) -->
   <property value="550.0">powerplant/param/itt-idle-degc</property>
   <property value="765.0">powerplant/param/itt-climb-degc</property>

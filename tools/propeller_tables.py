@@ -94,7 +94,7 @@ PSFC_LB_PER_SHP_HR = 0.64
 # ratio: idle shaft power P_idle (1 - J/J_w), none from J_w = 1.0 on (166 KTAS at
 # 1900 rpm).  The power lever takes the engine off idle: the deficit fades out
 # quadratically over its first 20 % (it is zero from a lever of 0.2 on, so the power
-# at every trimmed lever of the paper's cases, 0.31 and above, is unchanged).
+# at every trimmed lever of the paper's cases, 0.36 and above, is unchanged).
 WINDMILL_ADVANCE_RATIO = 1.0
 WINDMILL_FADE_LEVER = 0.2
 
