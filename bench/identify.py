@@ -17,8 +17,8 @@ the default, the 3-2-1-1.
 Cases run on the generic resumable study runner (pyicing.studies.runner: a local
 process pool, one file per case under ``--out``): an interrupted run resumes, a larger
 ``--cases`` adds cases to those done. The store is keyed on
-the parameters and the model, not on the estimator's code: after changing the estimator,
-run with ``--fresh`` (the old results are set aside).
+the parameters, the model and pyicing's code: a store of an older estimator is refused,
+``--fresh`` sets its results aside.
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """Where a result came from: the pyicing version, the model's identity, JSBSim's version.
 
 Every file pyicing writes (CSV, point file, report, figure) and every DataFrame it
-returns carries :func:`provenance`; study stores compare :func:`model_sha256` so that a
-result of another model is never returned as this one's.
+returns carries :func:`provenance`; study stores compare :func:`model_sha256` and
+:func:`code_sha256` so that a result of another model, or of other code, is never returned
+as this one's.
 """
 
 from __future__ import annotations
@@ -39,6 +40,21 @@ def model_sha256(root: Path | None = None) -> str:
     digest = hashlib.sha256()
     for path in _model_files(root):
         digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(b"\0")
+        digest.update(path.read_bytes())
+        digest.update(b"\0")
+    return digest.hexdigest()
+
+
+def code_sha256() -> str:
+    """SHA-256 over the relative path and bytes of pyicing's own code and data (every .py
+    and .toml of the installed package, read afresh each call): a study store keys on it,
+    so that results computed by other code (an estimator's, a metric's) are never resumed
+    as this code's, even at the same version number."""
+    package = Path(__file__).resolve().parent
+    digest = hashlib.sha256()
+    for path in sorted(p for pattern in ("*.py", "*.toml") for p in package.rglob(pattern) if p.is_file()):
+        digest.update(path.relative_to(package).as_posix().encode())
         digest.update(b"\0")
         digest.update(path.read_bytes())
         digest.update(b"\0")

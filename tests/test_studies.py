@@ -105,6 +105,32 @@ def test_a_changed_model_is_noticed(tmp_path):
         run_climb_map([ClimbPoint(0.0, 0.0)], out, duration_sec=SHORT, workers=1, root=root)
 
 
+def test_a_store_of_other_code_is_refused(tmp_path, monkeypatch):
+    """Results computed by other pyicing code (an estimator, a metric changed, the version
+    number unchanged) are not resumed: the store keys on the package's code and data."""
+    from pyicing import provenance
+    from pyicing.studies import store
+
+    first = run_climb_map([ClimbPoint(0.0, 0.0)], tmp_path, duration_sec=SHORT, workers=1)
+    assert first.computed
+    assert len(provenance.code_sha256()) == 64 and provenance.code_sha256() == provenance.code_sha256()
+    monkeypatch.setattr(store, "code_sha256", lambda: "0" * 64)  # as if the code had changed
+    with pytest.raises(StoreError, match="code_sha256"):
+        run_climb_map([ClimbPoint(0.0, 0.0)], tmp_path, duration_sec=SHORT, workers=1)
+
+
+def test_the_code_hash_follows_every_source_file(tmp_path, monkeypatch):
+    """The hash reads the package's files afresh: one byte changed in one of them changes it."""
+    from pyicing import provenance
+
+    copy = tmp_path / "pyicing"
+    shutil.copytree(Path(provenance.__file__).parent, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(provenance, "__file__", str(copy / "provenance.py"))
+    before = provenance.code_sha256()
+    (copy / "data" / "poh_reference.toml").write_text((copy / "data" / "poh_reference.toml").read_text() + "\n")
+    assert provenance.code_sha256() != before
+
+
 @pytest.mark.parametrize(
     "damage",
     ["truncated", "empty", "braces", "no-schema", "wrong-type"],

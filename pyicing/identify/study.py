@@ -16,10 +16,10 @@ within 2 sigma, and whether the location (clean / wing only / tail only / both, 
 It runs on the generic resumable study runner (:mod:`pyicing.studies.runner`, a local
 process pool or a Dask cluster; one file per point, a killed study resumes, the table is
 the same bit for bit whichever ran it). The store is keyed on the study's parameters
-(amplitude, method, seed) and the model's XML, not on the estimator's code: after
-changing the estimator, run with ``fresh=True`` (``--fresh``).
+(amplitude, method, seed), the model's XML and pyicing's code: a store of an older
+estimator is refused, ``fresh=True`` (``--fresh``) sets it aside.
 
-Rerun: ``python -m pyicing.identify.study --cases 20 --out out/identify-study`` (every
+Rerun: ``pyicing identify-study --cases 20 --out out/identify-study`` (every
 option: ``--help``); :func:`register` adds the same as ``pyicing identify-study``.
 """
 

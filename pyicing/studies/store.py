@@ -29,7 +29,7 @@ from pathlib import Path
 from .. import envelope
 from ..errors import StoreError
 from ..outputs import check_output_dir, write_text
-from ..provenance import model_sha256, package_version
+from ..provenance import code_sha256, model_sha256, package_version
 
 SCHEMA = 1
 _POINT_KEYS = ("schema", "kind", "key", "point", "parameters", "identity", "result", "provenance")
@@ -59,13 +59,14 @@ def identity(kind: str, parameters: dict, root: Path | None) -> dict:
         "kind": kind,
         "parameters": json.loads(json.dumps(parameters, sort_keys=True)),
         "model_sha256": model_sha256(root),
+        "code_sha256": code_sha256(),
         "pyicing_version": package_version(),
     }
 
 
 def _differences(stored: dict, asked: dict) -> list[str]:
     out = []
-    for key in ("kind", "model_sha256", "pyicing_version"):
+    for key in ("kind", "model_sha256", "code_sha256", "pyicing_version"):
         if stored.get(key) != asked[key]:
             out.append(f"{key} {stored.get(key)!r} in the store, {asked[key]!r} now")
     old, new = stored.get("parameters") or {}, asked["parameters"]
