@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import jsbsim
+import numpy as np
 
 from . import properties as P
 from .errors import LoadingError, ModelLoadError, OutOfBoundsError, ReadOnlyPropertyError, UnknownPropertyError
@@ -116,6 +118,62 @@ class C208B:
                 self.fdm.resume_integration()
         finally:
             self.fdm.set_trim_status(False)
+
+    def evaluate_states(
+        self,
+        states: Mapping[str | P.Prop, Sequence[float] | np.ndarray],
+        outputs: Sequence[str | P.Prop],
+        alphadot_iterations: int = 8,
+    ) -> np.ndarray:
+        """:meth:`evaluate` at each of N states: ``outputs`` read after each, (N, len(outputs)).
+
+        ``states`` maps an input to its N values, written in the mapping's order before
+        each evaluation. Every write is checked as :meth:`set` checks it, once per column
+        before any work (the checks are intervals: the column's extremes and its finiteness
+        decide; an integer input's every value is checked whole); the loop then writes the
+        property nodes directly. The same states give the same outputs as :meth:`set` and
+        :meth:`evaluate` state by state, bit for bit (a test holds it).
+        """
+        columns = []
+        length = None
+        for name, values in states.items():
+            key = str(name)
+            array = np.asarray(values, dtype=float)
+            if array.ndim != 1 or array.size == 0:
+                raise ValueError(f"{key}: a state column must be a non-empty sequence of numbers")
+            if length is None:
+                length = array.size
+            elif array.size != length:
+                raise ValueError(f"{key} has {array.size} values, the first column {length}")
+            if not np.isfinite(array).all():
+                self.check_write(key, float(array[~np.isfinite(array)][0]))  # raises, naming it
+            self.check_write(key, float(array.min()))
+            self.check_write(key, float(array.max()))
+            prop = self._inputs[key]
+            if prop is not None and prop.integer and not np.array_equal(array, np.round(array)):
+                self.check_write(key, float(array[array != np.round(array)][0]))  # raises
+            columns.append((self._pm.get_node(key), array))
+        readers = [self._pm.get_node(self._check(name)) for name in outputs]
+        if length is None:
+            raise ValueError("no state columns given")
+        result = np.empty((length, len(readers)))
+        fdm = self.fdm
+        fdm.set_trim_status(True)  # as in evaluate
+        try:
+            for k in range(length):
+                for node, array in columns:
+                    node.set_double_value(float(array[k]))
+                fdm.run_ic()
+                fdm.suspend_integration()
+                try:
+                    for _ in range(alphadot_iterations):
+                        fdm.run()
+                finally:
+                    fdm.resume_integration()
+                result[k] = [node.get_double_value() for node in readers]
+        finally:
+            fdm.set_trim_status(False)
+        return result
 
     def run(self) -> bool:
         return bool(self.fdm.run())

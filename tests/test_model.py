@@ -157,3 +157,59 @@ def test_runs_are_deterministic():
             rows.append((m.get(P.ALTITUDE), m.get(P.ALPHA), m.get(P.Q_BODY), m.get(P.TRUE_AIRSPEED_FPS)))
         trajectories.append(np.array(rows))
     assert np.array_equal(trajectories[0], trajectories[1])
+
+
+def _states(n: int, seed: int = 1) -> dict:
+    rng = np.random.default_rng(seed)
+    return {
+        P.REPLAY_ELEVATOR: -2.0 + rng.normal(0.0, 2.0, n),
+        P.IC_ALTITUDE: 15000.0 + rng.normal(0.0, 30.0, n),
+        P.IC_CALIBRATED_AIRSPEED: 125.0 + rng.normal(0.0, 3.0, n),
+        P.IC_Q: rng.normal(0.0, 0.05, n),
+        P.IC_ALPHA: np.radians(3.0 + rng.normal(0.0, 2.0, n)),
+    }
+
+
+BATCH_OUTPUTS = ("forces/fbz-total-lbs", P.QDOT, P.ALPHADOT)
+
+
+def test_a_batch_of_states_is_the_state_by_state_evaluation_bit_for_bit():
+    # The independent computation: every write through set (the one write check) and
+    # evaluate, state by state, on a second instance loaded the same way.
+    states = _states(20)
+    batch, single = C208B(), C208B()
+    for m in (batch, single):
+        m.set_loading(8750.0, 0.30)
+    got = batch.evaluate_states(states, BATCH_OUTPUTS, alphadot_iterations=3)
+    expected = []
+    for k in range(20):
+        for name, values in states.items():
+            single.set(name, values[k])
+        single.evaluate(3)
+        expected.append([single.get(name) for name in BATCH_OUTPUTS])
+    assert np.array_equal(got, np.array(expected))
+
+
+@pytest.mark.parametrize(
+    "column, bad",
+    [
+        (P.IC_ALPHA, math.radians(45.0)),  # outside the catalog's +/- 30 deg
+        (P.IC_ALPHA, math.nan),
+        (P.IC_CALIBRATED_AIRSPEED, -5.0),
+    ],
+)
+def test_a_batch_with_one_bad_value_is_refused_before_any_write(model, column, bad):
+    states = _states(10)
+    states[column] = np.array(states[column], copy=True)
+    states[column][7] = bad  # late in the batch: nothing may have been written before it
+    before = {str(name): model.get(name) for name in states}
+    with pytest.raises(ValueError, match=str(column)):
+        model.evaluate_states(states, BATCH_OUTPUTS)
+    assert {str(name): model.get(name) for name in states} == before
+
+
+def test_a_batch_refuses_a_computed_output_and_columns_of_two_lengths(model):
+    with pytest.raises(ValueError, match="computed by the model"):
+        model.evaluate_states({P.QDOT: [0.0, 1.0]}, BATCH_OUTPUTS)
+    with pytest.raises(ValueError, match="has 3 values"):
+        model.evaluate_states({P.IC_Q: [0.0, 0.1], P.IC_ALPHA: [0.0, 0.01, 0.02]}, BATCH_OUTPUTS)

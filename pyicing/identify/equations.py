@@ -44,47 +44,71 @@ def set_severities(model: C208B, theta) -> None:
     model.set(_SEVERITY_FINAL["tail"], float(theta[1]))
 
 
-def evaluate_state(
+# The state columns in the order evaluate_states writes them (the order matters to JSBSim's
+# initial condition: the airspeed before the angles, alpha last).
+_STATE_INPUTS = (
+    ("elevator_deg", P.REPLAY_ELEVATOR),
+    ("altitude_ft", P.IC_ALTITUDE),
+    ("calibrated_airspeed_kts", P.IC_CALIBRATED_AIRSPEED),
+    ("beta_rad", P.IC_BETA),
+    ("phi_rad", P.IC_PHI),
+    ("p_rad_sec", P.IC_P),
+    ("r_rad_sec", P.IC_R),
+    ("q_rad_sec", P.IC_Q),
+    ("gamma_rad", P.IC_GAMMA),
+    ("alpha_rad", P.IC_ALPHA),
+)
+_READ = (_FORCE_Z, _FORCE_X, P.WEIGHT, P.QDOT, P.ALPHADOT, P.TRUE_AIRSPEED_FPS)
+
+
+def evaluate_states(
     model: C208B,
-    alpha_rad: float,
-    q_rad_sec: float,
-    calibrated_airspeed_kts: float,
-    altitude_ft: float,
-    elevator_deg: float,
+    alpha_rad,
+    q_rad_sec,
+    calibrated_airspeed_kts,
+    altitude_ft,
+    elevator_deg,
     *,
-    p_rad_sec: float = 0.0,
-    r_rad_sec: float = 0.0,
-    beta_rad: float = 0.0,
-    phi_rad: float = 0.0,
-    gamma_rad: float = 0.0,
+    p_rad_sec=0.0,
+    r_rad_sec=0.0,
+    beta_rad=0.0,
+    phi_rad=0.0,
+    gamma_rad=0.0,
     alphadot_iterations: int = 8,
-) -> tuple[float, float, float, float, float]:
-    """The model at one measured state (``q_rad_sec`` the airmass-relative pitch rate the
-    aerodynamics see; roll and yaw rate, sideslip, bank and flight-path angle zero unless
-    given: the specific forces and moments do not depend on the attitude, the inertial
-    alpha-dot does, through gravity, :func:`flight_path_angle`): :data:`OUTPUTS`,
-    the specific forces (the non-gravitational body force over the weight, as an
+) -> np.ndarray:
+    """The model at N measured states, (N, 5): :data:`OUTPUTS` per state.
+
+    Each argument is N values or one number for all (``q_rad_sec`` the airmass-relative
+    pitch rate the aerodynamics see; roll and yaw rate, sideslip, bank and flight-path
+    angle zero unless given: the specific forces and moments do not depend on the attitude,
+    the inertial alpha-dot does, through gravity, :func:`flight_path_angle`). The outputs
+    are the specific forces (the non-gravitational body force over the weight, as an
     accelerometer at the CG senses it), the pitch acceleration, the inertial alpha-dot and
-    the true airspeed. ``alphadot_iterations``: :meth:`pyicing.model.C208B.evaluate`'s."""
-    model.set(P.REPLAY_ELEVATOR, elevator_deg)
-    model.set(P.IC_ALTITUDE, altitude_ft)
-    model.set(P.IC_CALIBRATED_AIRSPEED, calibrated_airspeed_kts)
-    model.set(P.IC_BETA, beta_rad)
-    model.set(P.IC_PHI, phi_rad)
-    model.set(P.IC_P, p_rad_sec)
-    model.set(P.IC_R, r_rad_sec)
-    model.set(P.IC_Q, q_rad_sec)
-    model.set(P.IC_GAMMA, gamma_rad)
-    model.set(P.IC_ALPHA, alpha_rad)
-    model.evaluate(alphadot_iterations)
-    weight = model.get(P.WEIGHT)
-    return (
-        -model.get(_FORCE_Z) / weight,
-        model.get(_FORCE_X) / weight,
-        model.get(P.QDOT),
-        model.get(P.ALPHADOT),
-        model.get(P.TRUE_AIRSPEED_FPS),
-    )
+    the true airspeed. Through :meth:`pyicing.model.C208B.evaluate_states` (every write
+    checked once per column); ``alphadot_iterations``: :meth:`pyicing.model.C208B.evaluate`'s.
+    """
+    given = {
+        "alpha_rad": alpha_rad,
+        "q_rad_sec": q_rad_sec,
+        "calibrated_airspeed_kts": calibrated_airspeed_kts,
+        "altitude_ft": altitude_ft,
+        "elevator_deg": elevator_deg,
+        "p_rad_sec": p_rad_sec,
+        "r_rad_sec": r_rad_sec,
+        "beta_rad": beta_rad,
+        "phi_rad": phi_rad,
+        "gamma_rad": gamma_rad,
+    }
+    n = max(np.size(v) for v in given.values())
+    states = {prop: np.broadcast_to(np.asarray(given[key], dtype=float), (n,)) for key, prop in _STATE_INPUTS}
+    fbz, fbx, weight, qdot, alphadot, vt = model.evaluate_states(states, _READ, alphadot_iterations).T
+    return np.column_stack([-fbz / weight, fbx / weight, qdot, alphadot, vt])
+
+
+def evaluate_state(model: C208B, *state, **options) -> tuple[float, float, float, float, float]:
+    """The model at one measured state: :func:`evaluate_states` of single numbers, as a
+    tuple of :data:`OUTPUTS`."""
+    return tuple(float(v) for v in evaluate_states(model, *state, **options)[0])
 
 
 def flight_path_angle(alpha_rad, beta_rad, phi_rad, theta_rad):

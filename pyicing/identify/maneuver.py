@@ -89,7 +89,15 @@ _EE_KINEMATICS = ("theta_deg", "phi_deg", "beta_deg", "p_rad_sec", "r_rad_sec")
 # description in the measurements' attrs): airspeed scales the dynamic pressure, alpha
 # moves the state along the lift curve.
 CONSIDERED_BIASES = ("calibrated_airspeed_kts", "alpha_deg")
-SMOOTHING_SEC = 0.2  # the Savitzky-Golay window of the equation error (2-3 Hz: the maneuver's band)
+# Evaluations per state after the initial condition's own: alpha-dot and the accelerations
+# agree after two to 1e-8 of themselves (measured against eight on 200 random states:
+# 1e-8 rad/s^2 of pitch acceleration, 2e-8 rad/s of alpha-dot, 1e-9 g), four orders below
+# the research sensors' noise; each more costs a fifth of a state's evaluation.
+EE_ALPHADOT_ITERATIONS = 2
+SMOOTHING_SEC = 0.2
+# The equation error reconstructs the pitch gust at an estimate this close to its end (a
+# fifth of the light-turbulence error), then solves with it.
+GUST_TOLERANCE = 0.01  # the Savitzky-Golay window of the equation error (2-3 Hz: the maneuver's band)
 
 # Table 3's altitude and loading (the paper's icing cases) in level flight at 125 KCAS
 # (157 kn true): a cruise of the 208B at 15,000 ft, with more stall margin than the
@@ -283,6 +291,21 @@ def _savgol(window_samples: int):
     return smooth
 
 
+def _every(evaluation_rate_hz: float | None, gyro_rate_hz: float) -> int:
+    """Every how many gyro samples the equation error evaluates: ``evaluation_rate_hz``
+    must divide the gyro's rate (None: every sample)."""
+    if evaluation_rate_hz is None:
+        return 1
+    rate = _number("evaluation_rate_hz", evaluation_rate_hz, positive=True)
+    every = gyro_rate_hz / rate
+    if every < 1.0 - 1e-9 or abs(every - round(every)) > 1e-6:
+        divisors = ", ".join(f"{gyro_rate_hz / k:.4g}" for k in range(1, 9) if gyro_rate_hz / k >= 2.0)
+        raise ValueError(
+            f"evaluation_rate_hz={rate:g} must divide the pitch-rate gyro's {gyro_rate_hz:g} Hz (e.g. {divisors})"
+        )
+    return round(every)
+
+
 class _EquationError:
     """The model evaluated at each measured state for candidate severities.
 
@@ -297,6 +320,7 @@ class _EquationError:
         maneuver: Maneuver,
         pitch_gust: bool,
         kinematics: bool = True,
+        evaluation_rate_hz: float | None = None,
     ):
         times = measurements.index.to_numpy(dtype=float)
         q = measurements["q_rad_sec"].to_numpy(dtype=float)
@@ -315,7 +339,10 @@ class _EquationError:
         # speed, gusts included. (Its calibration bias scales the dynamic pressure, which a
         # lift slope cannot be told from: 1 kt at 125 kt is about 0.17 of wing severity.)
         cas, altitude = raw["calibrated_airspeed_kts"], raw["altitude_ft"]
-        keep = slice(window, len(grid) - window)  # the filter's edges
+        # The filter's edges cut; the states evaluated at ``evaluation_rate_hz`` (every
+        # ``every``-th smoothed sample), by default at every sample.
+        every = _every(evaluation_rate_hz, 1.0 / dt)
+        keep = slice(window, len(grid) - window, every)
         self.states = {
             "alpha_rad": np.radians(smooth(raw["alpha_deg"], dt))[keep],
             "q_rad_sec": smooth(raw["q_rad_sec"], dt)[keep],
@@ -344,35 +371,42 @@ class _EquationError:
         self.measured = np.column_stack(
             [smooth(raw["nz_g"], dt)[keep], smooth(raw["nx_g"], dt)[keep], smooth(raw["q_rad_sec"], dt, 1)[keep]]
         )
-        self.dt = dt
+        self.dt = dt * every  # between two evaluated states
         self.weight_lbs, self.cg_fraction = condition.weight_lbs, condition.cg_fraction
         self.pitch_gust = pitch_gust
         self.q_gust = np.zeros(len(self.alphadot_vane))
         self.gust_sign = 0.0  # +1 or -1 once reconstructed (update_gust), 0 without
         self.window = window
+        self.model: C208B | None = None  # one model for every candidate (set_severities moves its ice)
+        self._last: tuple | None = None
 
     def _evaluate(self, theta, q_gust: np.ndarray) -> np.ndarray:
-        model = equations.prepared_model(theta, self.weight_lbs, self.cg_fraction, self.power_lever)
+        # The last evaluation is kept: the gust's reconstruction ends with the one the
+        # solver asks for first.
+        key = (float(theta[0]), float(theta[1]), q_gust.tobytes())
+        if self._last is not None and self._last[0] == key:
+            return self._last[1]
+        if self.model is None:
+            self.model = equations.prepared_model(theta, self.weight_lbs, self.cg_fraction, self.power_lever)
+        equations.set_severities(self.model, theta)
         s = self.states
         # The aerodynamics see the airmass-relative pitch rate: the gyro's less the gust's.
-        return np.array(
-            [
-                equations.evaluate_state(
-                    model,
-                    s["alpha_rad"][k],
-                    s["q_rad_sec"][k] - q_gust[k],
-                    s["calibrated_airspeed_kts"][k],
-                    s["altitude_ft"][k],
-                    s["elevator_deg"][k],
-                    p_rad_sec=s["p_rad_sec"][k],
-                    r_rad_sec=s["r_rad_sec"][k],
-                    beta_rad=s["beta_rad"][k],
-                    phi_rad=s["phi_rad"][k],
-                    gamma_rad=s["gamma_rad"][k],
-                )
-                for k in range(len(q_gust))
-            ]
-        ).reshape(len(q_gust), len(equations.OUTPUTS))
+        evaluated = equations.evaluate_states(
+            self.model,
+            s["alpha_rad"],
+            s["q_rad_sec"] - q_gust,
+            s["calibrated_airspeed_kts"],
+            s["altitude_ft"],
+            s["elevator_deg"],
+            p_rad_sec=s["p_rad_sec"],
+            r_rad_sec=s["r_rad_sec"],
+            beta_rad=s["beta_rad"],
+            phi_rad=s["phi_rad"],
+            gamma_rad=s["gamma_rad"],
+            alphadot_iterations=EE_ALPHADOT_ITERATIONS,
+        )
+        self._last = (key, evaluated)
+        return evaluated
 
     def update_gust(self, theta) -> None:
         """Reconstruct the pitch gust at ``theta``.
@@ -390,7 +424,7 @@ class _EquationError:
         if not self.pitch_gust:
             return
         evaluated = self._evaluate(theta, np.zeros(len(self.q_gust)))
-        span_ft = C208B().get("metrics/bw-ft")
+        span_ft = self.model.get("metrics/bw-ft")  # loaded by the evaluation above
         tau = 4.0 * span_ft / (math.pi * evaluated[:, 4])
         drive = evaluated[:, 3] - self.alphadot_vane
         gust = np.zeros(len(drive))
@@ -398,13 +432,16 @@ class _EquationError:
             a = 1.0 - math.exp(-self.dt / tau[k])
             gust[k] = gust[k - 1] + a * (drive[k] - gust[k - 1])
         without = self.measured - evaluated[:, :3]
-        change = self._evaluate(theta, gust)[:, :3] - evaluated[:, :3]
+        with_gust = self._evaluate(theta, gust)
+        change = with_gust[:, :3] - evaluated[:, :3]
         without = without - without.mean(axis=0)
         change = change - change.mean(axis=0)
         weights = 1.0 / np.maximum(without.var(axis=0), 1e-30)
         gain = float(((change * without) * weights).sum() / max(((change * change) * weights).sum(), 1e-300))
         self.gust_sign = 1.0 if gain >= 0.0 else -1.0
         self.q_gust = self.gust_sign * gust
+        if self.gust_sign < 0:  # the gust kept is not the one evaluated last
+            self._last = None
 
     def predict(self, theta) -> np.ndarray:
         return self._evaluate(theta, self.q_gust)[:, :3]
@@ -442,6 +479,9 @@ def _result(
     (vww, _), (_, vtw) = solution.covariance_white
     wing = SurfaceEstimate.of(solution.theta[0], vw, vww, threshold)
     tail = SurfaceEstimate.of(solution.theta[1], vt, vtw, threshold)
+    blind = [name for name, s in (("wing", wing), ("tail", tail)) if not math.isfinite(s.sigma)]
+    if blind:
+        message = f"not identifiable: {' and '.join(blind)} (the record carries no information on it); {message}"
     denominator = math.sqrt(max(vw, 0.0) * max(vt, 0.0))
     correlation = cwt / denominator if denominator > 0 else 0.0
     certain = all(
@@ -496,6 +536,7 @@ def identify_maneuver(
     kinematics: bool = True,
     start: tuple[float, float] = (0.5, 0.5),
     threshold: float = LOCATION_THRESHOLD,
+    evaluation_rate_hz: float | None = None,
 ) -> IdentificationResult:
     """Estimate the wing and tail ice severities from a maneuver's measurements.
 
@@ -525,6 +566,10 @@ def identify_maneuver(
         First guess of (wing, tail) severity (default 0.5, 0.5).
     threshold : float
         Severity at or above which a surface counts as iced (default 0.2).
+    evaluation_rate_hz : float, optional
+        The rate the equation error evaluates the model at: a divisor of the pitch-rate
+        gyro's rate (default: every gyro sample). Lower is faster and a little less
+        accurate (docs/identify.md, "Speed").
 
     Returns
     -------
@@ -545,6 +590,10 @@ def identify_maneuver(
     for name, flag in (("pitch_gust", pitch_gust), ("kinematics", kinematics)):
         if not isinstance(flag, bool):
             raise ValueError(f"{name} must be True or False, got {flag!r}")
+    if evaluation_rate_hz is not None:
+        _number("evaluation_rate_hz", evaluation_rate_hz, positive=True)
+        if method == "output-error":
+            raise ValueError("evaluation_rate_hz is the equation error's: the output error flies at the model's rate")
     threshold = _number("threshold", threshold)
     if not 0.0 < threshold < 1.0:
         raise ValueError(f"threshold must lie in (0, 1), got {threshold!r}")
@@ -573,6 +622,7 @@ def identify_maneuver(
             "kinematics": kinematics,
             "start": list(first),
             "threshold": threshold,
+            "evaluation_rate_hz": evaluation_rate_hz,
             "condition": asdict(request),
             "maneuver": flown.as_dict(),
             "measurements": {
@@ -584,13 +634,15 @@ def identify_maneuver(
         }
     )
     if method in ("equation-error", "auto"):
-        ee = _EquationError(measurements, request, flown, pitch_gust, kinematics)
+        ee = _EquationError(measurements, request, flown, pitch_gust, kinematics, evaluation_rate_hz)
         consider = ee.considered(_bias_rms(attrs))
         ee.update_gust(first)
-        ee_solution = solver.solve(ee.predict, ee.measured, first, consider=consider)
-        if pitch_gust:  # once more with the gust reconstructed at the estimate
-            ee.update_gust(ee_solution.theta)
-            ee_solution = solver.solve(ee.predict, ee.measured, ee_solution.theta, consider=consider)
+        if pitch_gust:  # to GUST_TOLERANCE, then to the end with the gust reconstructed there
+            near, sensitivities = solver.refine(ee.predict, ee.measured, first, GUST_TOLERANCE)
+            ee.update_gust(near)
+            ee_solution = solver.solve(ee.predict, ee.measured, near, consider=consider, sensitivities=sensitivities)
+        else:
+            ee_solution = solver.solve(ee.predict, ee.measured, first, consider=consider)
         if method == "equation-error":
             return _result(ee_solution, method, EQUATION_ERROR_CHANNELS, threshold, ee_solution.message, prov)
         first = ee_solution.theta
@@ -601,12 +653,12 @@ def identify_maneuver(
     ee_result = _result(ee_solution, "equation-error", EQUATION_ERROR_CHANNELS, threshold, ee_solution.message, prov)
     oe_result = _result(oe_solution, "output-error", OUTPUT_ERROR_CHANNELS, threshold, oe_solution.message, prov)
     if _larger_sigma(oe_solution) <= _larger_sigma(ee_solution):
-        chosen, other = oe_result, ee_result
+        chosen, other, kept = oe_result, ee_result, oe_solution
     else:
-        chosen, other = ee_result, oe_result
+        chosen, other, kept = ee_result, oe_result, ee_solution
     why = (
         f"auto: {chosen.method} kept (larger sigma {_larger_sigma_of(chosen):.3g} against "
-        f"{_larger_sigma_of(other):.3g} of {other.method}); {chosen.message}"
+        f"{_larger_sigma_of(other):.3g} of {other.method}); {kept.message}"
     )
     summary = {k: v for k, v in other.as_dict().items() if k != "provenance"}
     return _result(

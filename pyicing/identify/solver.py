@@ -37,6 +37,9 @@ import numpy as np
 BOUNDS = (0.0, 1.0)  # the severities' range
 FD_STEP = 0.02  # finite-difference step of a severity (the model is nearly linear in it)
 MAX_ITERATIONS = 20
+MAX_RELAXATIONS = 50  # of R and the step on the linearized residuals, per iteration (no model evaluation)
+NULL_INFORMATION = 1e-10  # relative eigenvalue of the information below which a direction is uninformed
+MAX_HALVINGS = 12  # of a step that raises the cost (the model less linear than the step assumed)
 STEP_TOLERANCE = 1e-4  # converged when no severity moves more than this
 # A channel's noise floor relative to its signal, so that a noise-free experiment's
 # near-zero residuals still give finite weights.
@@ -88,6 +91,146 @@ def _colored_information(a: np.ndarray, e: np.ndarray, mask: np.ndarray, max_lag
     return 0.5 * (g + g.T)
 
 
+def _bounded_step(theta: np.ndarray, info: np.ndarray, grad: np.ndarray) -> np.ndarray:
+    """The Gauss-Newton step ``info`` d = ``grad`` with a severity at a bound that the step
+    would push out of it held there (the others solved for without it): a step clipped
+    afterwards would move the free one as if the held one had moved. Least squares: in a
+    direction without information the step is zero."""
+    free = np.ones(len(theta), dtype=bool)
+    step = np.zeros(len(theta))
+    for _ in range(len(theta)):
+        step = np.zeros(len(theta))
+        if free.any():
+            block = np.ix_(free, free)
+            step[free] = np.linalg.lstsq(info[block], grad[free], rcond=1e-12)[0]
+        held = free & (((theta <= BOUNDS[0]) & (step < 0)) | ((theta >= BOUNDS[1]) & (step > 0)))
+        if not held.any():
+            break
+        free &= ~held
+    return step
+
+
+class _Problem:
+    """The weighted least-squares problem of ``predict`` against ``measured``: the model's
+    predictions (cached by theta), the residuals with the biases projected out, the
+    finite-difference sensitivities and the Gauss-Newton iteration."""
+
+    def __init__(self, predict: Callable[[tuple[float, float]], np.ndarray], measured: np.ndarray):
+        z = np.asarray(measured, dtype=float)
+        self.mask = mask = np.isfinite(z)
+        if z.ndim != 2 or mask.sum(axis=0).min() < 8:
+            raise ValueError("every measured channel needs at least 8 samples")
+        self.z0 = np.where(mask, z, 0.0)
+        self.predict = predict
+        self.cache: dict[tuple[float, float], np.ndarray] = {}
+        signal = np.array([np.std(z[mask[:, k], k]) for k in range(z.shape[1])])
+        self.floor = (RELATIVE_FLOOR * np.maximum(signal, 1e-12)) ** 2
+        self.counts = mask.sum(axis=0)
+
+    def model(self, theta: np.ndarray) -> np.ndarray:
+        key = (float(theta[0]), float(theta[1]))
+        if key not in self.cache:
+            y = np.asarray(self.predict(key), dtype=float)
+            if y.shape != self.z0.shape or not np.isfinite(y[self.mask]).all():
+                raise ValueError(f"the model's prediction at {key} is not finite where measured")
+            self.cache[key] = np.where(self.mask, y, 0.0)
+        return self.cache[key]
+
+    def residuals(self, theta: np.ndarray) -> np.ndarray:
+        return _demeaned(self.z0 - self.model(theta), self.mask)
+
+    def jacobian(self, theta: np.ndarray) -> np.ndarray:
+        y0 = self.model(theta)
+        columns = []
+        for i in range(2):
+            step = FD_STEP if theta[i] + FD_STEP <= BOUNDS[1] else -FD_STEP
+            moved = theta.copy()
+            moved[i] += step
+            columns.append(_demeaned((self.model(moved) - y0) / step, self.mask))
+        return np.stack(columns)  # (2, N, K): d(model)/d(theta), biases projected out
+
+    def noise(self, e: np.ndarray) -> np.ndarray:
+        return np.maximum((e * e).sum(axis=0) / self.counts, self.floor)
+
+    def concentrated(self, e: np.ndarray) -> float:
+        # The negative log-likelihood with R at its estimate from the residuals (up to
+        # constants): what the relaxation of R and the weighted steps together minimize.
+        return float((self.counts * np.log(self.noise(e))).sum())
+
+    def linearized_optimum(self, theta: np.ndarray, e: np.ndarray, j: np.ndarray) -> np.ndarray:
+        """The relaxation (R re-estimated, weighted Gauss-Newton step, repeated) run to its
+        end on the residuals linearized at ``theta``: no model evaluation."""
+        trial = theta.copy()
+        for _ in range(MAX_RELAXATIONS):
+            e_linear = e - np.einsum("i,ink->nk", trial - theta, j)
+            a = j / self.noise(e_linear)
+            info = np.einsum("ink,jnk->ij", a, j)
+            grad = np.einsum("ink,nk->i", a, e_linear)
+            moved = np.clip(trial + _bounded_step(trial, info, grad), *BOUNDS)
+            done = float(np.max(np.abs(moved - trial))) < STEP_TOLERANCE / 100.0
+            trial = moved
+            if done:
+                break
+        return trial
+
+    def iterate(self, start, sensitivities: np.ndarray | None, tolerance: float, max_iterations: int, confirm: bool):
+        """Gauss-Newton from ``start``; the sensitivities are computed once and kept while
+        the steps succeed (the model is nearly affine in the severities: they change by
+        about 1 % across [0, 1]^2, docs/identify.md), or taken from ``sensitivities``.
+        ``confirm``: on converging, recompute them at the solution and step once more with
+        them, so that the solution is the stationary point of the cost, not of the chord's.
+
+        Returns theta, residuals, the sensitivities and where computed (None if given),
+        the iterations, converged, message."""
+        theta = np.clip(np.asarray(start, dtype=float), *BOUNDS)
+        e = self.residuals(theta)
+        j, j_at = (self.jacobian(theta), theta.copy()) if sensitivities is None else (sensitivities, None)
+        converged, message, iterations = False, f"stopped after {max_iterations} iterations", 0
+        while iterations < max_iterations:
+            iterations += 1
+            step = self.linearized_optimum(theta, e, j) - theta
+            now = self.concentrated(e)
+            accepted = False
+            for _ in range(MAX_HALVINGS):
+                trial = np.clip(theta + step, *BOUNDS)
+                moved = float(np.max(np.abs(trial - theta)))
+                if moved < tolerance:
+                    # Converged on the step the linearization asks for, without evaluating it:
+                    # near the optimum the cost differences are of the order of the model's
+                    # round-off, and a trial there buys nothing.
+                    break
+                e_trial = self.residuals(trial)
+                if self.concentrated(e_trial) <= now:
+                    theta, e, accepted = trial, e_trial, True
+                    break
+                step = step / 2.0  # the model is less linear than the step assumed
+            fresh = j_at is not None and np.array_equal(j_at, theta)
+            if moved < tolerance or not accepted:
+                if fresh or (not confirm and moved < tolerance):
+                    converged = moved < tolerance
+                    if converged:
+                        message = f"converged: no severity moved more than {tolerance:g}"
+                    else:
+                        message = "stopped: no step lowered the cost"
+                    break
+                j, j_at = self.jacobian(theta), theta.copy()  # confirm at the solution, or retry
+        return theta, e, j, j_at, iterations, converged, message
+
+
+def refine(
+    predict: Callable[[tuple[float, float]], np.ndarray],
+    measured: np.ndarray,
+    start: tuple[float, float],
+    tolerance: float,
+    *,
+    max_iterations: int = MAX_ITERATIONS,
+) -> tuple[tuple[float, float], np.ndarray]:
+    """An intermediate estimate to ``tolerance``: theta and the sensitivities last computed
+    (for :func:`solve`'s ``sensitivities``); no covariance."""
+    theta, _, j, _, _, _, _ = _Problem(predict, measured).iterate(start, None, tolerance, max_iterations, False)
+    return (float(theta[0]), float(theta[1])), j
+
+
 def solve(
     predict: Callable[[tuple[float, float]], np.ndarray],
     measured: np.ndarray,
@@ -95,6 +238,7 @@ def solve(
     *,
     max_iterations: int = MAX_ITERATIONS,
     consider: Sequence[Callable[[tuple[float, float]], np.ndarray]] = (),
+    sensitivities: np.ndarray | None = None,
 ) -> Solution:
     """Fit theta = (wing, tail) in [0, 1]^2 so that ``predict(theta)`` matches ``measured``.
 
@@ -111,91 +255,39 @@ def solve(
     consider : sequence of callables
         Each ``shifted(theta)``: the prediction with one RMS of a calibration bias applied
         (module docstring); its effect is added to the covariance.
+    sensitivities : numpy.ndarray, optional
+        (2, N, K) sensitivities to start the iteration with (:func:`refine`'s, of a nearby
+        problem); the solution's own are always computed at the solution.
 
     Returns
     -------
     Solution
     """
-    z = np.asarray(measured, dtype=float)
-    mask = np.isfinite(z)
-    if z.ndim != 2 or mask.sum(axis=0).min() < 8:
-        raise ValueError("every measured channel needs at least 8 samples")
-    z0 = np.where(mask, z, 0.0)
-    cache: dict[tuple[float, float], np.ndarray] = {}
-
-    def model(theta: np.ndarray) -> np.ndarray:
-        key = (float(theta[0]), float(theta[1]))
-        if key not in cache:
-            y = np.asarray(predict(key), dtype=float)
-            if y.shape != z.shape or not np.isfinite(y[mask]).all():
-                raise ValueError(f"the model's prediction at {key} is not finite where measured")
-            cache[key] = np.where(mask, y, 0.0)
-        return cache[key]
-
-    def residuals(theta: np.ndarray) -> np.ndarray:
-        return _demeaned(z0 - model(theta), mask)
-
-    def jacobian(theta: np.ndarray) -> np.ndarray:
-        y0 = model(theta)
-        columns = []
-        for i in range(2):
-            step = FD_STEP if theta[i] + FD_STEP <= BOUNDS[1] else -FD_STEP
-            moved = theta.copy()
-            moved[i] += step
-            columns.append(_demeaned((model(moved) - y0) / step, mask))
-        return np.stack(columns)  # (2, N, K): d(model)/d(theta), biases projected out
-
-    signal = np.array([np.std(z[mask[:, k], k]) for k in range(z.shape[1])])
-    floor = (RELATIVE_FLOOR * np.maximum(signal, 1e-12)) ** 2
-    counts = mask.sum(axis=0)
-
-    def noise(e: np.ndarray) -> np.ndarray:
-        return np.maximum((e * e).sum(axis=0) / counts, floor)
-
-    def cost(e: np.ndarray, r: np.ndarray) -> float:
-        return float(((e * e).sum(axis=0) / r).sum())
-
-    theta = np.clip(np.asarray(start, dtype=float), *BOUNDS)
-    damping = 1e-3
-    e = residuals(theta)
-    converged, message, iterations = False, f"stopped after {max_iterations} iterations", 0
-    while iterations < max_iterations:
-        iterations += 1
-        r = noise(e)
-        j = jacobian(theta)
-        a = j / r
-        info = np.einsum("ink,jnk->ij", a, j)
-        grad = np.einsum("ink,nk->i", a, e)
-        now = cost(e, r)
-        while True:
-            step = np.linalg.solve(info + damping * np.diag(np.diag(info)) + 1e-300 * np.eye(2), grad)
-            trial = np.clip(theta + step, *BOUNDS)
-            e_trial = residuals(trial)
-            if cost(e_trial, r) <= now or damping > 1e8:
-                break
-            damping *= 10.0
-        moved = float(np.max(np.abs(trial - theta)))
-        if cost(e_trial, r) <= now:
-            theta, e = trial, e_trial
-            damping = max(damping / 10.0, 1e-6)
-        if moved < STEP_TOLERANCE:
-            converged, message = True, f"converged: no severity moved more than {STEP_TOLERANCE:g}"
-            break
+    problem = _Problem(predict, measured)
+    theta, e, j, j_at, iterations, converged, message = problem.iterate(
+        start, sensitivities, STEP_TOLERANCE, max_iterations, True
+    )
+    if j_at is None or not np.array_equal(j_at, theta):
+        j = problem.jacobian(theta)
+    mask, counts, z0 = problem.mask, problem.counts, problem.z0
     # Covariance at the solution.
-    r = noise(e)
-    j = jacobian(theta)
+    r = problem.noise(e)
     a = j / r
     info = np.einsum("ink,jnk->ij", a, j)
-    inverse = np.linalg.pinv(info)
-    colored = _colored_information(a, e, mask, max_lag=max(1, z.shape[0] // 2))
+    inverse, unbounded = _inverse(info)
+    colored = _colored_information(a, e, mask, max_lag=max(1, z0.shape[0] // 2))
     covariance = inverse @ colored @ inverse
-    y = model(theta)
+    y = problem.model(theta)
     for shifted in consider:
         change = _demeaned(np.where(mask, np.asarray(shifted(tuple(theta)), dtype=float), 0.0) - y, mask)
         v = inverse @ np.einsum("ink,nk->i", a, change)
         covariance = covariance + np.outer(v, v)
+    for m in (covariance, inverse):  # what the record says nothing about has no bound
+        m[unbounded, :] = 0.0
+        m[:, unbounded] = 0.0
+        m[unbounded, unbounded] = math.inf
     lag1 = []
-    for k in range(z.shape[1]):
+    for k in range(z0.shape[1]):
         valid = e[mask[:, k], k]
         denominator = float(valid @ valid)
         lag1.append(float(valid[:-1] @ valid[1:]) / denominator if denominator > 0 else 0.0)
@@ -207,12 +299,24 @@ def solve(
         residual_rms=tuple(float(math.sqrt(v)) for v in (e * e).sum(axis=0) / counts),
         residual_lag1=tuple(lag1),
         biases=tuple(float(b) for b in biases),
-        cost=cost(e, r),
+        cost=float(((e * e).sum(axis=0) / r).sum()),
         iterations=iterations,
-        evaluations=len(cache),
+        evaluations=len(problem.cache),
         converged=converged,
         message=message,
     )
+
+
+def _inverse(info: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The inverse of the information matrix on the directions it informs, and which
+    severities a direction without information (an eigenvalue below NULL_INFORMATION of
+    the largest) touches: their variance is unbounded, not the zero a pseudo-inverse gives."""
+    values, vectors = np.linalg.eigh(0.5 * (info + info.T))
+    null = values <= NULL_INFORMATION * max(float(values.max()), 0.0)
+    kept = vectors[:, ~null]
+    inverse = (kept / values[~null]) @ kept.T
+    unbounded = (np.abs(vectors[:, null]) > 1e-6).any(axis=1)
+    return inverse, unbounded
 
 
 def _pair(m: np.ndarray) -> tuple[tuple[float, float], tuple[float, float]]:

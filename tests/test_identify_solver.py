@@ -1,0 +1,99 @@
+"""The identification's least-squares solver (pyicing.identify.solver) on synthetic models
+whose optimum is known independently: numpy's least squares for an affine model, SciPy's
+bounded trust-region least squares for a nonlinear one. One channel, so that the
+maximum-likelihood optimum with R estimated is the ordinary least-squares one.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import least_squares
+
+from pyicing.identify import solver
+
+N = 400
+_t = np.linspace(0.0, 10.0, N)
+SENSITIVITY = np.column_stack([np.sin(1.3 * _t), np.sin(2.1 * _t + 0.4) + 0.3 * np.sin(1.3 * _t)])
+NOISE = np.random.default_rng(7).normal(0.0, 0.05, N)
+
+
+def _affine(theta):
+    return (SENSITIVITY @ np.asarray(theta) + 2.0)[:, None]  # a constant offset: the bias
+
+
+def _demeaned(x):
+    return x - x.mean(axis=0)
+
+
+@pytest.mark.parametrize("truth", [(0.3, 0.7), (0.6, -0.3), (1.2, 0.4)])
+def test_an_affine_model_gives_the_bounded_least_squares_optimum(truth):
+    measured = _affine(truth) + NOISE[:, None] + 0.5  # a sensor bias the solver projects out
+    a, z = _demeaned(SENSITIVITY), _demeaned(measured[:, 0])
+    # Independent: the unconstrained optimum, and, where a severity leaves [0, 1], the
+    # optimum with that severity held at its bound.
+    expected = np.linalg.lstsq(a, z, rcond=None)[0]
+    for i in range(2):
+        if not 0.0 <= expected[i] <= 1.0:
+            bound = float(np.clip(expected[i], 0.0, 1.0))
+            other = 1 - i
+            rest = z - a[:, i] * bound
+            expected = np.zeros(2)
+            expected[i] = bound
+            expected[other] = float(a[:, other] @ rest / (a[:, other] @ a[:, other]))
+    solution = solver.solve(_affine, measured, (0.5, 0.5))
+    assert solution.converged
+    # STEP_TOLERANCE is where the iteration stops: the answer lies within it.
+    assert np.allclose(solution.theta, expected, atol=2 * solver.STEP_TOLERANCE)
+    # An affine model needs one step: the first guess and its sensitivities (3), the step
+    # (1), the sensitivities at the solution confirming it (2).
+    assert solution.evaluations <= 6
+
+
+def _nonlinear(theta):
+    w, t = theta
+    return (SENSITIVITY[:, 0] * (w + 0.8 * w * w) + SENSITIVITY[:, 1] * t * (1.0 + 0.5 * w))[:, None]
+
+
+def test_a_nonlinear_model_gives_scipys_bounded_optimum():
+    measured = _nonlinear((0.45, 0.8)) + NOISE[:, None]
+    reference = least_squares(
+        lambda th: _demeaned(measured[:, 0] - _nonlinear(th)[:, 0]), x0=(0.5, 0.5), bounds=(0.0, 1.0), xtol=1e-12
+    )
+    solution = solver.solve(_nonlinear, measured, (0.2, 0.2))
+    assert solution.converged
+    assert np.allclose(solution.theta, reference.x, atol=2 * solver.STEP_TOLERANCE)
+
+
+def test_refine_stops_at_its_tolerance_and_gives_sensitivities_solve_can_start_from():
+    measured = _nonlinear((0.45, 0.8)) + NOISE[:, None]
+    near, sensitivities = solver.refine(_nonlinear, measured, (0.2, 0.2), 0.01)
+    assert sensitivities.shape == (2, N, 1)
+    final = solver.solve(_nonlinear, measured, near, sensitivities=sensitivities)
+    assert np.max(np.abs(np.subtract(near, final.theta))) < 0.05
+    assert final.converged
+
+
+def test_a_severity_without_information_does_not_move():
+    # The tail's column is zero: the information matrix is singular, the step in that
+    # direction zero, and the covariance says so (an unbounded variance is not a number
+    # presented as confident).
+    def blind(theta):
+        return (SENSITIVITY[:, 0] * theta[0])[:, None]
+
+    solution = solver.solve(blind, blind((0.3, 0.9)) + NOISE[:, None], (0.5, 0.5))
+    assert solution.theta[1] == 0.5
+    assert abs(solution.theta[0] - 0.3) < 0.02
+    (wing, _), (_, tail) = solution.covariance
+    assert np.isinf(tail) and np.isinf(solution.covariance_white[1][1])
+    assert 0.0 < wing < 1e-3
+
+
+def test_two_indistinguishable_severities_both_have_unbounded_variance():
+    # The columns are equal: only their sum is informed; neither severity alone is.
+    def twins(theta):
+        return (SENSITIVITY[:, 0] * (theta[0] + theta[1]))[:, None]
+
+    solution = solver.solve(twins, twins((0.3, 0.4)) + NOISE[:, None], (0.5, 0.5))
+    assert np.isinf(solution.covariance[0][0]) and np.isinf(solution.covariance[1][1])
+    assert abs(sum(solution.theta) - 0.7) < 0.02
