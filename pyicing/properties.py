@@ -135,6 +135,18 @@ WIND_NORTH = _input("atmosphere/wind-north-fps", "ft/s", "steady wind towards no
 WIND_EAST = _input("atmosphere/wind-east-fps", "ft/s", "steady wind towards east", -200.0, 200.0)
 WIND_DOWN = _input("atmosphere/wind-down-fps", "ft/s", "steady wind downwards", -100.0, 100.0)
 
+# --- JSBSim's integrators (written before run_ic) ----------------------------------------
+# JSBSim's FGPropagate numbering: 1 rectangular Euler, 2 trapezoidal, 3 Adams-Bashforth 2,
+# 4 Adams-Bashforth 3 (0 none and the higher ones are refused). Its defaults integrate the
+# translational rate and position by 3 and 4, the rotational ones by 1.
+_INTEGRATORS = "1 rectangular Euler, 2 trapezoidal, 3 Adams-Bashforth 2, 4 Adams-Bashforth 3"
+INTEGRATOR_ROTATIONAL_RATE = _input(
+    "simulation/integrator/rate/rotational", "-", f"JSBSim's integrator of the body rates: {_INTEGRATORS}", 1, 4, True
+)
+INTEGRATOR_ROTATIONAL_POSITION = _input(
+    "simulation/integrator/position/rotational", "-", f"JSBSim's integrator of the attitude: {_INTEGRATORS}", 1, 4, True
+)
+
 # --- loading (written) -----------------------------------------------------------
 # The weight's bounds depend on the fuel: C208B.check_write applies the loading limits
 # of pyicing.model (empty airplane plus fuel .. maximum ramp weight; the CG range).

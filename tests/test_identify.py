@@ -18,6 +18,7 @@ import test_cli_help as cli_rule
 
 from pyicing import properties as P
 from pyicing.cli import Parser
+from pyicing.cli import main as cli_main
 from pyicing.errors import ReadOnlyPropertyError
 from pyicing.identify import (
     GRADES,
@@ -30,6 +31,7 @@ from pyicing.identify import (
     simulate_experiment,
 )
 from pyicing.identify import experiment as experiment_module
+from pyicing.identify import flight as flight_module
 from pyicing.identify import maneuver as maneuver_module
 from pyicing.identify.flight import SENSED_COLUMNS, check_rate
 from pyicing.identify.result import IdentificationResult
@@ -178,6 +180,31 @@ def test_bad_input_is_refused_before_any_work(monkeypatch, calm_both):
         simulate_experiment(0.5, 0.5, sensor_grade="avionics")
 
 
+def test_a_bad_evaluation_rate_is_refused_before_any_work(monkeypatch, calm_both):
+    monkeypatch.setattr(maneuver_module, "trim", _no_work)
+    monkeypatch.setattr(maneuver_module.equations, "evaluate_states", _no_work)
+    measurements = calm_both.measurements  # the research gyro: 40 Hz
+    for rate, match in (
+        (15.0, "must divide the pitch-rate gyro's 40 Hz"),
+        (80.0, "must divide"),
+        (0.0, "must be positive"),
+        (math.nan, "finite number"),
+    ):
+        with pytest.raises(ValueError, match=match):
+            identify_maneuver(measurements, evaluation_rate_hz=rate)
+    with pytest.raises(ValueError, match="the output error flies at the model's rate"):
+        identify_maneuver(measurements, method="output-error", evaluation_rate_hz=10.0)
+
+
+def test_the_command_refuses_a_bad_evaluation_rate_before_the_flight(monkeypatch, capsys):
+    monkeypatch.setattr(commands, "simulate_experiment", _no_work)
+    monkeypatch.setattr(commands, "simulate_encounter", _no_work)
+    for extra in (["--evaluation-rate-hz", "15"], ["--evaluation-rate-hz", "10", "--recursive"]):
+        assert cli_main(["identify", *extra]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "evaluation" in err[0], err
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(("wing", "tail"), [(0.0, 0.0), (0.7, 0.0), (0.7, 0.4)], ids=["clean", "wing", "both"])
 def test_noise_free_calm_air_recovers_the_ice_flown(wing, tail):
@@ -186,6 +213,44 @@ def test_noise_free_calm_air_recovers_the_ice_flown(wing, tail):
     assert isinstance(result, IdentificationResult)
     assert abs(result.wing.severity - wing) < 0.01 and abs(result.tail.severity - tail) < 0.01
     assert result.location == locate(wing, tail) and result.converged
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("wing", "tail"), [(0.7, 0.4), (0.2, 0.9)])
+def test_noise_free_equation_error_is_off_only_by_the_flights_alpha_dot_lag(wing, tail):
+    # The equation error alone (what auto keeps in turbulence), noise-free in calm air, at
+    # the full rate and at a quarter of it. The wing within the issue's 0.02; the tail
+    # within 0.03: JSBSim's flight computes alpha-dot from the previous step's accelerations
+    # and an evaluation from the current ones (the flight's pitch acceleration differs from
+    # the evaluation's by 0.37 %, 99.995 % of it explained by that one-step lag), which
+    # moves the tail by a constant -0.022 (docs/identify.md, "Method").
+    experiment = simulate_experiment(wing, tail, noise=False)
+    for rate in (None, 10.0):
+        result = identify_maneuver(experiment.measurements, method="equation-error", evaluation_rate_hz=rate)
+        assert abs(result.wing.severity - wing) <= 0.02
+        assert abs(result.tail.severity - tail) <= 0.03
+        assert result.converged
+
+
+@pytest.mark.slow
+def test_identification_flights_sample_an_attitude_consistent_with_the_rates():
+    # Physics: theta-dot = q cos(phi) - r sin(phi). With the identification flights'
+    # integrators (flight.INTEGRATORS) the sampled pitch attitude's derivative is the sampled
+    # rates' to 0.04 % (RMS over a 3-2-1-1); with JSBSim's rotational default, rectangular
+    # Euler, it lags them half a step, 1.6 %, which the equation error read as a pitch gust.
+    start = maneuver_module._trimmed(maneuver_module.IDENTIFICATION_CONDITION, (0.5, 0.5))[0]
+    mismatch = {}
+    for label, integrators in (("ours", dict(flight_module.INTEGRATORS)), ("euler", None)):
+        if integrators is None:
+            integrators = {name: 1.0 for name in flight_module.INTEGRATORS}
+        flown = flight_module.fly(start, Maneuver().elevator_table(), 6.0, rate_hz=120, properties=integrators)
+        theta, phi = np.radians(flown["theta_deg"].to_numpy()), np.radians(flown["phi_deg"].to_numpy())
+        rate = flown["q_rad_sec"].to_numpy() * np.cos(phi) - flown["r_rad_sec"].to_numpy() * np.sin(phi)
+        window = slice(60, 700)  # from before the input to after it
+        error = np.gradient(theta, 1.0 / 120.0)[window] - rate[window]
+        mismatch[label] = float(np.sqrt(np.mean(error**2)) / np.std(rate[window]))
+    assert mismatch["ours"] < 0.002, mismatch
+    assert mismatch["euler"] > 0.01, mismatch  # the check can tell the two apart
 
 
 @pytest.mark.slow

@@ -59,27 +59,26 @@ def test_noise_free_with_elevator_excitation_recovers_the_wing(wing, tail):
     )
     run = identify_recursive(flown.measurements)
     assert run.identifiable, run.result.message
-    # The truth: the severities flown. Wing within the 0.02 (measured 0.003 and 0).
-    assert abs(run.result.wing.severity - wing) <= NOISE_FREE_TOLERANCE
-    # The tail is not within 0.02 (measured 0.05 off at 0.4): the equation error's own
-    # mismatch (an evaluation does not reproduce the flight's alpha-dot lag, docs/identify.md);
-    # 0.1 bounds it, and the error stays inside the estimate's 95 % interval.
-    assert abs(run.result.tail.severity - tail) <= 0.1
-    assert run.result.tail.ci_low - 0.02 <= tail <= run.result.tail.ci_high + 0.02
+    # The truth: the severities flown, each within the 0.02 (measured: wing 0.009
+    # and 0, tail 0.004 and 0.005). (Noise-free, the residuals are the evaluation's mismatch
+    # alone, the flight's one-step alpha-dot lag: the wing's interval, 0.003 wide, does not
+    # cover its 0.009.)
+    for estimate, true in ((run.result.wing, wing), (run.result.tail, tail)):
+        assert abs(estimate.severity - true) <= NOISE_FREE_TOLERANCE
 
 
 def test_noise_free_in_light_turbulence_finds_the_wing(light):
     run = identify_recursive(light.measurements)
     # Ice present from the start: the burn-in's batch fit finds it from the fluctuations.
-    # Truth 0.7 (flown). Not the 0.02: in turbulence the equation error's mismatch
-    # (the pitch gust's reconstruction, the alpha-dot lag) moves the estimate by about its
-    # sigma, 0.02-0.03 (measured 0.016-0.028 over the tuning's versions); 2 sigma bounds it.
+    # Truth 0.7 (flown), within the 0.02 (measured 0.010 on this seed, 0.001 and
+    # 0.012 on two others) and within 2 sigma.
+    assert abs(run.result.wing.severity - 0.7) <= NOISE_FREE_TOLERANCE
     assert abs(run.result.wing.severity - 0.7) <= 2.0 * run.result.wing.sigma
     assert run.result.wing.sigma < 0.05
     assert bool(run.history["wing_identifiable"].iloc[-1])
-    # (The tail is not within 0.02 here: noise-free, light turbulence informs it to a sigma
-    # of 0.05-0.08 at times, but the equation error's mismatch biases it, measured 0.1 on
-    # average: docs/identify.md. With sensors, it is flagged: the next tests.)
+    # The tail: light turbulence alone does not inform it; flagged, the prior held.
+    assert not bool(run.history["tail_identifiable"].iloc[-1])
+    assert run.result.message.startswith("not identifiable: tail")
 
 
 def test_no_excitation_is_flagged_not_identifiable(calm):

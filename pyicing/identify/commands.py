@@ -11,7 +11,15 @@ import math
 from ..errors import EXIT_OK
 from ..icing import Icing, Ramp
 from .experiment import simulate_experiment
-from .maneuver import DEFAULT_INPUT_SEC, MAX_RECORD_SEC, METHODS, SHAPES, Maneuver, identify_maneuver
+from .maneuver import (
+    DEFAULT_INPUT_SEC,
+    MAX_RECORD_SEC,
+    METHODS,
+    SHAPES,
+    Maneuver,
+    check_evaluation_rate,
+    identify_maneuver,
+)
 from .recursive import (
     ALARM_HOLD_SEC,
     ALARM_SEVERITY,
@@ -139,11 +147,22 @@ def register(sub) -> None:
         action="store_true",
         help="the equation error does not reconstruct the pitch gust from the vane",
     )
+    p.add_argument(
+        "--evaluation-rate-hz",
+        type=float,
+        help="the equation error evaluates the model at this rate, a divisor of the pitch-rate gyro's "
+        "(default: every gyro sample; lower is faster, docs/identify.md)",
+    )
     p.add_argument("--json", action="store_true", help="print the truth and the result as JSON")
     p.set_defaults(func=_identify)
 
 
 def _identify(args) -> int:
+    if args.evaluation_rate_hz is not None:
+        if args.recursive:
+            raise ValueError("--evaluation-rate-hz is the maneuver estimator's; the recursive one evaluates at 5 Hz")
+        gyro = next(s.rate_hz for s in GRADES[args.sensor_grade].sensors if s.channel == "q_rad_sec")
+        check_evaluation_rate(args.evaluation_rate_hz, args.method, gyro)  # refused here, before the flight
     if args.recursive:
         return _recursive(args)
     maneuver = Maneuver(
@@ -161,7 +180,12 @@ def _identify(args) -> int:
         seed=int(args.seed),
         noise=not args.noise_free,
     )
-    result = identify_maneuver(experiment.measurements, method=args.method, pitch_gust=not args.no_pitch_gust)
+    result = identify_maneuver(
+        experiment.measurements,
+        method=args.method,
+        pitch_gust=not args.no_pitch_gust,
+        evaluation_rate_hz=args.evaluation_rate_hz,
+    )
     truth = experiment.truth_dict()
     stall = predict_stall(result) if args.stall else None
     if args.json:

@@ -111,6 +111,24 @@ def evaluate_state(model: C208B, *state, **options) -> tuple[float, float, float
     return tuple(float(v) for v in evaluate_states(model, *state, **options)[0])
 
 
+def rate_of(smoothed: np.ndarray, dt: float) -> np.ndarray:
+    """The time derivative of a smoothed signal sampled every ``dt``: the fourth-order
+    central difference (second-order at the two samples of each end).
+
+    Both estimators compare a measured rate with the model's evaluated at the smoothed
+    states. The model's rate at smoothed states is the smoothed rate (a linear filter
+    commutes with the derivative), so the measured rate must be the exact derivative of
+    the smoothed signal: the Savitzky-Golay filter's own derivative is a different filter
+    (that of the fitted polynomial), 2 % low at the maneuver's frequencies, and the
+    difference read as a pitch gust biased the noise-free tail by up to 0.08. This
+    stencil is within 0.2 % of the derivative up to 3 Hz at 40 Hz (its error is
+    (omega dt)^4 / 30)."""
+    x = np.asarray(smoothed, dtype=float)
+    rate = np.gradient(x, dt, edge_order=2)
+    rate[2:-2] = (x[:-4] - 8.0 * x[1:-3] + 8.0 * x[3:-1] - x[4:]) / (12.0 * dt)
+    return rate
+
+
 def flight_path_angle(alpha_rad, beta_rad, phi_rad, theta_rad):
     """The flight-path angle that gives the pitch attitude ``theta_rad`` with the vane's
     alpha and beta and the bank ``phi_rad`` (JSBSim's initial-condition relation, as

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from types import MappingProxyType
 
 import jsbsim
 import numpy as np
@@ -66,6 +67,15 @@ TRUTH: tuple[tuple[str, str], ...] = (
     ("turbulence_q_rad_sec", "atmosphere/q-turb-rad_sec"),
 )
 SENSED_COLUMNS = tuple(c for c, _ in SENSED)
+# Every identification flight (the experiments' truth and the output error's predictions)
+# integrates the body rates and the attitude as JSBSim integrates the translational ones
+# (Adams-Bashforth 2 and 3) instead of by its rotational default, rectangular Euler. With
+# Euler the sampled attitude, and so the vane's alpha, lags its own derivative by half a
+# step (4 ms): a continuous airplane's sensors do not see that, and the equation error read
+# it as a pitch gust, 0.026 to 0.076 of tail severity in noise-free calm air (0 with these).
+INTEGRATORS: Mapping[str, float] = MappingProxyType(
+    {P.INTEGRATOR_ROTATIONAL_RATE.name: 3.0, P.INTEGRATOR_ROTATIONAL_POSITION.name: 4.0}
+)
 FORCE_X, FORCE_Z, WEIGHT = "forces/fbx-total-lbs", "forces/fbz-total-lbs", P.WEIGHT.name
 
 
@@ -159,7 +169,7 @@ def fly(
         pilot_input=PilotInput(),
         duration_sec=float(duration_sec),
         extra=extra,
-        properties=properties,
+        properties={**INTEGRATORS, **(properties or {})},
         each_step=each_step,
     )
     columns = [TIME_INDEX, *SENSED_COLUMNS, *(c for c, _ in TRUTH)]
@@ -175,7 +185,7 @@ def fly(
                 "elevator": None if elevator is None else elevator.summary(),
                 "duration_sec": float(duration_sec),
                 "rate_hz": float(rate_hz),
-                "properties": dict(properties or {}),
+                "properties": {**INTEGRATORS, **(properties or {})},
                 "run": data.attrs["provenance"],
             }
         ),

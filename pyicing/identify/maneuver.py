@@ -286,12 +286,13 @@ def _savgol(window_samples: int):
     order = 3 if window_samples >= 7 else 2
 
     def smooth(x: np.ndarray, dt: float, derivative: int = 0) -> np.ndarray:
-        return savgol_filter(x, window_samples, order, deriv=derivative, delta=dt)
+        smoothed = savgol_filter(x, window_samples, order)
+        return equations.rate_of(smoothed, dt) if derivative else smoothed
 
     return smooth
 
 
-def _every(evaluation_rate_hz: float | None, gyro_rate_hz: float) -> int:
+def evaluation_every(evaluation_rate_hz: float | None, gyro_rate_hz: float) -> int:
     """Every how many gyro samples the equation error evaluates: ``evaluation_rate_hz``
     must divide the gyro's rate (None: every sample)."""
     if evaluation_rate_hz is None:
@@ -304,6 +305,18 @@ def _every(evaluation_rate_hz: float | None, gyro_rate_hz: float) -> int:
             f"evaluation_rate_hz={rate:g} must divide the pitch-rate gyro's {gyro_rate_hz:g} Hz (e.g. {divisors})"
         )
     return round(every)
+
+
+def check_evaluation_rate(evaluation_rate_hz: float | None, method: str, gyro_rate_hz: float | None = None) -> None:
+    """Refuse an evaluation rate the method would ignore, or (the gyro's rate given) one
+    that does not divide it."""
+    if evaluation_rate_hz is None:
+        return
+    _number("evaluation_rate_hz", evaluation_rate_hz, positive=True)
+    if method == "output-error":
+        raise ValueError("evaluation_rate_hz is the equation error's: the output error flies at the model's rate")
+    if gyro_rate_hz is not None:
+        evaluation_every(evaluation_rate_hz, gyro_rate_hz)
 
 
 class _EquationError:
@@ -341,7 +354,7 @@ class _EquationError:
         cas, altitude = raw["calibrated_airspeed_kts"], raw["altitude_ft"]
         # The filter's edges cut; the states evaluated at ``evaluation_rate_hz`` (every
         # ``every``-th smoothed sample), by default at every sample.
-        every = _every(evaluation_rate_hz, 1.0 / dt)
+        every = evaluation_every(evaluation_rate_hz, 1.0 / dt)
         keep = slice(window, len(grid) - window, every)
         self.states = {
             "alpha_rad": np.radians(smooth(raw["alpha_deg"], dt))[keep],
@@ -590,10 +603,7 @@ def identify_maneuver(
     for name, flag in (("pitch_gust", pitch_gust), ("kinematics", kinematics)):
         if not isinstance(flag, bool):
             raise ValueError(f"{name} must be True or False, got {flag!r}")
-    if evaluation_rate_hz is not None:
-        _number("evaluation_rate_hz", evaluation_rate_hz, positive=True)
-        if method == "output-error":
-            raise ValueError("evaluation_rate_hz is the equation error's: the output error flies at the model's rate")
+    check_evaluation_rate(evaluation_rate_hz, method)
     threshold = _number("threshold", threshold)
     if not 0.0 < threshold < 1.0:
         raise ValueError(f"threshold must lie in (0, 1), got {threshold!r}")

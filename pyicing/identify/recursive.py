@@ -10,9 +10,10 @@ walks too). The measurement is the equation error of :mod:`pyicing.identify.mane
 :func:`pyicing.identify.equations.evaluate_state`) at the measured state (vane alpha and
 beta, gyro rates, airspeed, altitude, elevator; the maneuver estimator's Savitzky-Golay
 filter of :data:`~pyicing.identify.maneuver.SMOOTHING_SEC`, centred half a window back, so
-an estimate lags its data by 0.1 s), and its specific forces and pitch acceleration are
-compared with the accelerometers' and the gyro's pitch rate differentiated by the same
-filter. The sensitivities to the two severities are JSBSim's too: two more loaded models
+an estimate lags its data by 0.15 s: half the window and the derivative's two samples),
+and its specific forces and pitch acceleration are compared with the accelerometers' and
+the smoothed pitch rate's derivative (:func:`pyicing.identify.equations.rate_of`). The
+sensitivities to the two severities are JSBSim's too: two more loaded models
 at the estimate plus :data:`~pyicing.identify.solver.FD_STEP` of wing or of tail ice
 (forward differences, as the solver takes them). Python computes no force.
 
@@ -369,6 +370,9 @@ class _Filter:
         return nu
 
 
+RATE_STENCIL = 2  # equations.rate_of's reach, in samples on each side
+
+
 class _Smoothed:
     """The measured channels on the gyro's samples, smoothed by the maneuver estimator's
     Savitzky-Golay filter (window SMOOTHING_SEC), and the pitch rate's derivative."""
@@ -383,7 +387,8 @@ class _Smoothed:
 
         def smooth(name: str, derivative: int = 0) -> np.ndarray:
             at, values = channels[name]
-            return savgol_filter(np.interp(grid, at, values), window, order, deriv=derivative, delta=dt)
+            smoothed = savgol_filter(np.interp(grid, at, values), window, order)
+            return equations.rate_of(smoothed, dt) if derivative else smoothed
 
         self.alpha_rad = np.radians(smooth("alpha_deg"))
         self.alphadot_vane = np.radians(smooth("alpha_deg", 1))
@@ -397,7 +402,7 @@ class _Smoothed:
         self.nz, self.nx = smooth("nz_g"), smooth("nx_g")
         # The latest sample any channel contributes to a window centred at grid[k]: the
         # window's end, or the next sample of a slower channel (interpolated onto the grid).
-        ends = grid + (window // 2) * dt
+        ends = grid + (window // 2 + RATE_STENCIL) * dt  # the rates' stencil reaches two smoothed samples on
         slowest = max(float(np.min(np.diff(at))) for at, _ in channels.values())
         self.available = ends + max(0.0, slowest - dt)
 
