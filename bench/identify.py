@@ -2,6 +2,7 @@
 
     python bench/identify.py [--cases 200] [--turbulence light moderate] [--workers 2]
                              [--sensor-grade research] [--maneuver 3-2-1-1] [--amplitude-deg -3]
+                             [--method auto] [--evaluation-rate-hz HZ]
                              [--out out/bench-identify] [--fresh]
 
 For each turbulence level, ``--cases`` true ice distributions (wing, tail each uniform on
@@ -90,7 +91,11 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         seed=point.seed,
     )
     estimating = time.process_time()  # the estimator alone, on its one core
-    result = identify_maneuver(experiment.measurements, method=parameters["method"])
+    result = identify_maneuver(
+        experiment.measurements,
+        method=parameters["method"],
+        evaluation_rate_hz=parameters.get("evaluation_rate_hz"),
+    )
     estimator_sec = time.process_time() - estimating
     return {
         "case": float(point.case),
@@ -158,6 +163,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--turbulence", nargs="+", choices=tuple(LEVELS), default=["light", "moderate"], help="levels")
     parser.add_argument("--sensor-grade", default="research", help="sensor grade (default research)")
     parser.add_argument("--method", default="auto", help="estimator (default auto)")
+    parser.add_argument(
+        "--evaluation-rate-hz", type=float, help="the equation error's evaluation rate (default every gyro sample)"
+    )
     parser.add_argument("--maneuver", choices=tuple(SHAPES), default=Maneuver().shape, help="input shape")
     parser.add_argument(
         "--amplitude-deg", type=float, default=Maneuver().amplitude_deg, help="input amplitude, deg (negative pulls)"
@@ -172,6 +180,7 @@ def main(argv: list[str] | None = None) -> int:
         "maneuver": maneuver.as_dict(),
         "sensor_grade": args.sensor_grade,
         "method": args.method,
+        "evaluation_rate_hz": args.evaluation_rate_hz,
     }
     points = cases(args.cases, args.turbulence, args.seed)
     started = time.perf_counter()
