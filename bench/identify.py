@@ -2,7 +2,7 @@
 
     python bench/identify.py [--cases 200] [--turbulence light moderate] [--workers 2]
                              [--sensor-grade research] [--maneuver 3-2-1-1] [--amplitude-deg -3]
-                             [--method auto] [--evaluation-rate-hz HZ]
+                             [--method auto] [--evaluation-rate-hz HZ] [--unbiased]
                              [--out out/bench-identify] [--fresh]
 
 For each turbulence level, ``--cases`` true ice distributions (wing, tail each uniform on
@@ -37,6 +37,7 @@ import pandas as pd
 
 from pyicing.identify import Maneuver, identify_maneuver, locate, simulate_experiment
 from pyicing.identify.maneuver import SHAPES
+from pyicing.identify.sensors import grade
 from pyicing.identify.turbulence import LEVELS
 from pyicing.studies.runner import Study, run_study
 from pyicing.studies.store import Column
@@ -87,7 +88,9 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         point.tail,
         maneuver=maneuver,
         turbulence=point.turbulence,
-        sensor_grade=parameters["sensor_grade"],
+        sensor_grade=grade(parameters["sensor_grade"]).unbiased()
+        if parameters.get("unbiased")
+        else parameters["sensor_grade"],
         seed=point.seed,
     )
     estimating = time.process_time()  # the estimator alone, on its one core
@@ -164,6 +167,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--sensor-grade", default="research", help="sensor grade (default research)")
     parser.add_argument("--method", default="auto", help="estimator (default auto)")
     parser.add_argument(
+        "--unbiased", action="store_true", help="the grade's sensors without calibration biases (a perfect calibration)"
+    )
+    parser.add_argument(
         "--evaluation-rate-hz", type=float, help="the equation error's evaluation rate (default every gyro sample)"
     )
     parser.add_argument("--maneuver", choices=tuple(SHAPES), default=Maneuver().shape, help="input shape")
@@ -181,6 +187,7 @@ def main(argv: list[str] | None = None) -> int:
         "sensor_grade": args.sensor_grade,
         "method": args.method,
         "evaluation_rate_hz": args.evaluation_rate_hz,
+        "unbiased": args.unbiased,
     }
     points = cases(args.cases, args.turbulence, args.seed)
     started = time.perf_counter()

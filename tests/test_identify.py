@@ -105,6 +105,14 @@ def test_noise_bias_and_rates_are_those_of_the_grade():
         assert abs(error.mean()) < 4.0 * s.bias_rms + 4.0 * s.noise_rms / math.sqrt(valid.sum())
     noiseless = suite.noiseless().measure(truth, 3)
     assert (noiseless.dropna() - truth.reindex(noiseless.dropna().index)).abs().max().max() == 0.0
+    # Unbiased: the grade's noise, no calibration bias (the error's mean is the noise's mean).
+    unbiased = suite.unbiased()
+    measured = unbiased.measure(truth, 3)
+    for s, original in zip(unbiased.sensors, suite.sensors, strict=True):
+        assert s.bias_rms == 0.0 and s.noise_rms == original.noise_rms and s.rate_hz == original.rate_hz
+        column = measured[s.channel].dropna()
+        error = column - truth[s.channel].reindex(column.index)
+        assert abs(error.mean()) < 4.0 * s.noise_rms / math.sqrt(len(column))
 
 
 def test_bad_sensor_requests_are_refused():

@@ -88,6 +88,15 @@ class SensorSuite:
             self.description,
         )
 
+    def unbiased(self) -> SensorSuite:
+        """The same noise and rates with every calibration bias removed: the limit of a
+        perfect calibration (what the biases cost the estimates, docs/identify.md)."""
+        return SensorSuite(
+            f"{self.name} (unbiased)",
+            tuple(Sensor(s.channel, s.noise_rms, 0.0, s.rate_hz, s.what) for s in self.sensors),
+            self.description,
+        )
+
     def _generators(self, seed: int | np.random.SeedSequence) -> list[np.random.Generator]:
         sequence = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(_seed(seed))
         return [np.random.default_rng(child) for child in sequence.spawn(len(self.sensors))]
