@@ -1,6 +1,14 @@
-"""Weighted least squares on the two severities: bounded Gauss-Newton (Levenberg-Marquardt)
-with finite-difference sensitivities, a bias per measured channel, and the Cramér-Rao
-bound corrected for colored residuals.
+"""Weighted least squares on the two severities: bounded Gauss-Newton with finite-difference
+sensitivities, a bias per measured channel, and the Cramér-Rao bound corrected for
+colored residuals.
+
+Each step is the end of the relaxation (R re-estimated, weighted step, repeated) on the
+residuals linearized at the current estimate, which costs no model evaluation; a step
+that raises the concentrated likelihood's cost is halved; a severity at a bound that a
+step would push out is held there. The sensitivities are kept while the steps succeed
+(the model is nearly affine in the severities) and recomputed at the solution to confirm
+it, so the solution is the cost's stationary point. A direction without information has
+an unbounded variance (infinite), never a pseudo-inverse's zero.
 
 The model is a black box (JSBSim, flown or evaluated through pyicing): ``predict(theta)``
 returns the model's value of every measured channel at every sample, theta = (wing,
