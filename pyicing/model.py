@@ -47,6 +47,7 @@ class C208B:
             raise ModelLoadError(f"JSBSim failed to load {AIRCRAFT_NAME} from {self.root}")
         self._pm = self.fdm.get_property_manager()
         self._inputs: dict[str, P.Prop | None] = {}  # names found writable, with their catalog entry
+        self._nodes: dict[str, object] = {}  # property nodes read or written in a batch
 
     # --- properties ----------------------------------------------------------
     @property
@@ -64,6 +65,14 @@ class C208B:
                 "(JSBSim would create it silently; check the spelling against pyicing.properties)"
             )
         return key
+
+    def _node(self, name: str | P.Prop):
+        """The property node of a name the model defines (looked up once)."""
+        key = str(name)
+        node = self._nodes.get(key)
+        if node is None:
+            node = self._nodes[key] = self._pm.get_node(self._check(key))
+        return node
 
     def get(self, name: str | P.Prop) -> float:
         return float(self.fdm[self._check(name)])
@@ -145,15 +154,18 @@ class C208B:
                 length = array.size
             elif array.size != length:
                 raise ValueError(f"{key} has {array.size} values, the first column {length}")
-            if not np.isfinite(array).all():
-                self.check_write(key, float(array[~np.isfinite(array)][0]))  # raises, naming it
-            self.check_write(key, float(array.min()))
-            self.check_write(key, float(array.max()))
-            prop = self._inputs[key]
-            if prop is not None and prop.integer and not np.array_equal(array, np.round(array)):
-                self.check_write(key, float(array[array != np.round(array)][0]))  # raises
-            columns.append((self._pm.get_node(key), array))
-        readers = [self._pm.get_node(self._check(name)) for name in outputs]
+            if array.size == 1:  # one state (the recursive estimator's): one check
+                self.check_write(key, float(array[0]))
+            else:
+                if not np.isfinite(array).all():
+                    self.check_write(key, float(array[~np.isfinite(array)][0]))  # raises, naming it
+                self.check_write(key, float(array.min()))
+                self.check_write(key, float(array.max()))
+                prop = self._inputs[key]
+                if prop is not None and prop.integer and not np.array_equal(array, np.round(array)):
+                    self.check_write(key, float(array[array != np.round(array)][0]))  # raises
+            columns.append((self._node(key), array))
+        readers = [self._node(name) for name in outputs]
         if length is None:
             raise ValueError("no state columns given")
         result = np.empty((length, len(readers)))

@@ -105,10 +105,40 @@ def evaluate_states(
     return np.column_stack([-fbz / weight, fbx / weight, qdot, alphadot, vt])
 
 
-def evaluate_state(model: C208B, *state, **options) -> tuple[float, float, float, float, float]:
-    """The model at one measured state: :func:`evaluate_states` of single numbers, as a
-    tuple of :data:`OUTPUTS`."""
-    return tuple(float(v) for v in evaluate_states(model, *state, **options)[0])
+def evaluate_state(
+    model: C208B,
+    alpha_rad: float,
+    q_rad_sec: float,
+    calibrated_airspeed_kts: float,
+    altitude_ft: float,
+    elevator_deg: float,
+    *,
+    p_rad_sec: float = 0.0,
+    r_rad_sec: float = 0.0,
+    beta_rad: float = 0.0,
+    phi_rad: float = 0.0,
+    gamma_rad: float = 0.0,
+    alphadot_iterations: int = 8,
+) -> tuple[float, float, float, float, float]:
+    """The model at one measured state: :func:`evaluate_states` of single numbers (without
+    its arrays: the recursive estimator evaluates one state at a time), as a tuple of
+    :data:`OUTPUTS`."""
+    given = {
+        "alpha_rad": alpha_rad,
+        "q_rad_sec": q_rad_sec,
+        "calibrated_airspeed_kts": calibrated_airspeed_kts,
+        "altitude_ft": altitude_ft,
+        "elevator_deg": elevator_deg,
+        "p_rad_sec": p_rad_sec,
+        "r_rad_sec": r_rad_sec,
+        "beta_rad": beta_rad,
+        "phi_rad": phi_rad,
+        "gamma_rad": gamma_rad,
+    }
+    states = {prop: (float(given[key]),) for key, prop in _STATE_INPUTS}
+    row = model.evaluate_states(states, _READ, alphadot_iterations)[0]
+    fbz, fbx, weight, qdot, alphadot, vt = (float(v) for v in row)
+    return (-fbz / weight, fbx / weight, qdot, alphadot, vt)
 
 
 def rate_of(smoothed: np.ndarray, dt: float) -> np.ndarray:
