@@ -42,9 +42,14 @@ The two targets pull q apart: a ramp is followed tau late (the 60 s detection ta
 needs tau well below 60 s), and the estimate's noise must stay far from 0.3 over an hour
 (the no-false-alarm target, over some 3600 / tau independent stretches). In moderate
 turbulence the wing's information (a sigma of 0.01-0.03 from 20 s) puts tau at 4-7 s at
-the default, sqrt(q) = 0.02 per sqrt(s): detection is limited by the estimate's noise, not
-its lag, and that noise (the mismatch's slow wander in hands-off flight) reached 0.33 at
-most over two clean hours (bench/identify_recursive.py): the margin is thin. The biases'
+sqrt(q) = 0.02 per sqrt(s), 7-12 s at the default, 0.012: detection is limited by the
+estimate's noise, not its lag, and that noise is the model's mismatch wandering slowly in
+hands-off flight, shifted by the airspeed and vane calibration biases (0.3 kt is 0.05 of
+wing severity). The default was chosen on development seeds (ramps 101-104, clean hours
+2001-2006, moderate turbulence, research sensors): at 0.012 the ramps were detected 4-6 s
+after the truth (0.02: 1-2 s) and the clean hours' largest estimates were 0.04-0.18
+(0.02: 0.06-0.21); the detection target leaves 60 s, the false-alarm one no margin to
+spare. The biases'
 process noise follows their own time constant, :attr:`Tuning.bias_time_sec`, relative to
 each channel's R.
 
@@ -126,7 +131,7 @@ class Tuning:
     is reconstructed at, a multiple of the update rate)."""
 
     update_rate_hz: float = 5.0
-    severity_rate: float = 0.02
+    severity_rate: float = 0.012
     bias_time_sec: float = 30.0
     noise_time_sec: float = 20.0
     burn_in_sec: float = 20.0
