@@ -97,7 +97,10 @@ EE_ALPHADOT_ITERATIONS = 2
 SMOOTHING_SEC = 0.2
 # The equation error reconstructs the pitch gust at an estimate this close to its end (a
 # fifth of the light-turbulence error), then solves with it.
-GUST_TOLERANCE = 0.01  # the Savitzky-Golay window of the equation error (2-3 Hz: the maneuver's band)
+GUST_TOLERANCE = 0.01
+# The pitch gust's fitted scale at most this, either sign (a bound where the gust changes
+# the predictions too little to fit it; the benchmark's gains lie well inside it).
+MAX_GUST_GAIN = 2.0  # the Savitzky-Golay window of the equation error (2-3 Hz: the maneuver's band)
 
 # Table 3's altitude and loading (the paper's icing cases) in level flight at 125 KCAS
 # (157 kn true): a cruise of the 208B at 15,000 ft, with more stall margin than the
@@ -388,7 +391,7 @@ class _EquationError:
         self.weight_lbs, self.cg_fraction = condition.weight_lbs, condition.cg_fraction
         self.pitch_gust = pitch_gust
         self.q_gust = np.zeros(len(self.alphadot_vane))
-        self.gust_sign = 0.0  # +1 or -1 once reconstructed (update_gust), 0 without
+        self.gust_gain = 0.0  # the reconstruction's scale once reconstructed (update_gust), 0 without
         self.window = window
         self.model: C208B | None = None  # one model for every candidate (set_severities moves its ice)
         self._last: tuple | None = None
@@ -428,11 +431,17 @@ class _EquationError:
         Dryden-filtered (JSBSim's Milspec form, Yeager eq. 34: a first-order lag of time
         constant 4 b / (pi V)); under the frozen-turbulence hypothesis the gradient is
         w_g-dot / V = alpha-dot (inertial: the model's at the measured state) - alpha-dot
-        (of the vane). Its sign is taken from the data: JSBSim 1.3 rotates the rotary gusts
-        by the steady wind's direction, which in still air is that of the round-off left
-        in a zero wind (+/- 6e-14 ft/s after the initial condition), so either sign occurs;
-        the sign kept is the one of the least-squares gain of the predictions' change
-        with the gust on the residuals without it.
+        (of the vane). Its scale is taken from the data: the least-squares gain of the
+        predictions' change with the reconstructed gust on the residuals without it
+        (within +/- MAX_GUST_GAIN). Its sign is the data's to give: JSBSim 1.3 rotates the
+        rotary gusts by the steady wind's direction, which in still air is that of the
+        round-off left in a zero wind (+/- 6e-14 ft/s after the initial condition), so
+        either sign occurs. Its size is less than the reconstruction's (measured: a median
+        gain of 0.7 in light turbulence), because the reconstruction carries the vane's
+        noise and the frozen-turbulence hypothesis's error, which the gain shrinks as a
+        least-squares fit does; in calm air it tends to zero. (A gain of +/- 1, the sign
+        alone, left the tail 0.066 off RMS where the gain leaves it 0.052: 30 development
+        cases, light turbulence.)
         """
         if not self.pitch_gust:
             return
@@ -451,9 +460,9 @@ class _EquationError:
         change = change - change.mean(axis=0)
         weights = 1.0 / np.maximum(without.var(axis=0), 1e-30)
         gain = float(((change * without) * weights).sum() / max(((change * change) * weights).sum(), 1e-300))
-        self.gust_sign = 1.0 if gain >= 0.0 else -1.0
-        self.q_gust = self.gust_sign * gust
-        if self.gust_sign < 0:  # the gust kept is not the one evaluated last
+        self.gust_gain = float(np.clip(gain, -MAX_GUST_GAIN, MAX_GUST_GAIN))
+        self.q_gust = self.gust_gain * gust
+        if self.gust_gain != 1.0:  # the gust kept is not the one evaluated last
             self._last = None
 
     def predict(self, theta) -> np.ndarray:
