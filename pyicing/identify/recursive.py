@@ -80,7 +80,7 @@ from ..trim import TrimRequest
 from . import equations, solver
 from .experiment import setup_flight
 from .flight import SIM_RATE_HZ, check_rate, fly
-from .maneuver import IDENTIFICATION_CONDITION, SMOOTHING_SEC, as_request
+from .maneuver import IDENTIFICATION_CONDITION, SMOOTHING_SEC, as_request, lag_step
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
 from .sensors import SensorSuite, checked_times
 from .turbulence import Turbulence
@@ -510,7 +510,7 @@ def identify_recursive(
     kf.floor = (solver.RELATIVE_FLOOR * np.maximum(scale, 1e-12)) ** 2
     n_burn = max(2, round(tuning.burn_in_sec / dt))
     rows, burn = [], []
-    gust, drive_mean, updates, gain, sign_sum = 0.0, 0.0, 0, 0.0, 0.0
+    gust, drive_mean, updates, gain, sign_sum, previous_drive = 0.0, 0.0, 0, 0.0, 0.0, 0.0
     step_every = gust_every if tuning.pitch_gust else update_every
     for k in range(half, len(grid) - half, step_every):
         theta = kf.x[:2].copy()
@@ -528,7 +528,8 @@ def identify_recursive(
             # The pitch gust has no mean; the drive's slow part is the evaluation's (bank and
             # pitch attitude set to zero move the model's inertial alpha-dot): taken out.
             drive_mean += min(1.0, step_every * data.dt / GUST_HIGH_PASS_SEC) * (drive - drive_mean)
-            gust += (1.0 - math.exp(-step_every * data.dt / tau)) * (drive - drive_mean - gust)
+            gust = lag_step(gust, previous_drive, drive - drive_mean, step_every * data.dt, tau)
+            previous_drive = drive - drive_mean
         if not update:
             continue
         if tuning.pitch_gust:
