@@ -16,7 +16,6 @@ from dataclasses import asdict
 import pytest
 
 from pyicing import properties as P
-from pyicing.errors import UnknownPropertyError
 from pyicing.icing import Icing
 from pyicing.identify import IDENTIFICATION_CONDITION, IdentificationResult, SurfaceEstimate, predict_stall
 from pyicing.identify.stall import PROPERTIES, TAIL_ALPHA_STALL, WING_ALPHA_STALL, publish, stall_angles_deg
@@ -106,16 +105,10 @@ def test_the_display_properties_name_their_units_and_are_published_only_where_de
     assert "identify/stall-speed-est-kcas" not in values  # not computed
     assert {n for n in PROPERTIES if "stall-speed" not in n} == set(values)
     model = C208B()
-    declared = [name for name in values if model.has(name)]
-    if len(declared) < len(values):
-        # The model does not declare them yet (docs/identify.md, "Stall predictions"): refused, nothing written.
-        with pytest.raises(UnknownPropertyError, match="display properties"):
-            publish(model, prediction)
-        assert not any(model.has(name) for name in values if name not in declared)
-    else:
-        publish(model, prediction)
-        assert all(model.get(name) == value for name, value in values.items())
-        assert all(name in P.BY_NAME for name in values)
+    # systems/c208b-identify.xml declares every one, and the catalog holds them.
+    assert all(model.has(name) and name in P.BY_NAME for name in PROPERTIES)
+    publish(model, prediction)
+    assert all(model.get(name) == value for name, value in values.items())
 
 
 def test_bad_input_is_refused():
