@@ -22,9 +22,10 @@ bound corrected for colored residuals):
   and with the gyro's pitch rate differentiated. The measured air-relative state carries
   the gust, so turbulence does not accumulate; the pitch gust the vane cannot see (the
   gradient of the vertical gust along the airplane, MIL-F-8785C) is reconstructed from
-  the vane under the frozen-turbulence hypothesis (``pitch_gust=True``). Sensor noise in
-  the states biases it slightly, and it is 0.01-0.04 off noise-free (JSBSim's alpha-dot
-  lags a step in flight, not in an evaluation).
+  the vane under the frozen-turbulence hypothesis (``pitch_gust=True``) and scaled by its
+  least-squares gain. Sensor noise in the states biases it slightly; noise-free it finds
+  the wing to 0.002 and the tail 0.022 low (JSBSim's alpha-dot lags a step in flight, not
+  in an evaluation).
 * ``auto`` (the default) computes both, the output error started from the equation
   error's estimate, and keeps the one whose larger sigma is the smaller.
 
