@@ -61,8 +61,7 @@ _STATE_INPUTS = (
 _READ = (_FORCE_Z, _FORCE_X, P.WEIGHT, P.QDOT, P.ALPHADOT, P.TRUE_AIRSPEED_FPS)
 
 
-def evaluate_states(
-    model: C208B,
+def _columns(
     alpha_rad,
     q_rad_sec,
     calibrated_airspeed_kts,
@@ -74,71 +73,56 @@ def evaluate_states(
     beta_rad=0.0,
     phi_rad=0.0,
     gamma_rad=0.0,
-    alphadot_iterations: int = 8,
-) -> np.ndarray:
+) -> dict:
+    """The state's inputs by property, in the order :data:`_STATE_INPUTS` writes them."""
+    given = {
+        "alpha_rad": alpha_rad,
+        "q_rad_sec": q_rad_sec,
+        "calibrated_airspeed_kts": calibrated_airspeed_kts,
+        "altitude_ft": altitude_ft,
+        "elevator_deg": elevator_deg,
+        "p_rad_sec": p_rad_sec,
+        "r_rad_sec": r_rad_sec,
+        "beta_rad": beta_rad,
+        "phi_rad": phi_rad,
+        "gamma_rad": gamma_rad,
+    }
+    return {prop: given[key] for key, prop in _STATE_INPUTS}
+
+
+def _outputs(fbz, fbx, weight, qdot, alphadot, vt):
+    """:data:`OUTPUTS` from the properties read (:data:`_READ`)."""
+    return -fbz / weight, fbx / weight, qdot, alphadot, vt
+
+
+def evaluate_states(model: C208B, *state, alphadot_iterations: int = 8, **lateral) -> np.ndarray:
     """The model at N measured states, (N, 5): :data:`OUTPUTS` per state.
 
-    Each argument is N values or one number for all (``q_rad_sec`` the airmass-relative
-    pitch rate the aerodynamics see; roll and yaw rate, sideslip, bank and flight-path
-    angle zero unless given: the specific forces and moments do not depend on the attitude,
-    the inertial alpha-dot does, through gravity, :func:`flight_path_angle`). The outputs
-    are the specific forces (the non-gravitational body force over the weight, as an
+    ``state`` is alpha_rad, q_rad_sec, calibrated_airspeed_kts, altitude_ft, elevator_deg;
+    ``lateral`` p_rad_sec, r_rad_sec, beta_rad, phi_rad, gamma_rad (zero unless given). Each
+    is N values or one number for all. ``q_rad_sec`` is the airmass-relative pitch rate the
+    aerodynamics see. The specific forces and moments do not depend on the attitude; the
+    inertial alpha-dot does, through gravity (:func:`flight_path_angle`). The outputs are
+    the specific forces (the non-gravitational body force over the weight, as an
     accelerometer at the CG senses it), the pitch acceleration, the inertial alpha-dot and
     the true airspeed. Through :meth:`pyicing.model.C208B.evaluate_states` (every write
     checked once per column); ``alphadot_iterations``: :meth:`pyicing.model.C208B.evaluate`'s.
     """
-    given = {
-        "alpha_rad": alpha_rad,
-        "q_rad_sec": q_rad_sec,
-        "calibrated_airspeed_kts": calibrated_airspeed_kts,
-        "altitude_ft": altitude_ft,
-        "elevator_deg": elevator_deg,
-        "p_rad_sec": p_rad_sec,
-        "r_rad_sec": r_rad_sec,
-        "beta_rad": beta_rad,
-        "phi_rad": phi_rad,
-        "gamma_rad": gamma_rad,
-    }
-    n = max(np.size(v) for v in given.values())
-    states = {prop: np.broadcast_to(np.asarray(given[key], dtype=float), (n,)) for key, prop in _STATE_INPUTS}
-    fbz, fbx, weight, qdot, alphadot, vt = model.evaluate_states(states, _READ, alphadot_iterations).T
-    return np.column_stack([-fbz / weight, fbx / weight, qdot, alphadot, vt])
+    columns = _columns(*state, **lateral)
+    n = max(np.size(v) for v in columns.values())
+    states = {prop: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for prop, v in columns.items()}
+    return np.column_stack(_outputs(*model.evaluate_states(states, _READ, alphadot_iterations).T))
 
 
 def evaluate_state(
-    model: C208B,
-    alpha_rad: float,
-    q_rad_sec: float,
-    calibrated_airspeed_kts: float,
-    altitude_ft: float,
-    elevator_deg: float,
-    *,
-    p_rad_sec: float = 0.0,
-    r_rad_sec: float = 0.0,
-    beta_rad: float = 0.0,
-    phi_rad: float = 0.0,
-    gamma_rad: float = 0.0,
-    alphadot_iterations: int = 8,
+    model: C208B, *state: float, alphadot_iterations: int = 8, **lateral: float
 ) -> tuple[float, float, float, float, float]:
-    """The model at one measured state: :func:`evaluate_states` of single numbers (without
-    its arrays: the recursive estimator evaluates one state at a time), as a tuple of
-    :data:`OUTPUTS`."""
-    given = {
-        "alpha_rad": alpha_rad,
-        "q_rad_sec": q_rad_sec,
-        "calibrated_airspeed_kts": calibrated_airspeed_kts,
-        "altitude_ft": altitude_ft,
-        "elevator_deg": elevator_deg,
-        "p_rad_sec": p_rad_sec,
-        "r_rad_sec": r_rad_sec,
-        "beta_rad": beta_rad,
-        "phi_rad": phi_rad,
-        "gamma_rad": gamma_rad,
-    }
-    states = {prop: (float(given[key]),) for key, prop in _STATE_INPUTS}
+    """The model at one measured state (the arguments of :func:`evaluate_states`, single
+    numbers), as a tuple of :data:`OUTPUTS`; without arrays, since the recursive estimator
+    evaluates one state at a time."""
+    states = {prop: (float(v),) for prop, v in _columns(*state, **lateral).items()}
     row = model.evaluate_states(states, _READ, alphadot_iterations)[0]
-    fbz, fbx, weight, qdot, alphadot, vt = (float(v) for v in row)
-    return (-fbz / weight, fbx / weight, qdot, alphadot, vt)
+    return _outputs(*(float(v) for v in row))
 
 
 def rate_of(smoothed: np.ndarray, dt: float) -> np.ndarray:

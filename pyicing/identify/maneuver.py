@@ -72,7 +72,7 @@ OUTPUT_ERROR_CHANNELS = (
 )
 EQUATION_ERROR_CHANNELS = ("nz_g", "nx_g", "qdot_rad_sec2")
 # What the equation error reads: the states it evaluates the model at, and what it compares.
-_EE_MEASURED = (
+EE_MEASURED = (
     "q_rad_sec",
     "nz_g",
     "nx_g",
@@ -363,7 +363,7 @@ class _EquationError:
             valid = np.isfinite(values)
             return np.interp(grid, times[valid], values[valid])
 
-        raw = {name: channel(name) for name in _EE_MEASURED + (_EE_KINEMATICS if kinematics else ())}
+        raw = {name: channel(name) for name in EE_MEASURED + (_EE_KINEMATICS if kinematics else ())}
         # Airspeed and altitude as the air-data system measures them: the airmass-relative
         # speed, gusts included. (Its calibration bias scales the dynamic pressure, which a
         # lift slope cannot be told from: 1 kt at 125 kt is about 0.17 of wing severity.)
@@ -640,7 +640,7 @@ def identify_maneuver(
     flown = maneuver if isinstance(maneuver, Maneuver) else Maneuver.from_dict(maneuver or attrs["maneuver"])
     needed = {
         "output-error": (*OUTPUT_ERROR_CHANNELS, "elevator_deg"),
-        "equation-error": _EE_MEASURED + (_EE_KINEMATICS if kinematics else ()),
+        "equation-error": EE_MEASURED + (_EE_KINEMATICS if kinematics else ()),
     }
     channels = tuple(dict.fromkeys(c for m in needed if method in (m, "auto") for c in needed[m]))
     _checked_measurements(measurements, flown, channels)

@@ -80,26 +80,16 @@ from ..trim import TrimRequest
 from . import equations, solver
 from .experiment import setup_flight
 from .flight import SIM_RATE_HZ, check_rate, fly
-from .maneuver import IDENTIFICATION_CONDITION, SMOOTHING_SEC, as_request, lag_step
+from .maneuver import EE_MEASURED, IDENTIFICATION_CONDITION, SMOOTHING_SEC, as_request, lag_step
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
 from .sensors import SensorSuite, checked_times
 from .turbulence import Turbulence
 
 METHOD = "recursive"
 CHANNELS = ("nz_g", "nx_g", "qdot_rad_sec2")  # what the filter compares (the equation error's)
-MEASURED = (
-    "p_rad_sec",
-    "q_rad_sec",
-    "r_rad_sec",
-    "beta_deg",
-    "nz_g",
-    "nx_g",
-    "alpha_deg",
-    "calibrated_airspeed_kts",
-    "altitude_ft",
-    "elevator_deg",
-    "power_lever_norm",
-)
+# The maneuver estimator's equation-error channels, and the lateral state the evaluations
+# take (not the attitude: bank and flight path stay zero, see identify_recursive).
+MEASURED = (*EE_MEASURED, "p_rad_sec", "r_rad_sec", "beta_deg")
 MIN_RECORD_SEC = 30.0  # the shortest record taken: the burn-in and some filtering after it
 MIN_GYRO_RATE_HZ = 20.0  # the pitch acceleration is the gyro's derivative: below 20 Hz it misses the gusts
 MAX_IDENTIFIABLE_SIGMA = 0.1  # above it a surface is flagged not identifiable (its 95 % interval wider than +/- 0.2)
