@@ -222,6 +222,15 @@ def test_an_output_under_a_file_is_refused(tmp_path):
             run_climb_map(grid(1, 1), out, duration_sec=SHORT)
 
 
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux's /proc, where no folder can be made")
+def test_an_output_that_cannot_be_made_is_one_clear_error():
+    # /proc passes the permission check (it is the kernel's, and root may write) but no
+    # folder can be made in it: the store says so, naming the folder, not an OSError.
+    out = Path("/proc/pyicing-no-such-output")
+    with pytest.raises(OutputError, match="pyicing-no-such-output cannot be made"):
+        run_climb_map(grid(1, 1), out, duration_sec=SHORT)
+
+
 def test_overshoot_envelope_shrinks_with_ice(tmp_path):
     points = overshoot_grid([-2.0, -5.0, -8.0, -11.0], [2.0], [0.0, 1.0])
     table = run_overshoot(points, tmp_path, run_sec=15.0, workers=2).table

@@ -94,7 +94,7 @@ class Store:
     """
 
     def __init__(self, out_dir: Path, ident: dict, columns, provenance: dict, fresh: bool = False):
-        self.out = check_output_dir(out_dir)
+        self.out = check_output_dir(out_dir, create=True)  # a folder that cannot be made: one clear error
         self.ident = ident
         self.columns = tuple(columns)
         self.provenance = provenance
