@@ -210,7 +210,7 @@ def test_the_command_refuses_a_bad_evaluation_rate_before_the_flight(monkeypatch
     for extra in (["--evaluation-rate-hz", "15"], ["--evaluation-rate-hz", "10", "--recursive"]):
         assert cli_main(["identify", *extra]) == 2
         err = capsys.readouterr().err.strip().splitlines()
-        assert len(err) == 1 and "evaluation" in err[0], err
+        assert len(err) == 1 and "--evaluation-rate-hz" in err[0], err  # the option, by its name
 
 
 @pytest.mark.slow

@@ -162,7 +162,8 @@ def _identify(args) -> int:
         if args.recursive:
             raise ValueError("--evaluation-rate-hz is the maneuver estimator's; the recursive one evaluates at 5 Hz")
         gyro = next(s.rate_hz for s in GRADES[args.sensor_grade].sensors if s.channel == "q_rad_sec")
-        check_evaluation_rate(args.evaluation_rate_hz, args.method, gyro)  # refused here, before the flight
+        # Refused here, before the flight, naming the option.
+        check_evaluation_rate(args.evaluation_rate_hz, args.method, gyro, "--evaluation-rate-hz")
     if args.recursive:
         return _recursive(args)
     maneuver = Maneuver(

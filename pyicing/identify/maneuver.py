@@ -308,31 +308,31 @@ def lag_step(previous: float, drive_before: float, drive_now: float, dt: float, 
     )
 
 
-def evaluation_every(evaluation_rate_hz: float | None, gyro_rate_hz: float) -> int:
+def evaluation_every(evaluation_rate_hz: float | None, gyro_rate_hz: float, name: str = "evaluation_rate_hz") -> int:
     """Every how many gyro samples the equation error evaluates: ``evaluation_rate_hz``
     must divide the gyro's rate (None: every sample)."""
     if evaluation_rate_hz is None:
         return 1
-    rate = _number("evaluation_rate_hz", evaluation_rate_hz, positive=True)
+    rate = _number(name, evaluation_rate_hz, positive=True)
     every = gyro_rate_hz / rate
     if every < 1.0 - 1e-3 or abs(every - round(every)) > 1e-3:  # 13.33 Hz is 40 Hz / 3
         divisors = ", ".join(f"{gyro_rate_hz / k:.4g}" for k in range(1, 9) if gyro_rate_hz / k >= 2.0)
-        raise ValueError(
-            f"evaluation_rate_hz={rate:g} must divide the pitch-rate gyro's {gyro_rate_hz:g} Hz (e.g. {divisors})"
-        )
+        raise ValueError(f"{name} {rate:g} must divide the pitch-rate gyro's {gyro_rate_hz:g} Hz (e.g. {divisors})")
     return round(every)
 
 
-def check_evaluation_rate(evaluation_rate_hz: float | None, method: str, gyro_rate_hz: float | None = None) -> None:
+def check_evaluation_rate(
+    evaluation_rate_hz: float | None, method: str, gyro_rate_hz: float | None = None, name: str = "evaluation_rate_hz"
+) -> None:
     """Refuse an evaluation rate the method would ignore, or (the gyro's rate given) one
     that does not divide it."""
     if evaluation_rate_hz is None:
         return
-    _number("evaluation_rate_hz", evaluation_rate_hz, positive=True)
+    _number(name, evaluation_rate_hz, positive=True)
     if method == "output-error":
-        raise ValueError("evaluation_rate_hz is the equation error's: the output error flies at the model's rate")
+        raise ValueError(f"{name} is the equation error's: the output error flies at the model's rate")
     if gyro_rate_hz is not None:
-        evaluation_every(evaluation_rate_hz, gyro_rate_hz)
+        evaluation_every(evaluation_rate_hz, gyro_rate_hz, name)
 
 
 class _EquationError:
