@@ -23,8 +23,9 @@ from .turbulence import MAX_SEED, Turbulence
 
 
 @dataclass(frozen=True)
-class Experiment:
-    """A flown maneuver: its ``measurements`` (for the estimator) and its ``truth``."""
+class SimulatedFlight:
+    """A simulated flight as an estimator is given it: ``measurements``, and beside them the
+    ``truth`` (the flight's true signals), the ice, the turbulence, the sensors and the seed."""
 
     measurements: pd.DataFrame
     truth: pd.DataFrame
@@ -33,15 +34,21 @@ class Experiment:
     sensors: SensorSuite
     seed: int
 
-    def truth_dict(self) -> dict:
+    def _flown(self) -> dict:
         return {
-            "wing_severity": self.icing.wing,
-            "tail_severity": self.icing.tail,
             "turbulence": self.turbulence.as_dict(),
             "sensors": self.sensors.name,
             "seed": self.seed,
             "envelope": self.truth.attrs.get("envelope"),
         }
+
+
+@dataclass(frozen=True)
+class Experiment(SimulatedFlight):
+    """A flown maneuver: its ``measurements`` (for the estimator) and its ``truth``."""
+
+    def truth_dict(self) -> dict:
+        return {"wing_severity": self.icing.wing, "tail_severity": self.icing.tail, **self._flown()}
 
 
 def seeds(seed: int) -> tuple[np.random.SeedSequence, int]:

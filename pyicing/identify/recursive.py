@@ -78,12 +78,11 @@ from ..inputs import ElevatorTable
 from ..provenance import provenance
 from ..trim import TrimRequest
 from . import equations, solver
-from .experiment import setup_flight
+from .experiment import SimulatedFlight, setup_flight
 from .flight import SIM_RATE_HZ, check_rate, fly
 from .maneuver import EE_MEASURED, IDENTIFICATION_CONDITION, SMOOTHING_SEC, as_request, lag_step
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
 from .sensors import SensorSuite, checked_times
-from .turbulence import Turbulence
 
 METHOD = "recursive"
 CHANNELS = ("nz_g", "nx_g", "qdot_rad_sec2")  # what the filter compares (the equation error's)
@@ -651,25 +650,12 @@ def _result(kf: _Filter, threshold: float, evaluations: int, prov: dict) -> Iden
 
 
 @dataclass(frozen=True)
-class Encounter:
+class Encounter(SimulatedFlight):
     """A flight with ice accreting in turbulence: ``measurements`` (for the estimator) and
     ``truth`` (the flight's true signals, with the severities the aerodynamics saw)."""
 
-    measurements: pd.DataFrame
-    truth: pd.DataFrame
-    icing: Icing
-    turbulence: Turbulence
-    sensors: SensorSuite
-    seed: int
-
     def truth_dict(self) -> dict:
-        return {
-            "icing": self.icing.as_dict(),
-            "turbulence": self.turbulence.as_dict(),
-            "sensors": self.sensors.name,
-            "seed": self.seed,
-            "envelope": self.truth.attrs.get("envelope"),
-        }
+        return {"icing": self.icing.as_dict(), **self._flown()}
 
 
 def simulate_encounter(
