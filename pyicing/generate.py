@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
+import re
 import string
 import sys
 from collections.abc import Callable, Iterable
@@ -37,6 +39,7 @@ from .outputs import write_text
 from .paper import IcingFactors, Paper
 from .paper import paper as published
 from .paths import jsbsim_root
+from .trim import TRIM_AGREEMENT
 
 ICING_SYSTEM = Path("systems") / "c208b-icing.xml"
 _TEMPLATE_DIR = "templates/c208b-icing"
@@ -207,9 +210,64 @@ def _root(root: Path | str | None) -> Path:
     return path
 
 
-def _is_current(path: Path, text: str) -> bool:
-    # Bytes, not read_text: a file with other line endings is stale too.
-    return path.is_file() and path.read_bytes() == text.encode("utf-8")
+# A decimal number in a generated file's text (in a value, a comment or a name alike).
+_NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
+
+
+def _last_place(token: str) -> float:
+    """One unit in the last decimal place ``token`` is written to (0.0581: 1e-4)."""
+    mantissa, _, exponent = token.lower().partition("e")
+    decimals = len(mantissa.partition(".")[2])
+    return 10.0 ** (int(exponent or 0) - decimals)
+
+
+def trim_text_difference(committed: str, generated: str, agreement: float = TRIM_AGREEMENT) -> str | None:
+    """Where two texts of a file that holds a trim differ beyond what the trim means, or
+    None if they agree: the same text between the numbers, and each number within
+    ``agreement`` (:data:`pyicing.trim.TRIM_AGREEMENT`) of the other, plus one unit in the
+    last place of the coarser (two roundings of values within ``agreement`` differ by up to
+    that: a comment's ``0.0581`` against ``0.0582``). The trim's last bits differ between
+    machines, so such files are compared as numbers, never as text to the bit."""
+    a_parts, b_parts = _NUMBER.split(committed), _NUMBER.split(generated)
+    if a_parts != b_parts:
+        lines = zip(committed.splitlines(), generated.splitlines(), strict=False)
+        line = next((i for i, (x, y) in enumerate(lines, 1) if _NUMBER.split(x) != _NUMBER.split(y)), None)
+        where = f"line {line}" if line is not None else "the line count"
+        return f"{where}: the text differs, not only its numbers"
+    for a, b in zip(_NUMBER.finditer(committed), _NUMBER.finditer(generated), strict=True):
+        x, y = float(a.group()), float(b.group())
+        allowed = agreement + max(_last_place(a.group()), _last_place(b.group()))
+        if not (math.isfinite(x) and math.isfinite(y) and abs(x - y) <= allowed):
+            line = committed.count("\n", 0, a.start()) + 1
+            return (
+                f"line {line}: {a.group()} against {b.group()} generated here, "
+                f"{abs(x - y):.3g} apart (they may differ by {allowed:.3g})"
+            )
+    return None
+
+
+def _difference(rel: Path, path: Path, text: str) -> str | None:
+    """Why the file at ``path`` is not what the generator writes (None: it is current).
+    The icing system holds data and is compared to the byte; a file holding a trim is
+    compared as :func:`trim_text_difference` does."""
+    if not path.is_file():
+        return "missing"
+    data = path.read_bytes()
+    if data == text.encode("utf-8"):
+        return None
+    if rel == ICING_SYSTEM:
+        return "differs from what the generator writes"
+    try:
+        committed = data.decode("utf-8")
+    except UnicodeDecodeError:
+        return "not UTF-8 text"
+    if "\r" in committed:  # Bytes, not text: a file with other line endings is stale too.
+        return "has other line endings"
+    return trim_text_difference(committed, text)
+
+
+def _is_current(rel: Path, path: Path, text: str) -> bool:
+    return _difference(rel, path, text) is None
 
 
 def stale_files(
@@ -217,9 +275,23 @@ def stale_files(
 ) -> list[Path]:
     """The generated files below ``root`` (default: the package's JSBSim root) that are
     missing or differ from what the generator writes, as relative paths in
-    generation order. ``only`` restricts the check to those files (and their generators)."""
+    generation order. ``only`` restricts the check to those files (and their generators).
+    A file holding a trim is current when its numbers agree within the trim's precision
+    (:func:`trim_text_difference`), the icing system when it is the same to the byte."""
+    return list(stale_file_reasons(root, only, paper))
+
+
+def stale_file_reasons(
+    root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Paper | None = None
+) -> dict[Path, str]:
+    """:func:`stale_files` with the reason each is stale (missing, or its first difference)."""
     base = _root(root)
-    return [rel for rel, text in generated_files(base, only, paper).items() if not _is_current(base / rel, text)]
+    reasons = {}
+    for rel, text in generated_files(base, only, paper).items():
+        reason = _difference(rel, base / rel, text)
+        if reason is not None:
+            reasons[rel] = reason
+    return reasons
 
 
 def _check_writable(base: Path, rel: Path) -> None:
@@ -249,7 +321,7 @@ def write_files(
         if wanted is not None and not wanted & set(paths):
             continue
         for rel, text in produce().items():
-            if (wanted is None or rel in wanted) and not _is_current(base / rel, text):
+            if (wanted is None or rel in wanted) and not _is_current(rel, base / rel, text):
                 write_text(base / rel, text)
                 written.append(rel)
     return written
@@ -258,9 +330,10 @@ def write_files(
 def _cmd_generate(args: argparse.Namespace) -> int:
     root = _root(args.root)
     if args.check:
-        stale = stale_files(root)
-        for rel in stale:
+        stale = stale_file_reasons(root)
+        for rel, reason in stale.items():
             print(rel.as_posix())
+            print(f"pyicing generate: {rel.as_posix()}: {reason}", file=sys.stderr)
         if stale:
             message = f"{len(stale)} generated file(s) stale below {root}; run pyicing generate"
             print(f"pyicing generate: {message}", file=sys.stderr)

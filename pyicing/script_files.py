@@ -15,25 +15,40 @@ from .columns import COLUMNS, DT_S, OUTPUT_RATE_HZ
 from .icing import Icing
 from .inputs import SHAPES, PilotInput
 from .runs import run_script
-from .trim import TrimResult
-from .units import KTS_TO_FPS
+from .trim import WRITTEN_DECIMALS, TrimResult
+
+
+def trimmed(value: float) -> str:
+    """A number the trim computed, as files hold it: rounded to
+    :data:`pyicing.trim.WRITTEN_DECIMALS` places (the digits below mean nothing and differ
+    between machines), as the shortest text that reads back as that double (a noise-sized
+    ``-2.5e-14`` is ``0.0``). Numbers that were asked (altitude, loading, ice, inputs) are
+    written exactly, with ``repr``."""
+    return repr(round(float(value), WRITTEN_DECIMALS) + 0.0)  # + 0.0: no "-0.0"
+
+
+def _shown(value: float, places: int) -> str:
+    """A trimmed number in a comment, to ``places`` decimals; a level climb rate of -1e-12 is
+    0.00, not -0.00."""
+    return f"{round(float(value), places) + 0.0:.{places}f}"
 
 
 def reset_file_text(t: TrimResult, request: dict, name: str, comment: str) -> str:
     """A JSBSim initialization (reset) file holding trim point ``t`` (controls go in the
     script). A calibrated-airspeed request is written as such, so JSBSim converts it
-    exactly as the trim did. ``comment`` must not hold "--" (XML)."""
+    exactly as the trim did; otherwise the true airspeed the trim was solved at. The
+    trimmed angles are :func:`trimmed`. ``comment`` must not hold "--" (XML)."""
     if request.get("airspeed_type") == "calibrated":
         speed = f'<vc unit="KTS"> {request["airspeed_kts"]!r} </vc>'
     else:
-        speed = f'<vt unit="FT/SEC"> {t.true_airspeed_kts * KTS_TO_FPS!r} </vt>'
+        speed = f'<vt unit="FT/SEC"> {trimmed(t.true_airspeed_fps)} </vt>'
     return f"""<?xml version="1.0"?>
 <!--{comment}-->
 <initialize name="{name}">
   <altitudeMSL unit="FT"> {t.altitude_ft!r} </altitudeMSL>
   {speed}
-  <gamma unit="DEG"> {t.gamma_deg!r} </gamma>
-  <alpha unit="DEG"> {t.alpha_deg!r} </alpha>
+  <gamma unit="DEG"> {trimmed(t.gamma_deg)} </gamma>
+  <alpha unit="DEG"> {trimmed(t.alpha_deg)} </alpha>
   <beta unit="DEG"> 0.0 </beta>
   <phi unit="DEG"> 0.0 </phi>
   <psi unit="DEG"> 0.0 </psi>
@@ -49,23 +64,23 @@ def trim_reset_text(t: TrimResult, request: dict) -> str:
     comment = f"""
   Trim point written by pyicing trim ({asked}):
   {t.weight_lbs:.0f} lb at {t.cg_fraction:.3f} cbar, power lever {t.throttle_norm:.6f},
-  elevator command {t.elevator_cmd_norm:.6f} ({t.elevator_deg:.4f} deg),
-  rate of climb {t.rate_of_climb_fpm:.2f} ft/min. A script using it sets those controls and the
+  elevator command {_shown(t.elevator_cmd_norm, 6)} ({_shown(t.elevator_deg, 4)} deg),
+  rate of climb {_shown(t.rate_of_climb_fpm, 2)} ft/min. A script using it sets those controls and the
   loading (loading/gross-weight-lbs, loading/cg-fraction-mac) in its <run> section.
 """
     return reset_file_text(t, request, "c208b trim", comment)
 
 
 def trim_properties_text(t: TrimResult, request: dict, indent: str = "    ") -> str:
-    """The ``<run>`` properties a script flying trim point ``t`` sets: the asked loading
-    and the trimmed elevator and power lever, each as the exact double (repr)."""
+    """The ``<run>`` properties a script flying trim point ``t`` sets: the asked loading,
+    exactly (repr), and the trimmed elevator and power lever (:func:`trimmed`)."""
     props = {
-        P.GROSS_WEIGHT.name: float(request["weight_lbs"]),
-        P.CG_FRACTION.name: float(request["cg_fraction"]),
-        P.ELEVATOR_CMD.name: t.elevator_cmd_norm,
-        P.THROTTLE_CMD.name: t.throttle_norm,
+        P.GROSS_WEIGHT.name: repr(float(request["weight_lbs"])),
+        P.CG_FRACTION.name: repr(float(request["cg_fraction"])),
+        P.ELEVATOR_CMD.name: trimmed(t.elevator_cmd_norm),
+        P.THROTTLE_CMD.name: trimmed(t.throttle_norm),
     }
-    return "\n".join(f'{indent}<property value="{v!r}">{k}</property>' for k, v in props.items())
+    return "\n".join(f'{indent}<property value="{v}">{k}</property>' for k, v in props.items())
 
 
 def flight_script_text(
@@ -88,15 +103,17 @@ def flight_script_text(
     the aircraft's folder, or an absolute path): the trim's loading and controls, the
     ice, the climb pilot and the pilot input as ``<run>`` properties (each the exact
     double), then ``extra`` ones, for ``duration_sec``, its output :data:`COLUMNS` at
-    :data:`OUTPUT_RATE_HZ` into ``output``. ``description`` must not hold "--" (XML).
+    :data:`OUTPUT_RATE_HZ` into ``output``; the trimmed controls are :func:`trimmed`.
+    ``description`` must not hold "--" (XML).
     ``fuel_burn`` False holds the weight (the paper's cases); True burns the fuel flow, as
     the model does in free flight.
     """
-    props = {
+    asked = {
         P.GROSS_WEIGHT.name: t.weight_lbs,
         P.CG_FRACTION.name: t.cg_fraction,
-        P.ELEVATOR_CMD.name: t.elevator_cmd_norm,
-        P.THROTTLE_CMD.name: t.throttle_norm,
+    }
+    trim_controls = {P.ELEVATOR_CMD.name: t.elevator_cmd_norm, P.THROTTLE_CMD.name: t.throttle_norm}
+    props = {
         P.FUEL_BURN_ENABLED.name: 1.0 if fuel_burn else 0.0,
         **icing.properties(),
         P.CLIMB_PILOT_ENGAGE.name: 1.0 if climb_pilot else 0.0,
@@ -108,14 +125,19 @@ def flight_script_text(
         P.INPUT_POWER_AMPLITUDE.name: pilot_input.power_amplitude_norm,
         **(extra or {}),
     }
-    prop_lines = "\n".join(f'    <property value="{v!r}">{k}</property>' for k, v in props.items())
+    values = {
+        **{k: repr(float(v)) for k, v in asked.items()},
+        **{k: trimmed(v) for k, v in trim_controls.items()},
+        **{k: repr(float(v)) for k, v in props.items()},
+    }
+    prop_lines = "\n".join(f'    <property value="{v}">{k}</property>' for k, v in values.items())
     out_lines = "\n".join(f'    <property caption="{cap}">{prop}</property>' for cap, prop in COLUMNS)
     return f"""<?xml version="1.0"?>
 <!--
   {description}.
   Written by {written_by} from the model's trim
-  ({t.weight_lbs:.0f} lb at {t.cg_fraction:.3f} cbar, alpha {t.alpha_deg:.4f} deg,
-  power lever {t.throttle_norm:.6f}, rate of climb {t.rate_of_climb_fpm:.2f} ft/min).
+  ({t.weight_lbs:.0f} lb at {t.cg_fraction:.3f} cbar, alpha {_shown(t.alpha_deg, 4)} deg,
+  power lever {t.throttle_norm:.6f}, rate of climb {_shown(t.rate_of_climb_fpm, 2)} ft/min).
   Run from the repository root: jsbsim with root . and this script.
 -->
 <runscript xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"

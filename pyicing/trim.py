@@ -38,6 +38,31 @@ MIN_HEIGHT_ABOVE_TERRAIN_FT = 10.0
 # of alpha rate and 1e-7 rad/s^2 of pitch acceleration, far below anything a 700 s run
 # could accumulate into a visible drift.
 TOLERANCE = 1e-7
+# The solver's own stopping tolerances (x, f and gradient), far below TOLERANCE: it polishes
+# the trim to the last bits it can reach, so a trim repeats bit for bit on one machine.
+# Those last bits follow the BLAS kernel and differ between machines (about 1e-13 deg).
+SOLVER_TOLERANCE = 1e-14
+# The start of the search: alpha, elevator command, and power lever (or flight-path angle).
+INITIAL_ALPHA_RAD = math.radians(4.0)
+INITIAL_ELEVATOR_CMD = 0.0
+INITIAL_THROTTLE = 0.6
+INITIAL_GAMMA_RAD = 0.0
+
+# What a trim's numbers mean, on any machine. TOLERANCE bounds the residuals and, through
+# their Jacobian, the unknowns: at every trim `pyicing generate` writes, a residual of
+# TOLERANCE is at most 7e-6 deg of alpha, 4e-7 of elevator command, 2e-6 of power lever and
+# 3e-5 deg of flight-path angle (the iced cases' gamma, through the clean trim's power
+# lever); tests/test_trim.py computes that bound from JSBSim. Two trims of one request, on
+# any two machines, so agree within TRIM_AGREEMENT (degrees, ft/s and control fractions
+# alike), with margin above that bound; any change of the model that matters moves a trim
+# by far more (a severity of 0.01 moves alpha by about 0.008 deg).
+TRIM_AGREEMENT = 1e-4
+# Files hold a trim to WRITTEN_DECIMALS places: rounding moves each residual by at most
+# about 2e-9 (q-dot, through the elevator), 50 times below TOLERANCE, so the file's state
+# is still a trim; and machines whose trims differ in the last bits write the same text,
+# except for a number within 1e-13 of a rounding boundary (about one in 10^4), which the
+# freshness check allows for.
+WRITTEN_DECIMALS = 9
 
 
 TARGETS = ("gamma_deg", "rate_of_climb_fpm", "throttle")
@@ -300,12 +325,19 @@ def trim(
         apply(x)
         return _residuals(model)
 
-    x0 = np.array([math.radians(4.0), 0.0, 0.0 if solve_gamma else 0.6])
+    x0 = np.array([INITIAL_ALPHA_RAD, INITIAL_ELEVATOR_CMD, INITIAL_GAMMA_RAD if solve_gamma else INITIAL_THROTTLE])
     third_bounds = GAMMA_BOUNDS_RAD if solve_gamma else THROTTLE_BOUNDS
     lower = np.array([ALPHA_BOUNDS_RAD[0], ELEVATOR_BOUNDS[0], third_bounds[0]])
     upper = np.array([ALPHA_BOUNDS_RAD[1], ELEVATOR_BOUNDS[1], third_bounds[1]])
     sol = least_squares(
-        fun, x0, bounds=(lower, upper), method="trf", xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=max_evaluations
+        fun,
+        x0,
+        bounds=(lower, upper),
+        method="trf",
+        xtol=SOLVER_TOLERANCE,
+        ftol=SOLVER_TOLERANCE,
+        gtol=SOLVER_TOLERANCE,
+        max_nfev=max_evaluations,
     )
     apply(sol.x)
     res = _residuals(model)

@@ -16,8 +16,8 @@
     <!-- the Table 3 trim (pyicing generate) -->
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
-    <property value="0.00290374563838439">fcs/elevator-cmd-norm</property>
-    <property value="0.8461936375722197">fcs/throttle-cmd-norm</property>
+    <property value="0.002903746">fcs/elevator-cmd-norm</property>
+    <property value="0.846193638">fcs/throttle-cmd-norm</property>
   </run>
   <output name="c208b-table3-60s.csv" type="CSV" rate="10">
     <property caption="altitude_ft">position/h-sl-ft</property>

@@ -18,8 +18,8 @@
     <!-- the Table 3 trim (pyicing generate) -->
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
-    <property value="0.00290374563838439">fcs/elevator-cmd-norm</property>
-    <property value="0.8461936375722197">fcs/throttle-cmd-norm</property>
+    <property value="0.002903746">fcs/elevator-cmd-norm</property>
+    <property value="0.846193638">fcs/throttle-cmd-norm</property>
     <event name="doublet up">
       <condition> simulation/sim-time-sec ge 5.0 </condition>
       <set name="fcs/pitch-trim-cmd-norm" value="0.05"/>

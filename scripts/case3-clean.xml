@@ -14,8 +14,8 @@
   <run start="0.0" end="100.0" dt="0.008333333333333333">
     <property value="8704.0">loading/gross-weight-lbs</property>
     <property value="0.34">loading/cg-fraction-mac</property>
-    <property value="0.00290374563838439">fcs/elevator-cmd-norm</property>
-    <property value="0.8461936375722197">fcs/throttle-cmd-norm</property>
+    <property value="0.002903746">fcs/elevator-cmd-norm</property>
+    <property value="0.846193638">fcs/throttle-cmd-norm</property>
     <property value="0.0">propulsion/fuel-burn-enabled</property>
     <property value="0.0">icing/wing/severity-final</property>
     <property value="0.0">icing/wing/onset-time-sec</property>

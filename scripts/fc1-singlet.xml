@@ -14,8 +14,8 @@
   <run start="0.0" end="60.0" dt="0.008333333333333333">
     <property value="7591.0">loading/gross-weight-lbs</property>
     <property value="0.291">loading/cg-fraction-mac</property>
-    <property value="-0.11663354266726855">fcs/elevator-cmd-norm</property>
-    <property value="0.3616447077335968">fcs/throttle-cmd-norm</property>
+    <property value="-0.116633543">fcs/elevator-cmd-norm</property>
+    <property value="0.361644708">fcs/throttle-cmd-norm</property>
     <property value="0.0">propulsion/fuel-burn-enabled</property>
     <property value="0.0">icing/wing/severity-final</property>
     <property value="0.0">icing/wing/onset-time-sec</property>

@@ -103,3 +103,28 @@ def assert_identical(reference: pd.DataFrame, result: pd.DataFrame) -> None:
     assert list(result.columns) == list(reference.columns)
     assert result.shape == reference.shape
     assert np.array_equal(result.to_numpy(), reference.to_numpy()), _report(reference, result)
+
+
+def committed_trim(case_name: str):
+    """The trim the committed files of a case start from: its fresh trim (for the request,
+    the ice and what JSBSim reads back) with the unknowns the files hold, read from its
+    reset file and script. A flight from it starts where the committed script starts, on
+    any machine; a fresh trim agrees with it only within pyicing.trim.TRIM_AGREEMENT (its
+    last bits follow the machine's BLAS kernel)."""
+    import dataclasses
+
+    from pyicing.cases import CASES, trim_case
+
+    c = CASES[case_name]
+    reset = etree.parse(str(REPO / "aircraft" / "c208b" / f"{c.reset}.xml"))
+    run = etree.parse(str(REPO / c.script)).find("run")
+    controls = {p.text.strip(): float(p.get("value")) for p in run.findall("property")}
+    fields = {
+        "alpha_deg": float(reset.findtext("alpha")),
+        "gamma_deg": float(reset.findtext("gamma")),
+        "elevator_cmd_norm": controls["fcs/elevator-cmd-norm"],
+        "throttle_norm": controls["fcs/throttle-cmd-norm"],
+    }
+    if reset.find("vt") is not None:
+        fields["true_airspeed_fps"] = float(reset.findtext("vt"))
+    return dataclasses.replace(trim_case(c), **fields)

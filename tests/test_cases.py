@@ -14,6 +14,7 @@ from conftest import REPO
 from pyicing import conditions, lti
 from pyicing.cases import CASES, case_files, run_case
 from pyicing.errors import DivergenceError, UnknownPropertyError
+from pyicing.generate import trim_text_difference
 from pyicing.inputs import PilotInput
 from pyicing.model import C208B
 from pyicing.runs import run_script
@@ -29,9 +30,12 @@ def runs():
 
 @pytest.mark.parametrize("name", list(CASES))
 def test_committed_case_files_hold_the_current_trim(name):
-    """Regenerate with `pyicing generate`."""
+    """Regenerate with `pyicing generate`. The trim's last bits follow the machine's BLAS
+    kernel, so the committed numbers are held to the trim computed here within what the
+    trim guarantees (pyicing.trim.TRIM_AGREEMENT), the text between them to the letter."""
     for rel, text in case_files(CASES[name]).items():
-        assert (REPO / rel).read_text(encoding="utf-8") == text, f"{rel} is stale"
+        difference = trim_text_difference((REPO / rel).read_text(encoding="utf-8"), text)
+        assert difference is None, f"{rel} is stale: {difference}"
 
 
 @pytest.mark.slow

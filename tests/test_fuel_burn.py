@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import REPO
+from conftest import REPO, committed_trim
 from lxml import etree
 
 from pyicing import conditions
@@ -124,7 +124,10 @@ def test_simulate_burns_from_a_trim_and_holds_a_case():
 
     fc1 = TrimRequest.from_condition("FC1")
     singlet = PilotInput("singlet", -1.0, 1.0, 1.0)
-    burning, held = simulate(fc1, singlet, 5.0), simulate(fc1, singlet, 5.0, fuel_burn=False)
+    # The start the committed case holds (a fresh trim agrees with it only within
+    # TRIM_AGREEMENT on another machine), so that the held flight is the case's to the bit.
+    start = committed_trim("fc1-singlet")
+    burning, held = simulate(start, singlet, 5.0), simulate(start, singlet, 5.0, fuel_burn=False)
     assert burning.attrs["fuel_burn"] is True and held.attrs["fuel_burn"] is False
     # a lighter airplane on the same path: the same start, then it differs (a little)
     assert burning["alpha_deg"].iloc[0] == held["alpha_deg"].iloc[0]

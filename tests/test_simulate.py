@@ -10,6 +10,7 @@ import control
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import committed_trim
 from conftest import run_script as raw_jsbsim_run
 
 import pyicing.simulate as simulate_module
@@ -95,11 +96,13 @@ def test_a_case_is_the_run_case_path_with_the_same_shape(singlet_case):
 
 
 def test_a_singlet_from_a_trim_flies_bit_for_bit_as_plain_jsbsim_flies_the_case(tmp_path):
-    """Trimmed here from the FC1 request and flown from a script written for the trim,
-    against the committed case script flown by bare JSBSim (conftest: no pyicing in the
-    loop): the same airplane, start and input, so the same numbers, bit for bit. The case
-    holds the weight; a flight from a trim burns fuel unless told not to."""
-    ours = simulate(FC1, SINGLET, 60.0, fuel_burn=False)
+    """The trim the committed case starts from, flown by simulate from a script it writes
+    for the trim, against the committed case script flown by bare JSBSim (conftest: no
+    pyicing in the loop): the same airplane, start and input, so the same numbers, bit for
+    bit, on any machine. (A trim computed here agrees with the committed one only within
+    TRIM_AGREEMENT: tests/test_portability.py.) The case holds the weight; a flight from a
+    trim burns fuel unless told not to."""
+    ours = simulate(committed_trim("fc1-singlet"), SINGLET, 60.0, fuel_burn=False)
     plain = raw_jsbsim_run(tmp_path, "scripts/fc1-singlet.xml").set_index("Time")
     assert np.array_equal(ours.index.to_numpy(), plain.index.to_numpy())
     for column in plain.columns:

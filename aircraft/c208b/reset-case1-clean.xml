@@ -3,8 +3,8 @@
 <initialize name="reset-case1-clean">
   <altitudeMSL unit="FT"> 15000.0 </altitudeMSL>
   <vc unit="KTS"> 113.0 </vc>
-  <gamma unit="DEG"> 0.8365488698099355 </gamma>
-  <alpha unit="DEG"> 4.605117939307425 </alpha>
+  <gamma unit="DEG"> 0.83654887 </gamma>
+  <alpha unit="DEG"> 4.605117939 </alpha>
   <beta unit="DEG"> 0.0 </beta>
   <phi unit="DEG"> 0.0 </phi>
   <psi unit="DEG"> 0.0 </psi>

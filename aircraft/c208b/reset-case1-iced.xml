@@ -3,8 +3,8 @@
 <initialize name="reset-case1-iced">
   <altitudeMSL unit="FT"> 15000.0 </altitudeMSL>
   <vc unit="KTS"> 113.0 </vc>
-  <gamma unit="DEG"> 0.12492893192955676 </gamma>
-  <alpha unit="DEG"> 5.398573904794044 </alpha>
+  <gamma unit="DEG"> 0.124928932 </gamma>
+  <alpha unit="DEG"> 5.398573905 </alpha>
   <beta unit="DEG"> 0.0 </beta>
   <phi unit="DEG"> 0.0 </phi>
   <psi unit="DEG"> 0.0 </psi>
