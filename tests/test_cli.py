@@ -19,7 +19,7 @@ from pyicing.linearize import linearize
 from pyicing.modal import longitudinal_modes
 from pyicing.model import C208B
 from pyicing.provenance import model_sha256
-from pyicing.trim import trim
+from pyicing.trim import TRIM_AGREEMENT, trim
 
 # The paper's numbers, read here with tomllib alone (not through pyicing.paper).
 PAPER = tomllib.loads((REPO / "pyicing" / "data" / "paper_reference.toml").read_text(encoding="utf-8"))
@@ -98,18 +98,21 @@ def _reset_value(name: str, tag: str) -> float:
 
 @pytest.mark.parametrize("name", ["table2", "table3"])
 def test_shipped_reset_files_hold_the_current_trim(model, name):
-    """Regenerate with `pyicing generate` when the model changes."""
+    """Regenerate with `pyicing generate` when the model changes. A trim computed here
+    agrees with the committed one within what the trim guarantees (TRIM_AGREEMENT: its last
+    bits follow the machine's BLAS kernel, and the files hold WRITTEN_DECIMALS places)."""
     t = trim(model, **conditions.condition(name))
-    assert _reset_value(name, "alpha") == pytest.approx(t.alpha_deg, abs=1e-9)
-    assert _reset_value(name, "gamma") == pytest.approx(t.gamma_deg, abs=1e-9)
+    assert _reset_value(name, "alpha") == pytest.approx(t.alpha_deg, abs=TRIM_AGREEMENT)
+    assert _reset_value(name, "gamma") == pytest.approx(t.gamma_deg, abs=TRIM_AGREEMENT)
 
 
 def test_shipped_script_holds_the_current_trim_controls(model):
     t = trim(model, **conditions.condition("table3"))
     run = etree.parse(str(REPO / "scripts" / "c208b-table3-60s.xml")).find("run")
     values = {p.text.strip(): float(p.get("value")) for p in run.findall("property")}
-    assert values["fcs/elevator-cmd-norm"] == pytest.approx(t.elevator_cmd_norm, abs=1e-12)
-    assert values["fcs/throttle-cmd-norm"] == pytest.approx(t.throttle_norm, abs=1e-12)
+    # as above: within what the trim guarantees; the loading is asked, so exact
+    assert values["fcs/elevator-cmd-norm"] == pytest.approx(t.elevator_cmd_norm, abs=TRIM_AGREEMENT)
+    assert values["fcs/throttle-cmd-norm"] == pytest.approx(t.throttle_norm, abs=TRIM_AGREEMENT)
     assert values["loading/gross-weight-lbs"] == 8704.0
     assert values["loading/cg-fraction-mac"] == 0.34
 

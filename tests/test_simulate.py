@@ -25,7 +25,7 @@ from pyicing.linearize import LONGITUDINAL_INPUTS, LONGITUDINAL_STATES, lineariz
 from pyicing.model import C208B
 from pyicing.provenance import model_sha256
 from pyicing.simulate import simulate
-from pyicing.trim import TrimRequest, trim
+from pyicing.trim import TRIM_AGREEMENT, TrimRequest, trim
 
 FC1 = TrimRequest.from_condition("FC1")
 TABLE3 = TrimRequest.from_condition("table3")
@@ -149,7 +149,9 @@ def test_a_case_start_carries_the_cases_ice_and_trim():
     assert data.attrs["icing"] == Icing.preset("full").as_dict()
     assert data.attrs["trim"]["values"] == point.as_dict()
     assert data.attrs["trim"]["icing"]["wing"] == 1.0 and data.index[-1] == pytest.approx(5.0)
-    assert data["alpha_deg"].iloc[0] == pytest.approx(point.alpha_deg, abs=1e-9)
+    # the committed script's start against a trim computed here: within what the trim
+    # guarantees (its last bits follow the machine's BLAS kernel; the files hold 9 decimals)
+    assert data["alpha_deg"].iloc[0] == pytest.approx(point.alpha_deg, abs=TRIM_AGREEMENT)
 
 
 def test_same_inputs_give_bit_identical_runs():
