@@ -36,7 +36,8 @@ COLUMNS: tuple[tuple[str, str], ...] = (
 )
 # The columns of a run that carry no unit in their name because they have none: the
 # airplane's lift and drag coefficients, the ice severities (0 clean .. 1 the paper's
-# full ice) and run_script's envelope flag (1 inside, 0 outside). Every other column
+# full ice) and run_script's envelope flag (1 inside, 0 from the first sample outside to
+# the end: a departure stays departed). Every other column
 # ends with its unit (a test holds each to its JSBSim property's unit).
 UNITLESS_COLUMNS = frozenset({"CL", "CD", "wing_severity", "tail_severity", "in_envelope"})
 TIME_INDEX = "time_sec"

@@ -34,7 +34,8 @@ Statuses (:data:`STATUSES`), the worst of a run winning:
 * ``stalled``: a stall margin (``aero/wf/stall-margin-deg``, ``aero/ht/stall-margin-deg``)
   below zero while inside the limits: the post-stall break is modeled, so the run is
   still meaningful, but the airplane stalled;
-* ``departed``: a sample outside the limits above (the numbers no longer mean anything);
+* ``departed``: a sample outside the limits above (the numbers no longer mean anything,
+  and the rest of the run, which came through them, is not the model's either);
 * ``diverged``: NaN or infinity, or a state out of numeric bounds (:class:`Limits`);
 * ``failed``: the point could not be flown (no trim, an invalid request); set by the
   caller with :meth:`EnvelopeMonitor.fail`.
@@ -138,9 +139,10 @@ _WORST_KEYS = (
 class EnvelopeMonitor:
     """Watch a running JSBSim model and classify it against :data:`LIMITS`.
 
-    Call :meth:`update` after each step (or at each sample); it returns whether that
-    sample lies within the envelope (``ok`` or ``stalled``). ``status`` is the worst so
-    far, ``message`` the first reason for it (value, limit and time).
+    Call :meth:`update` after each step (or at each sample); it returns whether the run is
+    still within the envelope (``ok`` or ``stalled``): False from the first sample outside
+    it to the end of the run (:attr:`inside`; a departure stays departed). ``status`` is
+    the worst so far, ``message`` the first reason for it (value, limit and time).
 
     Parameters
     ----------
@@ -193,8 +195,21 @@ class EnvelopeMonitor:
             if math.isfinite(value):
                 w[key] = value if math.isnan(w[key]) else pick(w[key], value)
 
+    @property
+    def inside(self) -> bool:
+        """True while no sample so far has left the envelope (a stall inside the data does not count)."""
+        return math.isnan(self.first_exit_time_sec)
+
     def update(self) -> bool:
-        """Read the current sample; True when it is within the envelope (ok or stalled)."""
+        """Read the current sample; True while the run is within the envelope (ok or stalled).
+
+        Leaving is for good: from the first sample outside the limits (departed or diverged)
+        to the end of the run every update returns False, even when a later sample lies
+        inside the limits again, because the state it reached came through data that are
+        not the model's. After it, samples still count toward :attr:`worst` and can still
+        make the run ``diverged``, but a stall margin below zero no longer says ``stalled``:
+        a stall is a statement about the data, and the run has left them.
+        """
         v = {key: node.get_double_value() for key, node in self._nodes}
         self.samples += 1
         t = v["time"]
@@ -209,6 +224,8 @@ class EnvelopeMonitor:
             if math.isnan(self.first_exit_time_sec):
                 self.first_exit_time_sec = t
             return False
+        if not self.inside:
+            return False  # back within the limits, but not back in the model's data
         for surface in ("wing", "tail"):
             margin = v[f"{surface}_margin"]
             if margin < 0.0:

@@ -47,7 +47,8 @@ def run_script(
 ) -> pd.DataFrame:
     """Run any JSBSim script and return its first output as a DataFrame, time in
     ``time_sec`` and a column ``in_envelope`` (1 while the airplane is inside the model's
-    envelope, :mod:`pyicing.envelope`).
+    envelope, :mod:`pyicing.envelope`; 0 from the first sample outside it to the end of
+    the run, even where a later sample is within the limits again).
 
     ``script`` is a path as given, or below the JSBSim root (``root``: pyicing's own unless
     given, e.g. a copy with a new aircraft file or script). The script is linted first
@@ -125,7 +126,9 @@ def run_script(
             f"the output of {script} ends at {data['time_sec'].iloc[-1] if len(data) else 'no row'} s "
             f"but the run ended at {last_time:.3f} s: not this run's complete output"
         )
-    # Each row takes the flag of the latest envelope sample at or before it.
+    # Each row takes the flag of the latest envelope sample at or before it. The monitor's
+    # flag never comes back once it fell (a departure stays departed), so neither does the
+    # column: 0 from the first sample outside the envelope to the last row.
     at = np.searchsorted(np.asarray(sample_times), data["time_sec"].to_numpy() + 1e-9, side="right") - 1
     data["in_envelope"] = np.asarray(flags)[np.clip(at, 0, None)]
     values = data.to_numpy(dtype=float)

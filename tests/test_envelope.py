@@ -135,14 +135,17 @@ def test_worst_status_wins_and_the_first_reason_is_kept():
         (1.0, {"aero/wf/stall-margin-deg": -1.0}),
         (2.0, {"aero/alpha-deg": 31.0, "aero/wf/stall-margin-deg": -20.0}),
         (3.0, {"aero/alpha-deg": 35.0}),
-        (4.0, {"aero/alpha-deg": 5.0}),  # back inside: the run's status stays departed
+        (4.0, {"aero/alpha-deg": 5.0}),  # back within the limits: the run stays departed
     ]
     inside = []
     for t, values in timeline:
         fdm.values.update(CALM, **values)
         fdm.values["simulation/sim-time-sec"] = t
         inside.append(monitor.update())
-    assert inside == [True, True, False, False, True]
+    # A departure stays departed: the sample at 4 s lies within every limit, but the
+    # state it holds was reached through data that are not the model's.
+    assert inside == [True, True, False, False, False]
+    assert not monitor.inside
     assert monitor.status == "departed"
     assert monitor.message == "alpha 31.0 deg above the data's 30 deg at t = 2.0 s"
     assert monitor.first_exit_time_sec == 2.0
@@ -155,6 +158,37 @@ def test_worst_status_wins_and_the_first_reason_is_kept():
     assert info.value.status == "departed" and info.value.time_sec == 2.0
     monitor.fail("trim failed")
     assert monitor.status == "failed" and monitor.message == "trim failed"
+
+
+def _timeline(monitor: EnvelopeMonitor, fdm: _FakeFDM, samples) -> list[bool]:
+    out = []
+    for t, values in enumerate(samples):
+        fdm.values.update(CALM, **values)
+        fdm.values["simulation/sim-time-sec"] = float(t)
+        out.append(monitor.update())
+    return out
+
+
+def test_a_stall_inside_the_data_does_not_latch():
+    # A stall margin below zero is inside the data (the post-stall break is modeled): the
+    # run is still the model's while stalled and after it recovers.
+    fdm = _FakeFDM()
+    monitor = EnvelopeMonitor(fdm)
+    stall = {"aero/wf/stall-margin-deg": -2.0, "aero/alpha-deg": 20.0}
+    assert _timeline(monitor, fdm, [{}, stall, stall, {}]) == [True, True, True, True]
+    assert monitor.inside and monitor.status == "stalled" and monitor.first_stall_time_sec == 1.0
+    assert math.isnan(monitor.first_exit_time_sec)
+
+
+def test_after_a_departure_a_stall_is_not_reported_but_divergence_is():
+    fdm = _FakeFDM()
+    monitor = EnvelopeMonitor(fdm)
+    samples = [{}, {"aero/alpha-deg": 31.0}, {"aero/wf/stall-margin-deg": -2.0}, {"velocities/q-rad_sec": 50.0}]
+    assert _timeline(monitor, fdm, samples) == [True, False, False, False]
+    # The stall at t = 2 s came after the data were left: it says nothing about the model.
+    assert math.isnan(monitor.first_stall_time_sec) and "stalled" not in monitor.first
+    # Divergence is still worse than departure, and the first exit stays the departure's.
+    assert monitor.status == "diverged" and monitor.first_exit_time_sec == 1.0
 
 
 def test_a_stall_inside_the_data_passes_check():

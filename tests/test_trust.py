@@ -37,6 +37,7 @@ from pyicing.runs import run_script
 from pyicing.trim import TrimRequest, trim
 
 SCRIPT = "scripts/c208b-table3-60s.xml"
+LIMIT_ALPHA_DEG = 30.0  # the post-stall data's upper limit (pyicing/envelope.py, Limits.alpha_max_deg)
 
 
 # --- item 2: checked writes that would do nothing ----------------------------------------
@@ -137,6 +138,65 @@ def test_full_up_elevator_is_flagged_in_a_column_a_warning_and_under_strict(tmp_
     assert main([*args, "--strict"]) == 1
     assert main(args) == 0
     assert "warning:" in capsys.readouterr().err
+
+
+def _first_exit_row(data: pd.DataFrame) -> int:
+    """The first row flagged outside, after checking the flag never comes back."""
+    flag = data["in_envelope"].to_numpy()
+    assert flag[0] == 1 and (flag == 0).any()
+    first = int(np.argmax(flag == 0))
+    back = int((flag[first:] == 1).sum())
+    assert back == 0, f"in_envelope back to 1 on {back} rows after t = {data['time_sec'].iloc[first]} s"
+    return first
+
+
+def test_a_departure_stays_departed_to_the_end_of_the_run(tmp_path, capsys):
+    # The issue's command: full-up elevator with the climb pilot on. Alpha passes 30 deg
+    # (the post-stall data's limit) at 0.7 s, peaks and falls back below 30 deg by 1.6 s;
+    # the rows after the departure are not the model's, so the column stays 0.
+    args = ["run", SCRIPT, "--set", "fcs/elevator-cmd-norm=-1", "--out", str(tmp_path)]
+    assert main(args) == 0
+    err = capsys.readouterr().err
+    data = pd.read_csv(tmp_path / "c208b-table3-60s.csv", comment="#")
+    first = _first_exit_row(data)
+    alpha = data["alpha_deg"].to_numpy()
+    # The first row flagged is the first beyond the 30 deg limit (the output and the
+    # envelope are both sampled at 10 Hz), and the warning names its time.
+    assert alpha[first] > LIMIT_ALPHA_DEG and (alpha[:first] <= LIMIT_ALPHA_DEG).all()
+    assert f"at t = {data['time_sec'].iloc[first]:.1f} s" in err and "departed" in err
+    # The test means something: the airplane does come back within the alpha limit.
+    assert (alpha[first:] <= LIMIT_ALPHA_DEG).any()
+
+
+def _overshoot_30(**_):
+    # Case 3's overcontrol, 20 times larger: the study's -30 deg overshoot point, fully iced.
+    return run_script("scripts/case3-iced.xml", properties={"pilot/input/amplitude-deg": -30.0}, end_time_sec=30.0)
+
+
+def _dive(**_):
+    # Full-down elevator: the nose drops below the -12 deg the data hold.
+    return run_script(SCRIPT, properties={"fcs/elevator-cmd-norm": 1.0}, end_time_sec=30.0)
+
+
+def _simulated_overshoot(**_):
+    # The same overcontrol through simulate (its own script, run_script underneath).
+    from pyicing.simulate import PilotInput, simulate
+
+    return simulate("case3-iced", PilotInput("singlet", -30.0, 0.0, 4.0), duration_sec=30.0).reset_index()
+
+
+@pytest.mark.parametrize("fly", [_overshoot_30, _dive, _simulated_overshoot])
+def test_every_run_that_departs_stays_departed(fly):
+    with pytest.warns(EnvelopeWarning, match="departed"):
+        data = fly()
+    first = _first_exit_row(data)
+    envelope = data.attrs["envelope"]
+    assert envelope["status"] == "departed"
+    # The column's first 0 is the monitor's first exit (both at the envelope's 10 Hz samples).
+    assert data["time_sec"].iloc[first] == pytest.approx(envelope["first_exit_time_sec"], abs=1e-6)
+    alpha = data["alpha_deg"].to_numpy()
+    assert not (-12.0 <= alpha[first] <= LIMIT_ALPHA_DEG)  # the departure is the alpha limit's
+    assert ((-12.0 <= alpha[first:]) & (alpha[first:] <= LIMIT_ALPHA_DEG)).any()  # and alpha comes back
 
 
 def test_a_normal_climb_stays_inside_the_envelope():
