@@ -11,6 +11,8 @@ import subprocess
 import sys
 import textwrap
 import time
+import uuid
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -275,6 +277,69 @@ def test_overcontrol_outside_the_data_is_not_ok(tmp_path):
     assert "above the data's 30 deg" in table["message"].iloc[0]
 
 
+# --- no process of the suite outlives it ----------------------------------------------------
+# A process a test starts carries a tag in its environment, and so does everything it
+# starts (pool workers, the resource tracker), even once reparented after its parent was
+# killed: the test finds them all in /proc by it, waits for them to end and kills those left.
+TAG = "PYICING_TEST_PROCESS_TAG"
+PROC = Path("/proc")
+HAS_PROC = (PROC / "self" / "environ").is_file()
+LEFTOVER_TIMEOUT_SEC = 20.0  # a worker killed mid-import ends once it has imported (seconds)
+
+
+@dataclass(frozen=True)
+class Tagged:
+    env: dict
+    tag: str
+
+    def processes(self) -> dict[int, str]:
+        """Live processes carrying this tag, with their command lines (none without /proc)."""
+        needle = f"{TAG}={self.tag}".encode()
+        found = {}
+        for entry in PROC.iterdir() if HAS_PROC else ():
+            if not entry.name.isdigit():
+                continue
+            try:
+                if needle not in (entry / "environ").read_bytes().split(b"\0"):
+                    continue
+                if (entry / "stat").read_text().rsplit(")", 1)[1].split()[0] == "Z":
+                    continue  # ended, not yet reaped by whoever adopted it
+                found[int(entry.name)] = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode()
+            except (OSError, IndexError):
+                continue  # ended while being read, or not ours to read
+        return found
+
+    def wait_gone(self, timeout_sec: float) -> dict[int, str]:
+        """The tagged processes still alive after up to ``timeout_sec``."""
+        deadline = time.monotonic() + timeout_sec
+        left = self.processes()
+        while left and time.monotonic() < deadline:
+            time.sleep(0.05)
+            left = self.processes()
+        return left
+
+    def kill_all(self) -> None:
+        for pid in self.processes():
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+
+
+@pytest.fixture
+def tagged():
+    """An environment for subprocesses; at teardown, every process carrying it must have
+    ended (within LEFTOVER_TIMEOUT_SEC): those left are killed and the test errors."""
+    tag = uuid.uuid4().hex
+    procs = Tagged({**os.environ, TAG: tag}, tag)
+    try:
+        yield procs
+        left = procs.wait_gone(LEFTOVER_TIMEOUT_SEC)
+    finally:
+        procs.kill_all()
+    assert not left, f"processes outlived the test: {left}"
+
+
 _WORKER = textwrap.dedent(
     """
     import json, sys
@@ -293,12 +358,10 @@ def _worker_script(tmp_path: Path) -> Path:
     return script
 
 
-def test_two_writers_on_one_store_compute_each_point_once(tmp_path):
+def test_two_writers_on_one_store_compute_each_point_once(tmp_path, tagged):
     script, out = _worker_script(tmp_path), tmp_path / "out"
-    procs = [
-        subprocess.Popen([sys.executable, str(script), str(out), "20"], stdout=subprocess.PIPE, text=True)
-        for _ in range(2)
-    ]
+    cmd = [sys.executable, str(script), str(out), "20"]
+    procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=tagged.env) for _ in range(2)]
     outputs = [json.loads(p.communicate(timeout=300)[0]) for p in procs]
     assert all(p.returncode == 0 for p in procs)
     keys = [p.key for p in grid(3, 2)]
@@ -306,9 +369,10 @@ def test_two_writers_on_one_store_compute_each_point_once(tmp_path):
     assert len(_points(out)) == 6 and not list((out / "points").glob("*.claim"))
 
 
-def test_a_killed_study_resumes_with_each_point_once(tmp_path):
+def test_a_killed_study_resumes_with_each_point_once(tmp_path, tagged):
     script, out = _worker_script(tmp_path), tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, str(script), str(out), "60"], stdout=subprocess.DEVNULL)
+    cmd = [sys.executable, str(script), str(out), "60"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=tagged.env)
     deadline = time.monotonic() + 120
     while not _points(out) and time.monotonic() < deadline:
         time.sleep(0.05)
@@ -321,11 +385,52 @@ def test_a_killed_study_resumes_with_each_point_once(tmp_path):
     assert len(_points(out)) == 6 and not list((out / "points").glob("*.claim"))
 
 
-def test_sigint_to_the_cli_gives_one_line_130_and_a_resumable_store(tmp_path):
+_LONG_STUDY = textwrap.dedent(
+    """
+    import sys
+    from pathlib import Path
+    from pyicing.studies import grid, run_climb_map
+    if __name__ == "__main__":
+        run_climb_map(grid(3, 2), Path(sys.argv[1]), duration_sec=3600.0, workers=2)
+    """
+)
+
+
+@pytest.mark.skipif(not HAS_PROC, reason="finds the study's processes in /proc")
+def test_a_killed_study_leaves_no_worker_and_no_resource_tracker(tmp_path, tagged):
+    # Issue 20: after the suite, a spawn worker and its resource tracker were alive 15 min
+    # after their parent died. Points of an hour's climb: no worker finishes one in the
+    # test, so a worker that ends does so because its parent died.
+    script = tmp_path / "study.py"
+    script.write_text(_LONG_STUDY)
+    cmd = [sys.executable, str(script), str(tmp_path / "out")]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=tagged.env)
+    try:
+        deadline = time.monotonic() + 120
+        children: dict[int, str] = {}
+        while time.monotonic() < deadline:
+            children = {pid: cmd for pid, cmd in tagged.processes().items() if pid != proc.pid}
+            workers = [c for c in children.values() if "spawn_main" in c]
+            if len(workers) == 2 and any("resource_tracker" in c for c in children.values()):
+                break
+            assert proc.poll() is None, "the study ended before its workers started"
+            time.sleep(0.05)
+        else:
+            pytest.fail(f"the study's two workers and resource tracker did not start in 120 s: {children}")
+        proc.kill()
+        proc.wait(timeout=30)
+        left = tagged.wait_gone(LEFTOVER_TIMEOUT_SEC)
+        assert not left, f"alive {LEFTOVER_TIMEOUT_SEC:g} s after the study was killed: {left}"
+    finally:
+        proc.kill()
+        tagged.kill_all()
+
+
+def test_sigint_to_the_cli_gives_one_line_130_and_a_resumable_store(tmp_path, tagged):
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "pyicing.cli", "sweep", "--wing-steps", "3", "--tail-steps", "2"]
     cmd += ["--duration-sec", "60", "--workers", "1", "--out", str(out)]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=tagged.env)
     deadline = time.monotonic() + 120
     while not _points(out) and time.monotonic() < deadline:
         time.sleep(0.05)
@@ -351,10 +456,10 @@ def test_sigint_to_the_cli_gives_one_line_130_and_a_resumable_store(tmp_path):
         ["sweep", "--scheduler", "tcp://127.0.0.1:9", "--wing-steps", "1", "--tail-steps", "1"],
     ],
 )
-def test_cli_bad_inputs_give_one_line_and_exit_2(tmp_path, args):
+def test_cli_bad_inputs_give_one_line_and_exit_2(tmp_path, args, tagged):
     cmd = [sys.executable, "-m", "pyicing.cli", *args, "--out", str(tmp_path / "out")]
     start = time.monotonic()
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=60, check=False)
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=60, check=False, env=tagged.env)
     assert done.returncode == 2, done.stderr
     lines = [line for line in done.stderr.splitlines() if line.startswith("pyicing ")]
     assert len(lines) == 1 and "Traceback" not in done.stderr, done.stderr
@@ -362,10 +467,10 @@ def test_cli_bad_inputs_give_one_line_and_exit_2(tmp_path, args):
     assert not (tmp_path / "out" / "points").exists()
 
 
-def test_cli_out_that_is_a_file_exits_2(tmp_path):
+def test_cli_out_that_is_a_file_exits_2(tmp_path, tagged):
     blocker = tmp_path / "file"
     blocker.write_text("x")
     cmd = [sys.executable, "-m", "pyicing.cli", "sweep", "--out", str(blocker / "sub")]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=60, check=False)
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=60, check=False, env=tagged.env)
     assert done.returncode == 2 and "lies under the file" in done.stderr
     assert os.path.isfile(blocker)

@@ -13,6 +13,7 @@ import json
 import multiprocessing
 import os
 import signal
+import threading
 import time
 from collections import deque
 from collections.abc import Callable, Sequence
@@ -61,17 +62,41 @@ class StudyRun:
     set_aside: Path | None = None
 
 
-def _ignore_sigint() -> None:
+def _exit_with_the_parent() -> None:
+    """Block until the parent process is gone, then end this worker at once."""
+    parent = multiprocessing.parent_process()
+    if parent is None:  # not a multiprocessing child: nothing to watch
+        return
+    parent.join()  # returns when the parent's sentinel fires: it died or closed the pipe
+    os._exit(1)  # mid-point: the result has no one to go to (the store recomputes the point)
+
+
+def _init_worker() -> None:
     # The parent alone handles Ctrl-C (a terminal sends it to the whole group): it
     # cancels and shuts the pool down in order instead of every worker dying mid-point.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # A parent killed outright (SIGKILL, the OOM killer, a crash) cannot shut its pool
+    # down: its workers would wait on the task queue for good (they hold its write end
+    # too, so it never reaches EOF), and the resource tracker, whose pipe the workers also
+    # hold, with them. So each worker watches its parent from a daemon thread and exits
+    # when it dies. What it watches is multiprocessing's own parent sentinel, with the
+    # spawn start method: on POSIX the read end of the pipe the parent sent the worker its
+    # start-up data through, whose write end only the parent holds, so it reaches EOF
+    # when the parent process ends, however it ends; on Windows a handle to the parent
+    # process, signalled when it exits. That is portable and has no race (the pipe was
+    # open before the worker started), unlike prctl(PR_SET_PDEATHSIG) (Linux only,
+    # fires when the thread that started the worker ends, and misses a parent that died
+    # before the call) or polling os.getppid() (a poll, and on Windows the pid never
+    # changes). The resource tracker needs no watching: it exits on EOF of its pipe, once
+    # the parent and every worker holding it have ended.
+    threading.Thread(target=_exit_with_the_parent, name="pyicing-parent-watch", daemon=True).start()
 
 
 class _LocalPool:
     def __init__(self, workers: int):
         context = multiprocessing.get_context("spawn")
         self.capacity = workers
-        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_ignore_sigint)
+        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_init_worker)
 
     def submit(self, fn, *args):
         return self.pool.submit(fn, *args)
