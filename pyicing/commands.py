@@ -23,7 +23,7 @@ from .model import C208B
 from .outputs import check_output_file, write_text
 from .paper import paper
 from .reference import paper_linear_model
-from .script_files import trim_reset_text
+from .script_files import ice_statement, trim_properties_text, trim_reset_text
 from .trim import TARGETS, TrimRequest, TrimResult, trim
 
 # The trim request's fields and their options; with --condition each one given replaces
@@ -78,8 +78,11 @@ def _cmd_trim(args: argparse.Namespace) -> int:
         iced_model = C208B()
         icing.apply(iced_model)
         iced = trim(iced_model, request)
+    # The reset file holds the trim of the airplane as asked: the iced one when ice is
+    # given (the clean one is printed beside it, but a file has one trim), and says which.
+    written = iced if iced is not None else result
     if args.reset_file:
-        write_reset_file(args.reset_file, result, request.as_kwargs())
+        write_reset_file(args.reset_file, written, request.as_kwargs(), icing, args.icing)
     if args.json:
         document = trim_document(
             request,
@@ -91,6 +94,7 @@ def _cmd_trim(args: argparse.Namespace) -> int:
             paper_trim=paper_trim,
             paper_case=paper_case,
             reset_file=args.reset_file,
+            reset_file_trim=("iced" if iced is not None else "clean") if args.reset_file else None,
         )
         print(to_json(document))
         return 0
@@ -99,11 +103,11 @@ def _cmd_trim(args: argparse.Namespace) -> int:
         print()
         print(format_trim_change(result, iced, icing, paper_case))
     if args.reset_file:
-        print(f"\nwrote {args.reset_file}; a script flying it sets, in its <run> section:")
-        print(f'  <property value="{result.elevator_cmd_norm!r}">fcs/elevator-cmd-norm</property>')
-        print(f'  <property value="{result.throttle_norm!r}">fcs/throttle-cmd-norm</property>')
-        print(f'  <property value="{result.weight_lbs!r}">loading/gross-weight-lbs</property>')
-        print(f'  <property value="{result.cg_fraction!r}">loading/cg-fraction-mac</property>')
+        print(f"\nwrote {args.reset_file}, the trim of {ice_statement(icing, args.icing)}; a script flying it sets,")
+        print("in its <run> section:")
+        print(trim_properties_text(written, request.as_kwargs(), indent="  "))
+        for name, value in ({} if icing.is_clean else icing.properties()).items():
+            print(f'  <property value="{value!r}">{name}</property>')
     return 0
 
 
@@ -118,9 +122,12 @@ def _icing_from_args(args: argparse.Namespace) -> tuple[Icing, dict | None]:
     return Icing(wing=args.wing_severity or 0.0, tail=args.tail_severity or 0.0), None
 
 
-def write_reset_file(path: str, result: TrimResult, request: dict) -> None:
-    """A JSBSim initialization file holding a trim point (controls go in the script)."""
-    write_text(path, trim_reset_text(result, request))
+def write_reset_file(
+    path: str, result: TrimResult, request: dict, icing: Icing | None = None, preset: str | None = None
+) -> None:
+    """A JSBSim initialization file holding a trim point (controls go in the script), its
+    comment saying which airplane (``icing``) it is the trim of."""
+    write_text(path, trim_reset_text(result, request, icing, preset))
 
 
 def _cmd_linear(args: argparse.Namespace) -> int:
@@ -315,7 +322,8 @@ def register(sub) -> None:
     p_trim.add_argument(
         "--reset-file",
         metavar="PATH",
-        help="also write the trim point as a JSBSim reset (initialize) file (default: none written)",
+        help="also write the trim point as a JSBSim reset (initialize) file: the iced trim when ice is "
+        "given, else the clean one; its comment says which (default: none written)",
     )
     p_trim.add_argument(
         "--json",

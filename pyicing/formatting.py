@@ -247,6 +247,7 @@ def trim_document(
     paper_trim: dict | None,
     paper_case: ClimbCase | None,
     reset_file: str | None,
+    reset_file_trim: str | None = None,
 ) -> dict:
     """``pyicing trim --json``'s document.
 
@@ -266,12 +267,14 @@ def trim_document(
         The paper's case of ``preset``: its published change with ice.
     reset_file : str or None
         The reset file written, if any.
+    reset_file_trim : str or None
+        Which trim it holds: ``"iced"`` (when ice was asked) or ``"clean"``.
 
     Returns
     -------
     dict
-        ``request``, ``icing``, ``clean``, ``iced``, ``paper``, ``reset_file`` and
-        ``provenance``; every quantity's key names its unit (``alpha_deg``,
+        ``request``, ``icing``, ``clean``, ``iced``, ``paper``, ``reset_file``,
+        ``reset_file_trim`` and ``provenance``; every quantity's key names its unit (``alpha_deg``,
         ``cg_fraction_mac``; CL and CD are coefficients); a non-finite number is null.
     """
     change = None
@@ -290,6 +293,7 @@ def trim_document(
         "iced": None if iced is None else _keyed(iced.as_dict()),
         "paper": {"trim": paper_trim and _keyed(paper_trim), "icing_change": change and _keyed(change)},
         "reset_file": reset_file,
+        "reset_file_trim": reset_file_trim,
         "provenance": provenance({"command": "trim", "condition": condition, **request.as_kwargs()}),
     }
 

@@ -41,17 +41,39 @@ def reset_file_text(t: TrimResult, request: dict, name: str, comment: str) -> st
 """
 
 
-def trim_reset_text(t: TrimResult, request: dict) -> str:
+def ice_statement(icing: Icing, preset: str | None = None) -> str:
+    """Which airplane a trim is of, in words: 'the clean airplane (no ice)' or 'the iced
+    airplane (wing severity 1, tail severity 1, preset full)'."""
+    if icing.is_clean:
+        return "the clean airplane (no ice)"
+    named = f", preset {preset}" if preset else ""
+    return f"the iced airplane (wing severity {icing.wing:g}, tail severity {icing.tail:g}{named})"
+
+
+def trim_reset_text(t: TrimResult, request: dict, icing: Icing | None = None, preset: str | None = None) -> str:
     """The reset file of a trim point asked with ``request`` (trim's keyword arguments), as
-    ``pyicing trim --reset-file`` and ``pyicing generate`` (reset-table2/3.xml) write it."""
+    ``pyicing trim --reset-file`` and ``pyicing generate`` (reset-table2/3.xml) write it.
+
+    With ``icing`` (what ``t`` was trimmed with: ``pyicing trim`` passes it, clean or not)
+    the comment says which airplane the trim is of and, when iced, that a script flying it
+    sets the same ice from t = 0; without it (``pyicing generate``'s reset files of the
+    clean named conditions) the comment is as it always was, so the model's files and
+    their hash do not change."""
     # XML comments may not hold "--", so the request is written as key = value pairs.
     asked = ", ".join(f"{k} = {v}" for k, v in request.items())
+    of = "" if icing is None else f"\n  The trim of {ice_statement(icing, preset)}:"
+    sets = "those controls and the\n  loading (loading/gross-weight-lbs, loading/cg-fraction-mac)"
+    if icing is not None and not icing.is_clean:
+        ice = ", ".join(f"{name} {value:g}" for name, value in icing.properties().items())
+        sets = (
+            "those controls, the\n  loading (loading/gross-weight-lbs, loading/cg-fraction-mac) and the same ice,\n"
+            f"  there from t = 0 ({ice}),"
+        )
     comment = f"""
-  Trim point written by pyicing trim ({asked}):
+  Trim point written by pyicing trim ({asked}):{of}
   {t.weight_lbs:.0f} lb at {t.cg_fraction:.3f} cbar, power lever {t.throttle_norm:.6f},
   elevator command {t.elevator_cmd_norm:.6f} ({t.elevator_deg:.4f} deg),
-  rate of climb {t.rate_of_climb_fpm:.2f} ft/min. A script using it sets those controls and the
-  loading (loading/gross-weight-lbs, loading/cg-fraction-mac) in its <run> section.
+  rate of climb {t.rate_of_climb_fpm:.2f} ft/min. A script using it sets {sets} in its <run> section.
 """
     return reset_file_text(t, request, "c208b trim", comment)
 

@@ -13,6 +13,7 @@ from conftest import REPO
 from lxml import etree
 
 from pyicing import conditions
+from pyicing import properties as P
 from pyicing.cli import main
 from pyicing.icing import Icing
 from pyicing.linearize import linearize
@@ -90,6 +91,63 @@ def test_reset_file_written_by_the_cli_loads_in_jsbsim(tmp_path, capsys):
     assert main(["trim", "--condition", "table2", "--reset-file", str(path)]) == 0
     etree.parse(str(path))  # well-formed (no "--" in comments)
     assert "fcs/throttle-cmd-norm" in capsys.readouterr().out
+
+
+def _hold_from_reset(path, t, icing: Icing, seconds: float = 5.0) -> float:
+    """Fly ``seconds`` from the reset file at ``path`` with ``t``'s controls and loading and
+    ``icing``: the largest change of alpha (deg). A trim of that airplane barely moves."""
+    model = C208B()
+    icing.apply(model)
+    for prop, value in ((P.GROSS_WEIGHT, t.weight_lbs), (P.CG_FRACTION, t.cg_fraction), (P.FUEL_BURN_ENABLED, 0.0)):
+        model.set(prop, value)
+    model.set(P.ELEVATOR_CMD, t.elevator_cmd_norm)
+    model.set(P.THROTTLE_CMD, t.throttle_norm)
+    assert model.fdm.load_ic(str(path), False)
+    model.fdm.run_ic()
+    start, worst = model.get(P.ALPHA_DEG), 0.0
+    for _ in range(round(seconds / model.fdm.get_delta_t())):
+        model.run()
+        worst = max(worst, abs(model.get(P.ALPHA_DEG) - start))
+    return worst
+
+
+def test_an_iced_trims_reset_file_holds_the_iced_trim_and_says_so(tmp_path, capsys):
+    # `pyicing trim --icing full --reset-file F` prints clean and iced; the file holds the
+    # trim of the airplane asked for, the iced one, and its comment says which.
+    path = tmp_path / "reset.xml"
+    assert main(["trim", "--condition", "table3", "--icing", "full", "--reset-file", str(path)]) == 0
+    out = capsys.readouterr().out
+    request = conditions.condition("table3")
+    clean = trim(C208B(), **request)
+    iced_model = C208B()
+    Icing.preset("full").apply(iced_model)
+    iced = trim(iced_model, **request)
+    # Case 1: ice raises the trim alpha by about 0.7 deg, so the two trims are told apart.
+    assert iced.alpha_deg - clean.alpha_deg > 0.5
+    written = etree.parse(str(path))
+    assert float(written.findtext("alpha")) == pytest.approx(iced.alpha_deg, abs=1e-9)
+    assert float(written.findtext("gamma")) == pytest.approx(iced.gamma_deg, abs=1e-9)
+    comment = written.getroot().getprevious().text
+    assert "the iced airplane (wing severity 1, tail severity 1, preset full)" in comment
+    assert "icing/wing/severity-final 1" in comment and "icing/tail/severity-final 1" in comment
+    # What the command says a script sets are the iced trim's controls and the ice.
+    assert "the trim of the iced airplane" in out
+    assert f'<property value="{iced.throttle_norm!r}">fcs/throttle-cmd-norm</property>' in out
+    assert '<property value="1.0">icing/tail/severity-final</property>' in out
+    # Physics: the file is an equilibrium of the iced airplane (alpha within 0.01 deg over
+    # 5 s), not of the clean one, which pitches away from it (about 0.2 deg).
+    assert _hold_from_reset(path, iced, Icing.preset("full")) < 0.01
+    assert _hold_from_reset(path, iced, Icing()) > 0.05
+
+
+def test_a_clean_trims_reset_file_says_it_is_clean(tmp_path, capsys):
+    path = tmp_path / "reset.xml"
+    assert main(["trim", "--condition", "table3", "--reset-file", str(path)]) == 0
+    clean = trim(C208B(), **conditions.condition("table3"))
+    written = etree.parse(str(path))
+    assert float(written.findtext("alpha")) == pytest.approx(clean.alpha_deg, abs=1e-9)
+    assert "the clean airplane (no ice)" in written.getroot().getprevious().text
+    assert "icing/" not in capsys.readouterr().out  # no ice to set
 
 
 def _reset_value(name: str, tag: str) -> float:
@@ -183,7 +241,8 @@ def test_trim_json_holds_what_the_api_returns(tmp_path, capsys):
             "rate_of_climb_fpm": case1["initial_climb_rate_iced_fpm"] - case1["initial_climb_rate_clean_fpm"],
         }
     )
-    assert doc["reset_file"] == str(reset) and etree.parse(str(reset)).findtext("alpha")
+    assert doc["reset_file"] == str(reset) and doc["reset_file_trim"] == "iced"
+    assert float(etree.parse(str(reset)).findtext("alpha")) == pytest.approx(iced.alpha_deg, abs=1e-9)
     assert doc["provenance"]["model_sha256"] == model_sha256()
     assert doc["provenance"]["parameters"]["condition"] == "table3"
 
