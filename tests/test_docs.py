@@ -114,6 +114,16 @@ def test_ci_runs_the_readme_test_command():
     assert commands == [_readme_commands()[1]]
 
 
+_SUITE_TIME = re.compile(r"about (\d+(?:\.\d+)?) minutes on (?:a )?2[- ]cores?")
+
+
+def test_readme_and_testing_md_state_the_same_suite_time():
+    """One measured time, said twice: the README's test command and docs/testing.md."""
+    readme = _SUITE_TIME.findall(README.read_text(encoding="utf-8"))
+    testing = _SUITE_TIME.findall((REPO / "docs" / "testing.md").read_text(encoding="utf-8"))
+    assert readme and testing and readme[0] == testing[0], (readme, testing)
+
+
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: p.relative_to(REPO).as_posix())
 def test_no_reference_outside_the_repository(page: pathlib.Path):
     text = page.read_text(encoding="utf-8")
