@@ -36,10 +36,10 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from ..errors import TrimError
+from ..errors import TrimError, finite
 from ..outputs import DEFAULT_DPI, FIGURE_FORMATS, check_output_dir, figure_file_name, write_csv, write_figure
 from ..studies.runner import Study, StudyRun, run_study
-from ..studies.store import Column, finite
+from ..studies.store import Column
 from .experiment import simulate_experiment
 from .maneuver import METHODS, SHAPES, Maneuver, identify_maneuver
 from .result import LOCATION_THRESHOLD, locate

@@ -15,12 +15,12 @@ from pathlib import Path
 import numpy as np
 
 from .. import metrics
-from ..errors import TrimError
+from ..errors import TrimError, finite
 from ..icing import Icing
 from ..units import COUNTS_PER_UNIT_CD
 from . import flight
 from .runner import Study, StudyRun, run_study
-from .store import Column, finite
+from .store import Column
 
 COLUMNS = (
     Column("wing_severity", float),

@@ -18,12 +18,12 @@ from pathlib import Path
 import pandas as pd
 
 from .. import properties as P
-from ..errors import TrimError
+from ..errors import TrimError, finite
 from ..icing import Icing
 from ..inputs import SHAPES
 from . import flight
 from .runner import Study, StudyRun, run_study
-from .store import Column, finite
+from .store import Column
 
 COLUMNS = (
     Column("overshoot_deg", float),

@@ -19,7 +19,6 @@ Layout of ``<out>``:
 from __future__ import annotations
 
 import json
-import math
 import os
 import socket
 import time
@@ -268,17 +267,3 @@ class Store:
 
     def release(self, key: str) -> None:
         self._claim_path(key).unlink(missing_ok=True)
-
-
-def finite(name: str, value, positive: bool = False, bounds: tuple[float, float] | None = None) -> float:
-    """``value`` as a float, or ``ValueError`` naming ``name`` and what is allowed."""
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    if positive and value <= 0.0:
-        raise ValueError(f"{name} must be > 0, got {value!r}")
-    if bounds is not None and not bounds[0] <= value <= bounds[1]:
-        raise ValueError(f"{name} must lie in [{bounds[0]:g}, {bounds[1]:g}], got {value!r}")
-    return value
