@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -37,7 +38,30 @@ _REQUEST_OPTIONS = {
 }
 
 
+# Each field of a request by its option, to name it as typed in a refusal.
+_FIELD_OPTIONS = {**_REQUEST_OPTIONS, "gamma_deg": "--gamma-deg", "rate_of_climb_fpm": "--rate-of-climb-fpm"}
+_FIELD_OPTIONS["throttle"] = "--throttle-norm"
+
+
+def _as_options(error: ValueError) -> ValueError:
+    """A request's refusal (it starts with the field it is about) naming the option instead."""
+    text = str(error)
+    field = re.match(r"[a-z_]+", text)
+    if type(error) is not ValueError or field is None or field.group() not in _FIELD_OPTIONS:
+        return error
+    return ValueError(_FIELD_OPTIONS[field.group()] + text[field.end() :])
+
+
 def trim_request_from_args(args: argparse.Namespace) -> tuple[TrimRequest, dict | None]:
+    """The trim request ``pyicing trim`` asks for, and the paper's trim to show beside it;
+    a bad one is refused naming its option (:func:`_request_from_args`)."""
+    try:
+        return _request_from_args(args)
+    except ValueError as exc:
+        raise _as_options(exc) from None
+
+
+def _request_from_args(args: argparse.Namespace) -> tuple[TrimRequest, dict | None]:
     """The trim request ``pyicing trim`` asks for, and the paper's trim to show beside it
     (None when there is none, or when a quantity of the condition was replaced).
 

@@ -31,6 +31,15 @@ ELEVATOR_BOUNDS = P.ELEVATOR_CMD.bounds  # the controls' full travel, from the c
 THROTTLE_BOUNDS = P.THROTTLE_CMD.bounds
 ALTITUDE_BOUNDS_FT = P.IC_ALTITUDE.bounds
 GAMMA_BOUNDS_RAD = (math.radians(-20.0), math.radians(20.0))
+# The slowest airspeed a request may ask, of any type. No wing trims there: at 1 kn and sea
+# level the dynamic pressure is 0.0034 psf, and the lightest loading (5,901 lb on the wing's
+# 279 ft^2, 21 psf) would need a lift coefficient over 6,000 where a wing gives about 2. So
+# the bound refuses no trim that exists, and a slow but real request (40 kn, below the
+# stall) still reaches the solver and fails there with its residuals (TrimError). Below it
+# the numbers stop meaning anything: JSBSim converts a calibrated 1e-6 kn at 15,000 ft to a
+# true airspeed of exactly 0, and the residuals divide by the speed and its square. A
+# calibrated or equivalent 1 kn is still 0.98 kn true at the lowest altitude (-1,000 ft).
+MIN_AIRSPEED_KTS = 1.0
 # Trim only in free flight: the wheels hang envelope.LIMITS.gear_height_ft (4.6 ft) below
 # the CG; 10 ft keeps them clear with room.
 MIN_HEIGHT_ABOVE_TERRAIN_FT = 10.0
@@ -79,8 +88,11 @@ class TrimRequest:
             )
         if self.airspeed_type not in ("true", "calibrated", "equivalent"):
             raise ValueError(f"airspeed_type must be 'true', 'calibrated' or 'equivalent', got {self.airspeed_type!r}")
-        if self.airspeed_kts <= 0.0:
-            raise ValueError(f"airspeed_kts must be positive, got {self.airspeed_kts}")
+        if not self.airspeed_kts >= MIN_AIRSPEED_KTS:
+            raise ValueError(
+                f"airspeed_kts must be at least {MIN_AIRSPEED_KTS:g} kn (no airplane trims slower), "
+                f"got {self.airspeed_kts!r}"
+            )
         lo, hi = ALTITUDE_BOUNDS_FT
         if not lo <= self.altitude_ft <= hi:
             raise ValueError(f"altitude_ft={self.altitude_ft} outside the model's range [{lo:g}, {hi:g}]")

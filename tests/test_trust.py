@@ -186,6 +186,29 @@ def test_exit_codes_tell_a_failed_computation_from_a_usage_error(capsys):
         assert line.startswith("pyicing trim:")
 
 
+def test_an_airspeed_too_slow_to_mean_anything_is_refused_before_the_trim(capsys, monkeypatch):
+    """A calibrated 1e-9 kn is a true airspeed of exactly 0 in JSBSim's atmosphere: the trim
+    divided by it (ZeroDivisionError). No wing trims below 1 kn (it would need a lift
+    coefficient in the thousands), so the request is refused there, naming the option;
+    40 kn still reaches the solver (test above)."""
+    import pyicing.commands
+
+    def no_trim(*args, **kwargs):
+        raise AssertionError("a trim was started")
+
+    monkeypatch.setattr(pyicing.commands, "trim", no_trim)
+    slow = ["trim", "--altitude-ft", "15000", "--airspeed-kts", "1e-9", "--airspeed-type", "calibrated"]
+    assert main([*slow, "--weight-lbs", "8704", "--cg-fraction-mac", "0.34"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("pyicing trim: --airspeed-kts") and "\n" not in err, err
+    for airspeed_type in ("true", "calibrated", "equivalent"):
+        with pytest.raises(ValueError, match="airspeed_kts"):
+            TrimRequest(15000, 1e-9, 8704, 0.34, airspeed_type=airspeed_type, gamma_deg=0)
+        with pytest.raises(ValueError, match="airspeed_kts"):
+            TrimRequest(15000, 0.999, 8704, 0.34, airspeed_type=airspeed_type, gamma_deg=0)
+        assert TrimRequest(15000, 1.0, 8704, 0.34, airspeed_type=airspeed_type, gamma_deg=0).airspeed_kts == 1.0
+
+
 def test_a_trim_request_is_validated_when_made():
     with pytest.raises(ValueError, match="exactly one"):
         TrimRequest(15000, 113, 8704, 0.34, gamma_deg=0, throttle=1)
