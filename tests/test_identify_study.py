@@ -132,6 +132,21 @@ def test_a_point_is_a_direct_call_of_the_estimator_with_its_seed(study):
     assert row["tail_in_interval"] == (result.tail.ci_low <= point.tail <= result.tail.ci_high)
 
 
+def test_a_point_called_directly_checks_its_parameters_as_the_study_does(monkeypatch):
+    """A bad amplitude in ``params`` is the study's error (parameters(), the test above: the
+    Maneuver's +/- 10 deg), raised before the flight; it was recorded as a failed point."""
+    from pyicing.identify import study as study_module
+
+    def no_flight(*args, **kwargs):
+        raise AssertionError("a flight was started")
+
+    monkeypatch.setattr(study_module, "simulate_experiment", no_flight)
+    point = IdentifyPoint("none", "research", "doublet", 0, 0.5, 0.5, 1)
+    for amplitude in (12.0, math.nan):
+        with pytest.raises(ValueError, match="amplitude"):
+            identify_point(point, {"amplitude_deg": amplitude, "method": "auto", "seed": 0})
+
+
 def test_a_point_that_cannot_be_trimmed_is_recorded_as_failed(monkeypatch):
     from pyicing.errors import TrimError
     from pyicing.identify import study as study_module

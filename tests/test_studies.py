@@ -22,10 +22,12 @@ from pyicing.envelope import STATUSES
 from pyicing.errors import OutputError, StoreError
 from pyicing.studies import (
     ClimbPoint,
+    OvershootPoint,
     climb_point,
     grid,
     largest_safe_overshoot,
     overshoot_grid,
+    overshoot_point,
     run_climb_map,
     run_overshoot,
 )
@@ -212,6 +214,31 @@ def test_bad_inputs_raise_one_line_before_any_work(tmp_path, call, words):
         call(out)
     assert "\n" not in str(info.value)
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("call", "words"),
+    [
+        (lambda: climb_point(ClimbPoint(0, 0), {"duration_sec": -5.0}), "duration_sec must be > 0"),
+        (lambda: climb_point(ClimbPoint(0, 0), {"duration_sec": float("inf")}), "duration_sec must be finite"),
+        (lambda: overshoot_point(OvershootPoint(-2, 1, 0, 0), {"run_sec": -1.0}), "run_sec must be > 0"),
+        (lambda: overshoot_point(OvershootPoint(-2, 1, 0, 0), {"run_sec": float("nan")}), "run_sec must be finite"),
+    ],
+)
+def test_a_point_function_checks_its_parameters_as_its_study_does(monkeypatch, call, words):
+    """A point function called directly (they are public) is refused as run_climb_map and
+    run_overshoot are (the messages of the test above), before any flight; it raised
+    IndexError (-5 s) or OverflowError (inf) from inside the flight."""
+    from pyicing.studies import flight
+
+    def no_flight(*args, **kwargs):
+        raise AssertionError("a flight was started")
+
+    for name in ("clean_reference", "trimmed", "fly_climb"):
+        monkeypatch.setattr(flight, name, no_flight)
+    with pytest.raises(ValueError, match=words) as info:
+        call()
+    assert "\n" not in str(info.value)
 
 
 def test_an_output_under_a_file_is_refused(tmp_path):

@@ -195,7 +195,9 @@ def maneuver_of(point: IdentifyPoint, params: dict) -> Maneuver:
 
 
 def identify_point(point: IdentifyPoint, params: dict, context=None) -> dict:
-    """Fly and identify one point; never raises for a physical failure (no trim: ``failed``)."""
+    """Fly and identify one point; never raises for a physical failure (no trim: ``failed``).
+    A bad ``params`` is refused (``ValueError``) before the flight, by the study's own check."""
+    params = parameters(**params)
     out = dict.fromkeys(RESULT_COLUMNS, math.nan)
     out.update(
         case=float(point.case),

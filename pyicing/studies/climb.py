@@ -86,8 +86,9 @@ def prepare(points, params: dict, root: Path | None) -> dict:
 
 
 def climb_point(point: ClimbPoint, params: dict, context: dict | None = None) -> dict:
-    """Fly one point; never raises for a physical failure, records it as a status."""
-    duration_sec = params["duration_sec"]
+    """Fly one point; never raises for a physical failure, records it as a status. A bad
+    ``params`` is refused (``ValueError``) before the flight, by the study's own check."""
+    duration_sec = parameters(**params)["duration_sec"]
     context = context or {"root": None, "references": {}}
     root = context["root"]
     out = flight.new_row(

@@ -103,8 +103,9 @@ def prepare(points, params: dict, root: Path | None) -> dict:
 
 
 def overshoot_point(point: OvershootPoint, params: dict, context: dict | None = None) -> dict:
-    """Fly one overcontrol; never raises for a physical failure, records it as a status."""
-    run_sec = params["run_sec"]
+    """Fly one overcontrol; never raises for a physical failure, records it as a status. A
+    bad ``params`` is refused (``ValueError``) before the flight, by the study's own check."""
+    run_sec = parameters(**params)["run_sec"]
     context = context or {"root": None, "references": {}}
     root = context["root"]
     airspeed = flight.table3_airspeed_kcas()
