@@ -153,7 +153,8 @@ def test_an_old_spelling_is_reported_after_the_command_and_not_over_an_error(cap
     # A bad value under the old spelling: the error is the one line.
     assert main(["trim", "--condition", "table3", "--throttle", "2"]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("pyicing trim: throttle=2.0 outside"), err
+    # Named by its option (the new spelling: the old one goes in the next release).
+    assert err.count("\n") == 1 and err.startswith("pyicing trim: --throttle-norm=2.0 outside"), err
 
 
 @pytest.mark.parametrize(
