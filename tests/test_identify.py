@@ -350,6 +350,25 @@ def test_the_command_refuses_a_bad_seed_in_one_line(capsys):
     assert stop.value.code == 2 and capsys.readouterr().err.count("\n") == 1
 
 
+@pytest.mark.parametrize(
+    ("command", "seed"),
+    [
+        ("identify", "²"),  # str.isdigit takes a superscript two, int() does not
+        ("identify-study", "²"),
+        ("identify-study", str(2**32)),  # one above the study's MAX_SEED, 2**32 - 1
+    ],
+)
+def test_both_seed_options_refuse_a_bad_seed_naming_the_option(capsys, command, seed):
+    """'pyicing identify --seed ²' said "invalid literal for int() with base 10" after the
+    flight had started, naming no option; both commands now parse --seed with one parser."""
+    from pyicing.cli import build_parser
+
+    with pytest.raises(SystemExit) as stop:
+        build_parser().parse_args([command, "--seed", seed])
+    err = capsys.readouterr().err.strip()
+    assert stop.value.code == 2 and "\n" not in err and "argument --seed:" in err and repr(seed) in err, err
+
+
 @pytest.mark.slow
 def test_the_command_prints_the_truth_and_the_estimate_as_json(capsys):
     args = _parser().parse_args(

@@ -39,10 +39,15 @@ from .turbulence import LEVELS
 RECURSIVE_DURATION_SEC = 180.0  # the default encounter: the ramp and 90 s of full ice after it
 
 
-def _seed(text: str) -> str:
-    """A seed as typed (a whole number >= 0); kept as text: a seed is no quantity."""
-    if not text.isdigit():
-        raise argparse.ArgumentTypeError(f"a seed is a whole number >= 0, got {text!r}")
+def seed_text(text: str, maximum: int | None = None) -> str:
+    """A seed option's value as typed (a whole number >= 0, at most ``maximum``); kept as
+    text: a seed is no quantity. The one parser of ``--seed`` (``pyicing identify``,
+    ``pyicing identify-study``); argparse names the option on a bad one. ASCII digits only:
+    ``str.isdigit`` also takes '²', which ``int`` refuses."""
+    whole = text.isascii() and text.isdigit()
+    if not whole or (maximum is not None and int(text) > maximum):
+        allowed = ">= 0" if maximum is None else f"in [0, {maximum}]"
+        raise argparse.ArgumentTypeError(f"a seed is a whole number {allowed}, got {text!r}")
     return text
 
 
@@ -139,7 +144,7 @@ def register(sub) -> None:
     p.add_argument("--sensor-grade", choices=tuple(GRADES), default="research", help="sensors measuring the flight")
     p.add_argument("--noise-free", action="store_true", help="the grade's sample rates without noise or bias")
     p.add_argument(
-        "--seed", type=_seed, default="0", help="seed of the sensors' noise and biases and of the turbulence"
+        "--seed", type=seed_text, default="0", help="seed of the sensors' noise and biases and of the turbulence"
     )
     p.add_argument("--method", choices=METHODS, default="auto", help="estimator (docs/identify.md)")
     p.add_argument(

@@ -26,6 +26,7 @@ option: ``--help``); :func:`register` adds the same as ``pyicing identify-study`
 from __future__ import annotations
 
 import argparse
+import functools
 import math
 import sys
 from collections.abc import Sequence
@@ -40,6 +41,7 @@ from ..errors import TrimError, finite
 from ..outputs import DEFAULT_DPI, FIGURE_FORMATS, check_output_dir, figure_file_name, write_csv, write_figure
 from ..studies.runner import Study, StudyRun, run_study
 from ..studies.store import Column
+from .commands import seed_text
 from .experiment import simulate_experiment
 from .maneuver import METHODS, SHAPES, Maneuver, identify_maneuver
 from .result import LOCATION_THRESHOLD, locate
@@ -457,13 +459,6 @@ def write_figures(table: pd.DataFrame, out_dir: Path, fmt: str = "png", dpi: flo
 EXIT_INTERRUPTED = 130
 
 
-def _seed_text(text: str) -> str:
-    """A seed as typed (a whole number >= 0); kept as text: a seed is no quantity."""
-    if not text.isdigit() or int(text) > MAX_SEED:
-        raise argparse.ArgumentTypeError(f"a seed is a whole number in [0, {MAX_SEED}], got {text!r}")
-    return text
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The study's options (shared by ``python -m pyicing.identify.study`` and :func:`register`)."""
     parser.add_argument("--cases", type=int, default=DEFAULT_CASES, help="true ice distributions per setting")
@@ -482,7 +477,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--method", choices=METHODS, default="auto", help="estimator (docs/identify.md)")
     parser.add_argument(
-        "--seed", type=_seed_text, default=str(DEFAULT_SEED), help="seed of the true distributions and the flights"
+        "--seed",
+        type=functools.partial(seed_text, maximum=MAX_SEED),
+        default=str(DEFAULT_SEED),
+        help="seed of the true distributions and the flights",
     )
     parser.add_argument("--out", default="out/identify-study", help="the study's store, table and figures")
     parser.add_argument("--fresh", action="store_true", help="set an existing store aside (<out>/set-aside/) first")
