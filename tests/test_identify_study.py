@@ -74,6 +74,36 @@ def test_bad_settings_are_refused_before_any_point_is_made():
         IdentifyPoint("none", "research", "doublet", 0, 1.5, 0.0, 1)
 
 
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["identify-study", "--dpi", "0"],
+        ["identify-study", "--dpi", "-3"],
+        ["identify-study", "--format", "jpg"],
+        ["sweep", "--dpi", "0"],
+        ["overshoot", "--dpi", "0"],
+        ["reproduce", "--dpi", "0"],
+    ],
+)
+def test_a_bad_figure_option_is_refused_before_any_work(tmp_path, monkeypatch, capsys, args):
+    """'identify-study --dpi 0' ran the whole study, wrote the store and both CSVs, then
+    failed on the dpi; every command writing figures now refuses it when parsing (exit 2,
+    one line naming the option), before a point is run or a folder made."""
+    from pyicing.cli import main
+    from pyicing.identify import study as study_module
+
+    def no_study(*args, **kwargs):
+        raise AssertionError("the study was run")
+
+    monkeypatch.setattr(study_module, "run_identify_study", no_study)
+    out = tmp_path / "D"
+    with pytest.raises(SystemExit) as stop:
+        main([*args, "--out", str(out)])
+    err = capsys.readouterr().err.strip()
+    assert stop.value.code == 2 and "\n" not in err and f"argument {args[1]}:" in err, err
+    assert not out.exists()
+
+
 def test_a_store_of_other_parameters_is_refused(tmp_path):
     points = study_grid(1, turbulence=["none"], sensor_grades=["research"], maneuvers=["doublet"])
     run_identify_study(points, tmp_path, max_new_points=0, workers=1)  # opens the store, computes nothing

@@ -38,7 +38,8 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from ..errors import TrimError, finite
-from ..outputs import DEFAULT_DPI, FIGURE_FORMATS, check_output_dir, figure_file_name, write_csv, write_figure
+from ..outputs import DEFAULT_DPI, check_output_dir, figure_file_name, write_csv, write_figure
+from ..studies.commands import add_figure_options
 from ..studies.runner import Study, StudyRun, run_study
 from ..studies.store import Column
 from .commands import seed_text
@@ -55,6 +56,7 @@ DEFAULT_CASES = 20
 DEFAULT_SEED = 20261215
 DEFAULT_AMPLITUDE_DEG = Maneuver().amplitude_deg
 MAX_SEED = 2**32 - 1
+FIGURE_DPI = 150  # the command's figures, as before (write_figures, from Python, defaults to DEFAULT_DPI)
 
 COLUMNS = (
     Column("case", float),
@@ -486,8 +488,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--fresh", action="store_true", help="set an existing store aside (<out>/set-aside/) first")
     parser.add_argument("--workers", type=int, metavar="N", help="local processes, a count (default: one per core)")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler address (default: a local pool)")
-    parser.add_argument("--format", dest="figure_format", choices=FIGURE_FORMATS, default="png", help="figure format")
-    parser.add_argument("--dpi", type=int, default=150, help="figure resolution, dots per inch")
+    # The studies' own --format and --dpi: a --dpi 0 is refused when parsed (it was taken, and
+    # refused by the figure writer once the whole study had run and its CSVs were written).
+    add_figure_options(parser, dpi=FIGURE_DPI)
 
 
 def register(subparsers) -> None:

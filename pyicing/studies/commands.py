@@ -35,9 +35,10 @@ def positive_int(text: str) -> int:
     return value
 
 
-def add_figure_options(parser: argparse.ArgumentParser) -> None:
+def add_figure_options(parser: argparse.ArgumentParser, dpi: int = DEFAULT_DPI) -> None:
     """``--format`` and ``--dpi`` of a command that writes figures (``args.figure_format``,
-    ``args.dpi``); shared by the studies and ``pyicing reproduce``."""
+    ``args.dpi``, by default ``dpi``); shared by the studies, ``pyicing identify-study`` and
+    ``pyicing reproduce``, so that each refuses a bad value when parsed, before any work."""
     group = parser.add_argument_group("figures")
     group.add_argument(
         "--format",
@@ -49,9 +50,9 @@ def add_figure_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument(
         "--dpi",
         type=positive_int,
-        default=DEFAULT_DPI,
-        help="resolution in dots per inch: a PNG's pixels, the raster parts of an SVG or PDF; the default is "
-        "print quality",
+        default=dpi,
+        help="resolution in dots per inch: a PNG's pixels, the raster parts of an SVG or PDF"
+        + ("; the default is print quality" if dpi == DEFAULT_DPI else ""),
     )
 
 
