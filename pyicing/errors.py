@@ -4,6 +4,7 @@ codes of the command line, and :func:`finite`, the one check of a number argumen
 from __future__ import annotations
 
 import math
+import numbers
 
 
 class PyicingError(Exception):
@@ -100,7 +101,7 @@ def finite(name: str, value, positive: bool = False, bounds: tuple[float, float]
     """``value`` as a float, or ``ValueError`` naming ``name`` (the argument, or the option
     as typed) and what is allowed. The one check of a number argument: use it rather than
     another."""
-    if isinstance(value, bool) or not isinstance(value, int | float):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):  # numpy's numbers are Real
         raise ValueError(f"{name} must be a number, got {value!r}")
     value = float(value)
     if not math.isfinite(value):

@@ -6,7 +6,6 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import itertools
-import math
 import xml.etree.ElementTree as ElementTree
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -17,10 +16,20 @@ import pandas as pd
 
 from . import properties as P
 from .columns import TIME_INDEX
+from .errors import finite
 from .paths import jsbsim_root
 
 SHAPES = {"none": 0, "step": 1, "singlet": 2, "doublet": 3, "ramp": 4, "table": 5}
 PILOT_SYSTEM = "systems/c208b-pilot.xml"
+
+
+# Each number of a PilotInput and the pilot system's input it is written to.
+_FIELD_INPUTS = {
+    "amplitude_deg": P.INPUT_AMPLITUDE,
+    "start_time_sec": P.INPUT_START,
+    "duration_sec": P.INPUT_DURATION,
+    "power_amplitude_norm": P.INPUT_POWER_AMPLITUDE,
+}
 
 
 @dataclass(frozen=True)
@@ -37,15 +46,13 @@ class PilotInput:
     power_amplitude_norm: float = 0.0
 
     def __post_init__(self) -> None:
+        """Each field within the bounds of the pilot system's input it is written to (the
+        catalog's), so that a bad input is refused when made, naming the field, not by the
+        write check or the script's lint once a trim has been solved."""
         if self.shape not in SHAPES:
             raise ValueError(f"shape must be one of {list(SHAPES)}, got {self.shape!r}")
-        for name in ("amplitude_deg", "start_time_sec", "duration_sec", "power_amplitude_norm"):
-            if not math.isfinite(getattr(self, name)):
-                raise ValueError(f"{name} must be finite")
-        if self.start_time_sec < 0 or self.duration_sec <= 0:
-            raise ValueError("start_time_sec must be >= 0 and duration_sec > 0")
-        if abs(self.power_amplitude_norm) > 1.0:
-            raise ValueError("power_amplitude_norm must be within [-1, 1] (the lever's travel)")
+        for name, prop in _FIELD_INPUTS.items():
+            object.__setattr__(self, name, finite(name, getattr(self, name), bounds=prop.bounds))
 
     def unit_shape(self, time_sec: np.ndarray) -> np.ndarray:
         """The shape of unit amplitude at ``time_sec``, as the pilot system flies it (the

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+import numpy as np
 import pandas as pd
 
 from . import properties as P
@@ -92,6 +93,16 @@ def _table_from_frame(frame: pd.DataFrame) -> ElevatorTable:
     return ElevatorTable.from_frame(frame)
 
 
+def _frame_from_columns(columns: Mapping) -> pd.DataFrame:
+    """A dict of columns as a DataFrame, each column a sequence and all of one length
+    (refused naming them, rather than by pandas, which names none)."""
+    rows = {str(name): len(value) if np.ndim(value) == 1 else None for name, value in columns.items()}
+    if None in rows.values() or len(set(rows.values())) > 1:
+        shown = ", ".join(f"{name} {'is not a sequence' if n is None else f'has {n} rows'}" for name, n in rows.items())
+        raise ValueError(f"inputs: an elevator table's columns are sequences of one length; {shown}")
+    return pd.DataFrame(dict(columns))
+
+
 def _pilot_inputs(inputs) -> PilotInput | ElevatorTable | None:
     """``inputs`` as a PilotInput or an ElevatorTable (validated), or None."""
     if inputs is None or isinstance(inputs, PilotInput | ElevatorTable):
@@ -104,7 +115,7 @@ def _pilot_inputs(inputs) -> PilotInput | ElevatorTable | None:
                 return PilotInput(**inputs)
             except TypeError as exc:  # an unknown field
                 raise ValueError(f"inputs: {exc}") from None
-        return _table_from_frame(pd.DataFrame(dict(inputs)))
+        return _table_from_frame(_frame_from_columns(inputs))
     raise ValueError(
         "inputs must be a PilotInput (a shape: step, singlet, doublet, ramp, table), an ElevatorTable, "
         f"a DataFrame or dict of {TIME_INDEX} and pilot_elevator_deg, or None; got {inputs!r}"

@@ -244,6 +244,18 @@ def _no_work(*_args, **_kwargs):
         (FC1, {"inputs": {"time_sec": [0.0, 2.0, 1.0], "pilot_elevator_deg": [0, 1, 0]}}, ValueError, "increasing"),
         (FC1, {"inputs": {"time_sec": [0.0, 1.0], "pilot_elevator_deg": [0.0, 45.0]}}, OutOfBoundsError, "outside"),
         (FC1, {"inputs": {"time_sec": [0.0, 1.0], "throttle": [0.5, 0.6]}}, ValueError, "would not be flown"),
+        # Issue 20: a LintError naming a temporary script, after the trim; the pilot input's
+        # amplitude is written to pilot/input/amplitude-deg, whose travel is +/- 30 deg.
+        (FC1, {"inputs": {"shape": "singlet", "amplitude_deg": 100.0}}, ValueError, r"amplitude_deg .*\[-30, 30\]"),
+        (FC1, {"inputs": {"shape": "step", "power_amplitude_norm": 1.5}}, ValueError, "power_amplitude_norm"),
+        (FC1, {"inputs": {"shape": "step", "amplitude_deg": "1"}}, ValueError, "amplitude_deg must be a number"),
+        # Issue 20: pandas' "All arrays must be of the same length", naming no column.
+        (
+            FC1,
+            {"inputs": {"time_sec": [0.0, 1.0], "pilot_elevator_deg": [0.0]}},
+            ValueError,
+            "pilot_elevator_deg has 1",
+        ),
         (
             FC1,
             {"inputs": {"time_sec": [0.0, 1.0], "pilot_elevator_deg": [0, 0], "pilot_power_lever_norm": [0, 0.1]}},
@@ -262,6 +274,20 @@ def test_a_bad_argument_is_one_clear_error_before_any_work(monkeypatch, start, k
 def test_an_unknown_shape_is_refused_when_the_input_is_made():
     with pytest.raises(ValueError, match="shape must be one of"):
         PilotInput("sawtooth", 1.0)
+
+
+def test_a_pilot_input_is_held_to_its_inputs_bounds_when_made():
+    """The bounds of the pilot system's inputs (the catalog: amplitude +/- 30 deg, lever
+    +/- 1, start >= 0, duration >= 1 ms), each refused naming the field; the edges pass."""
+    for field, bad, edge in (
+        ("amplitude_deg", -30.5, -30.0),
+        ("power_amplitude_norm", 1.01, 1.0),
+        ("start_time_sec", -0.1, 0.0),
+        ("duration_sec", 0.0, 1e-3),
+    ):
+        with pytest.raises(ValueError, match=field):
+            PilotInput("doublet", **{field: bad})
+        assert getattr(PilotInput("doublet", **{field: edge}), field) == edge
 
 
 def test_a_table_is_read_from_a_time_index_or_column():
