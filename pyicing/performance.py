@@ -49,10 +49,10 @@ from importlib import resources
 from scipy.optimize import brentq, minimize_scalar
 
 from . import properties as P
-from .errors import TrimError
-from .model import C208B
+from .errors import TrimError, finite
+from .model import C208B, check_loading
 from .provenance import provenance
-from .trim import TrimResult, trim
+from .trim import ALTITUDE_BOUNDS_FT, TrimResult, trim
 
 # Sea level: the trims fly over terrain lowered to -1000 ft (the bound of
 # ic/terrain-elevation-ft) so that a sea-level point is in free flight, and the model has no
@@ -231,10 +231,29 @@ def _prepare(model: C208B, flaps_norm: float = 0.0) -> None:
     model.set(P.FLAP_CMD, flaps_norm)
 
 
-def _loading(weight_lbs: float | None, cg_fraction: float | None, stall: bool = False) -> tuple[float, float]:
+def _loading(
+    model: C208B, weight_lbs: float | None, cg_fraction: float | None, stall: bool = False
+) -> tuple[float, float]:
+    """The loading asked (default the POH's), refused before any trim if the airplane cannot
+    be loaded to it (:func:`pyicing.model.check_loading`)."""
     c = poh().conditions
     default_cg = c.stall_cg_fraction_mac if stall else c.performance_cg_fraction_mac
-    return (c.weight_lbs if weight_lbs is None else weight_lbs, default_cg if cg_fraction is None else cg_fraction)
+    weight = c.weight_lbs if weight_lbs is None else finite("weight_lbs", weight_lbs)
+    cg = default_cg if cg_fraction is None else finite("cg_fraction", cg_fraction)
+    check_loading(model.fdm, weight, cg)
+    return weight, cg
+
+
+def _altitude(altitude_ft: float) -> float:
+    return finite("altitude_ft", altitude_ft, bounds=ALTITUDE_BOUNDS_FT)
+
+
+def _power_fraction(power_fraction: float | None) -> float:
+    """A cruise power as a fraction of the ITT-limited power (default the TOML's): above 0
+    (no power flies no level flight) and at most 1 (full power: :func:`max_level_speed`)."""
+    if power_fraction is None:
+        return poh().conditions.cruise_power_fraction
+    return finite("power_fraction", power_fraction, positive=True, bounds=(0.0, 1.0))
 
 
 def _trim_at(
@@ -300,7 +319,9 @@ def stall_speed(
         The speed (within :data:`STALL_TOLERANCE_KTS`), the trim there and whether the
         wing's stall angle or the elevator's stop limited it.
     """
-    weight_lbs, cg_fraction = _loading(weight_lbs, cg_fraction, stall=True)
+    flaps_norm = finite("flaps_norm", flaps_norm, bounds=P.FLAP_CMD.bounds)
+    altitude_ft = _altitude(altitude_ft)
+    weight_lbs, cg_fraction = _loading(model, weight_lbs, cg_fraction, stall=True)
     _prepare(model, flaps_norm)
 
     def idle_trim(kcas: float) -> TrimResult | None:
@@ -355,8 +376,11 @@ def max_rate_of_climb(
     Climb
         The best rate (ft/min), its speed (within :data:`CLIMB_TOLERANCE_KTS`) and trim.
     """
-    weight_lbs, cg_fraction = _loading(weight_lbs, cg_fraction)
-    if min_kcas is None:
+    altitude_ft = _altitude(altitude_ft)
+    weight_lbs, cg_fraction = _loading(model, weight_lbs, cg_fraction)
+    if min_kcas is not None:
+        min_kcas = finite("min_kcas", min_kcas, positive=True)
+    else:
         stall = stall_speed(model, flaps_norm=0.0, weight_lbs=weight_lbs, cg_fraction=cg_fraction)
         min_kcas = STALL_MARGIN_FACTOR * stall.calibrated_airspeed_kts
     _prepare(model)
@@ -426,7 +450,7 @@ def cruise_power_hp(model: C208B, power_fraction: float | None = None) -> float:
     power (``powerplant/shaft-power-available-hp``: flat rating, torque limit, ITT limit)
     and ``power_fraction`` (default the TOML's ``cruise_power_fraction``) of its ITT-limited
     power (``powerplant/thermo-power-hp``). Both are read from JSBSim."""
-    fraction = poh().conditions.cruise_power_fraction if power_fraction is None else power_fraction
+    fraction = _power_fraction(power_fraction)
     return min(model.get(P.SHAFT_POWER_AVAILABLE), fraction * model.get("powerplant/thermo-power-hp"))
 
 
@@ -457,8 +481,9 @@ def max_cruise_speed(
     Cruise
         True airspeed (within :data:`CRUISE_TOLERANCE_KTS`), shaft power, torque and trim.
     """
-    weight_lbs, cg_fraction = _loading(weight_lbs, cg_fraction)
-    fraction = poh().conditions.cruise_power_fraction if power_fraction is None else power_fraction
+    altitude_ft = _altitude(altitude_ft)
+    fraction = _power_fraction(power_fraction)
+    weight_lbs, cg_fraction = _loading(model, weight_lbs, cg_fraction)
     _prepare(model)
     return _fastest_level(model, altitude_ft, weight_lbs, cg_fraction, fraction)
 
@@ -468,7 +493,8 @@ def max_level_speed(
 ) -> Cruise:
     """The fastest level trim at full power (the model's maximum level speed, not the POH's
     maximum cruise: :func:`max_cruise_speed`)."""
-    weight_lbs, cg_fraction = _loading(weight_lbs, cg_fraction)
+    altitude_ft = _altitude(altitude_ft)
+    weight_lbs, cg_fraction = _loading(model, weight_lbs, cg_fraction)
     _prepare(model)
     return _fastest_level(model, altitude_ft, weight_lbs, cg_fraction, 1.0)
 
@@ -488,8 +514,12 @@ def service_ceiling(
     Ceiling
         The altitude (within :data:`CEILING_TOLERANCE_FT`) and the best climb there.
     """
-    rate = poh().conditions.service_ceiling_rate_fpm if rate_of_climb_fpm is None else rate_of_climb_fpm
-    weight_lbs, cg_fraction = _loading(weight_lbs, cg_fraction)
+    # A ceiling is where the best climb is still this rate: 0 (the absolute ceiling) or more.
+    if rate_of_climb_fpm is None:
+        rate = poh().conditions.service_ceiling_rate_fpm
+    else:
+        rate = finite("rate_of_climb_fpm", rate_of_climb_fpm, bounds=(0.0, math.inf))
+    weight_lbs, cg_fraction = _loading(model, weight_lbs, cg_fraction)
     stall = stall_speed(model, flaps_norm=0.0, weight_lbs=weight_lbs, cg_fraction=cg_fraction)
     loading = {"weight_lbs": weight_lbs, "cg_fraction": cg_fraction}
     loading["min_kcas"] = STALL_MARGIN_FACTOR * stall.calibrated_airspeed_kts

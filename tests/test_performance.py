@@ -211,6 +211,44 @@ def test_a_cruise_power_too_low_for_level_flight_is_one_clear_error():
         perf.max_cruise_speed(C208B(), altitude_ft=20_000.0, power_fraction=0.3)
 
 
+_NAN = math.nan
+
+
+@pytest.mark.parametrize(
+    ("function", "kwargs", "named"),
+    [
+        # Issue 20: returned 175.85 KTAS (min() with a NaN power kept the available power).
+        (perf.max_cruise_speed, {"altitude_ft": 10_000.0, "power_fraction": _NAN}, "power_fraction must be finite"),
+        (perf.max_cruise_speed, {"altitude_ft": 10_000.0, "power_fraction": math.inf}, "power_fraction"),
+        # A fraction of the ITT-limited power: 0 flies nothing, above 1 is more than full power.
+        (perf.max_cruise_speed, {"altitude_ft": 10_000.0, "power_fraction": 0.0}, "power_fraction must be > 0"),
+        (
+            perf.max_cruise_speed,
+            {"altitude_ft": 10_000.0, "power_fraction": 1.2},
+            r"power_fraction must lie in \[0, 1\]",
+        ),
+        (perf.max_cruise_speed, {"altitude_ft": _NAN}, "altitude_ft"),
+        (perf.max_level_speed, {"altitude_ft": 40_000.0}, "altitude_ft"),  # above the model's 30,000 ft
+        (perf.stall_speed, {"flaps_norm": _NAN}, "flaps_norm"),
+        (perf.stall_speed, {"flaps_norm": 1.5}, "flaps_norm"),  # the lever's travel is 0 .. 1
+        (perf.stall_speed, {"flaps_norm": 0.0, "weight_lbs": 20_000.0}, "weight_lbs"),  # above the ramp weight
+        (perf.max_rate_of_climb, {"min_kcas": _NAN}, "min_kcas"),
+        (perf.max_rate_of_climb, {"cg_fraction": _NAN}, "cg_fraction"),
+        (perf.service_ceiling, {"rate_of_climb_fpm": _NAN}, "rate_of_climb_fpm"),
+        (perf.service_ceiling, {"rate_of_climb_fpm": -100.0}, "rate_of_climb_fpm"),  # a ceiling still climbs
+    ],
+)
+def test_a_bad_argument_is_refused_naming_it_before_any_trim(monkeypatch, function, kwargs, named):
+    def no_trim(*args, **kwargs):
+        raise AssertionError("a trim was started")
+
+    monkeypatch.setattr(perf, "trim", no_trim)
+    with pytest.raises(ValueError, match=named):
+        function(C208B(), **kwargs)
+    with pytest.raises(ValueError, match="power_fraction"):
+        perf.cruise_power_hp(C208B(), power_fraction=_NAN)
+
+
 def test_the_service_ceiling_is_where_the_best_climb_is_100_ft_per_min():
     model = C208B()
     ceiling = perf.service_ceiling(model)
