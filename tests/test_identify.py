@@ -369,6 +369,34 @@ def test_both_seed_options_refuse_a_bad_seed_naming_the_option(capsys, command, 
     assert stop.value.code == 2 and "\n" not in err and "argument --seed:" in err and repr(seed) in err, err
 
 
+def _strict_json(text: str):
+    """JSON as the standard has it: Python's json.loads takes NaN and Infinity, JSON does not."""
+
+    def refuse(constant):
+        raise ValueError(f"{constant} is not JSON")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+@pytest.mark.slow
+def test_the_json_document_is_json_with_an_undefined_number_null(capsys):
+    """Issue 20: 'pyicing identify --seed 3 --turbulence light --json' printed NaN (the
+    envelope's first exit time of a flight that never left it), which no JSON parser takes.
+    An undefined number is null, as in 'pyicing trim --json'."""
+    assert cli_main(["identify", "--seed", "3", "--turbulence", "light", "--json"]) == 0
+    envelope = _strict_json(capsys.readouterr().out)["truth"]["envelope"]
+    assert envelope["status"] == "ok" and envelope["first_exit_time_sec"] is None  # never left: no exit time
+
+
+def test_both_json_documents_go_through_one_strict_dump():
+    """The --recursive document too (its json.dumps(default=...) was never called for a
+    float NaN): every non-finite number is null, the rest unchanged."""
+    from pyicing.identify import commands as identify_commands
+
+    text = identify_commands._json({"delay_sec": math.nan, "times": [1.5, math.inf, -math.inf], "name": "wing"})
+    assert _strict_json(text) == {"delay_sec": None, "times": [1.5, None, None], "name": "wing"}
+
+
 @pytest.mark.slow
 def test_the_command_prints_the_truth_and_the_estimate_as_json(capsys):
     args = _parser().parse_args(

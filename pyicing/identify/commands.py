@@ -31,7 +31,7 @@ from .recursive import (
     identify_recursive,
     simulate_encounter,
 )
-from .result import IdentificationResult, locate
+from .result import IdentificationResult, locate, plain
 from .sensors import GRADES
 from .stall import StallPrediction, predict_stall
 from .turbulence import LEVELS
@@ -158,7 +158,12 @@ def register(sub) -> None:
         help="the equation error evaluates the model at this rate, a divisor of the pitch-rate gyro's "
         "(default: every gyro sample; lower is faster, docs/identify.md)",
     )
-    p.add_argument("--json", action="store_true", help="print the truth and the result as JSON")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print the truth and the result as JSON; a number that is undefined (a time that never came, "
+        "an estimate that could not be made) is null",
+    )
     p.set_defaults(func=_identify)
 
 
@@ -202,7 +207,7 @@ def _identify(args) -> int:
         }
         if stall is not None:
             document["stall"] = stall.as_dict() | {"properties": stall.properties()}
-        print(json.dumps(document, indent=2))
+        print(_json(document))
     else:
         print(format_identification(result, truth))
         if stall is not None:
@@ -252,7 +257,7 @@ def _recursive(args) -> int:
         }
         if stall is not None:
             document["stall"] = stall.as_dict() | {"properties": stall.properties()}
-        print(json.dumps(document, indent=2, default=_json_number))
+        print(_json(document))
     else:
         print(format_recursive(run, detection, duration))
         if stall is not None:
@@ -260,8 +265,12 @@ def _recursive(args) -> int:
     return EXIT_OK
 
 
-def _json_number(value):
-    return None if isinstance(value, float) and not math.isfinite(value) else value
+def _json(document: dict) -> str:
+    """The --json document as ``pyicing trim --json`` prints its own: an undefined number
+    (NaN: the envelope never left, a severity never crossed) is null, and the dump is strict
+    (``allow_nan=False``), so that nothing that is not JSON is printed. ``json.dumps``'s
+    ``default`` is no way to do it: it is never called for a float."""
+    return json.dumps(plain(document), indent=2, allow_nan=False)
 
 
 def _seconds(value: float) -> str:

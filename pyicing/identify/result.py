@@ -82,11 +82,14 @@ def _frozen(value: Any) -> Any:
     return value
 
 
-def _plain(value: Any) -> Any:
+def plain(value: Any) -> Any:
+    """``value`` with its dicts and sequences made plain and every number that is not finite
+    (an undefined one: a time that never came, an estimate that could not be made) None, so
+    that it is null in JSON, which has no NaN (as ``pyicing trim --json`` writes them)."""
     if isinstance(value, dict | MappingProxyType):
-        return {k: _plain(v) for k, v in value.items()}
+        return {k: plain(v) for k, v in value.items()}
     if isinstance(value, list | tuple):
-        return [_plain(v) for v in value]
+        return [plain(v) for v in value]
     if isinstance(value, float) and not math.isfinite(value):
         return None
     return value
@@ -167,7 +170,7 @@ class IdentificationResult:
             "evaluations": self.evaluations,
             "converged": self.converged,
             "message": self.message,
-            "alternatives": _plain(self.alternatives),
-            "provenance": _plain(self.provenance),
+            "alternatives": plain(self.alternatives),
+            "provenance": plain(self.provenance),
         }
-        return json.loads(json.dumps(_plain(out)))
+        return json.loads(json.dumps(plain(out)))
