@@ -17,6 +17,8 @@ from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 
+from .units import KTS_TO_FPS, RHO_SL_SLUG_FT3, isa_troposphere
+
 INF = math.inf
 
 
@@ -66,13 +68,25 @@ _DEG = math.pi / 180.0
 
 # --- initial conditions (written before run_ic) -------------------------------
 # Bounds: the altitudes and speeds the model's atmosphere and data cover (the 208B's
-# ceiling is 25,000 ft; 400 ft/s is above its dive speed); angles within the post-stall
-# data (+/-30 deg) and the attitude ranges JSBSim accepts.
+# ceiling is 25,000 ft; 240 kn calibrated or equivalent is above its dive speed); angles
+# within the post-stall data (+/-30 deg) and the attitude ranges JSBSim accepts.
 _IC = "set it before the initial condition (or trim with pyicing.trim)"
 IC_ALTITUDE = _input("ic/h-sl-ft", "ft", "initial altitude above sea level", -1000.0, 30000.0)
-IC_TRUE_AIRSPEED = _input("ic/vt-fps", "ft/s", "initial true airspeed", 0.0, 400.0)
-IC_CALIBRATED_AIRSPEED = _input("ic/vc-kts", "kn", "initial calibrated airspeed", 0.0, 240.0)
-IC_EQUIVALENT_AIRSPEED = _input("ic/ve-kts", "kn", "initial equivalent airspeed", 0.0, 240.0)
+_MAX_EAS_KTS = 240.0
+IC_CALIBRATED_AIRSPEED = _input("ic/vc-kts", "kn", "initial calibrated airspeed", 0.0, _MAX_EAS_KTS)
+IC_EQUIVALENT_AIRSPEED = _input("ic/ve-kts", "kn", "initial equivalent airspeed", 0.0, _MAX_EAS_KTS)
+# The true airspeed of that speed at the top altitude, so that every altitude and speed
+# accepted above is a true airspeed accepted here: a fixed 400 ft/s refused Vmo (175 KCAS,
+# 405 ft/s true) above about 19,900 ft. Computed in the standard atmosphere
+# (units.isa_troposphere), TAS = EAS sqrt(rho_SL / rho): 662 ft/s at 30,000 ft, just above
+# JSBSim's own 661.7 (a calibrated 240 kn is less: 639 ft/s); tests/test_trust.py checks both.
+IC_TRUE_AIRSPEED = _input(
+    "ic/vt-fps",
+    "ft/s",
+    "initial true airspeed",
+    0.0,
+    _MAX_EAS_KTS * KTS_TO_FPS * math.sqrt(RHO_SL_SLUG_FT3 / isa_troposphere(IC_ALTITUDE.bounds[1])[0]),
+)
 IC_ALPHA = _input("ic/alpha-rad", "rad", "initial angle of attack", -30 * _DEG, 30 * _DEG)
 IC_BETA = _input("ic/beta-rad", "rad", "initial sideslip", -30 * _DEG, 30 * _DEG)
 IC_GAMMA = _input("ic/gamma-rad", "rad", "initial flight-path angle", -90 * _DEG, 90 * _DEG)

@@ -218,6 +218,51 @@ def test_a_trim_request_is_validated_when_made():
     assert (request.target, request.rate_of_climb_fpm) == ("throttle", None)
 
 
+def _isa_true_airspeed_fps(calibrated_kts: float, altitude_ft: float) -> float:
+    """A calibrated airspeed as true in the ISA troposphere, with compressibility (the
+    textbook chain, e.g. Anderson's: impact pressure from the calibrated speed at sea level,
+    Mach from it at the altitude's pressure), computed here apart from JSBSim and pyicing."""
+    theta = 1.0 - 6.8756e-6 * altitude_ft  # T / T0
+    delta = theta**5.2559  # p / p0
+    a0_kts = 661.4788
+    qc_over_p0 = (1.0 + 0.2 * (calibrated_kts / a0_kts) ** 2) ** 3.5 - 1.0
+    mach = math.sqrt(5.0 * ((qc_over_p0 / delta + 1.0) ** (2.0 / 7.0) - 1.0))
+    return mach * a0_kts * math.sqrt(theta) * 1.6878099
+
+
+def test_the_true_airspeed_bound_admits_every_altitude_and_speed_the_catalog_does():
+    """ic/vt-fps was bounded at 400 ft/s, refusing Vmo (175 KCAS) above about 19,900 ft. Its
+    bound is now the true airspeed of the catalog's top equivalent (and calibrated) speed,
+    240 kn, at its top altitude, 30,000 ft: 240 kn / sqrt(sigma), sigma = 0.3741 in the ISA
+    tables, is 662 ft/s. JSBSim's own atmosphere must agree, for both speeds."""
+    top_ft, top_kts = P.IC_ALTITUDE.bounds[1], P.IC_EQUIVALENT_AIRSPEED.bounds[1]
+    assert (top_ft, top_kts, P.IC_CALIBRATED_AIRSPEED.bounds[1]) == (30000.0, 240.0, 240.0)
+    bound = P.IC_TRUE_AIRSPEED.bounds[1]
+    assert bound == pytest.approx(240.0 * 1.6878099 / math.sqrt(0.3741), rel=1e-3)
+    model = C208B()
+    model.set(P.IC_ALTITUDE, top_ft)
+    for prop in (P.IC_EQUIVALENT_AIRSPEED, P.IC_CALIBRATED_AIRSPEED):
+        model.set(prop, top_kts)
+        assert model.get(P.IC_TRUE_AIRSPEED) <= bound, prop.name
+    assert model.get(P.IC_TRUE_AIRSPEED) == pytest.approx(_isa_true_airspeed_fps(240.0, top_ft), rel=2e-3)
+    model.set(P.IC_EQUIVALENT_AIRSPEED, top_kts)
+    assert bound - model.get(P.IC_TRUE_AIRSPEED) < 1.0  # and no looser than that
+
+
+@pytest.mark.parametrize("altitude_ft", [22000.0, 25000.0])
+def test_a_trim_at_vmo_high_up_is_no_longer_refused_by_the_speed_bound(altitude_ft):
+    """175 KCAS is 414 ft/s true at 22,000 ft and 435 at 25,000 (the ISA computation above),
+    beyond the old 400 ft/s. Full power does not hold it level there, so the trim is at full
+    power, the flight path solved for; it must trim at the speed asked."""
+    expected_fps = _isa_true_airspeed_fps(175.0, altitude_ft)
+    assert expected_fps > 400.0
+    request = TrimRequest(altitude_ft, 175.0, 8704.0, 0.34, airspeed_type="calibrated", throttle=1.0)
+    result = trim(C208B(), request)
+    assert result.calibrated_airspeed_kts == pytest.approx(175.0, abs=1e-6)
+    assert result.true_airspeed_fps == pytest.approx(expected_fps, rel=2e-3)
+    assert result.max_residual < 1e-7
+
+
 def test_a_trim_result_carries_its_request_and_ice():
     model = C208B()
     Icing.preset("full").apply(model)
