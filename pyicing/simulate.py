@@ -98,7 +98,10 @@ def _frame_from_columns(columns: Mapping) -> pd.DataFrame:
     (refused naming them, rather than by pandas, which names none)."""
     rows = {str(name): len(value) if np.ndim(value) == 1 else None for name, value in columns.items()}
     if None in rows.values() or len(set(rows.values())) > 1:
-        shown = ", ".join(f"{name} {'is not a sequence' if n is None else f'has {n} rows'}" for name, n in rows.items())
+        shown = ", ".join(
+            f"{name} is not a sequence" if n is None else f"{name} has {n} row{'' if n == 1 else 's'}"
+            for name, n in rows.items()
+        )
         raise ValueError(f"inputs: an elevator table's columns are sequences of one length; {shown}")
     return pd.DataFrame(dict(columns))
 
