@@ -31,7 +31,7 @@ from .recursive import (
     identify_recursive,
     simulate_encounter,
 )
-from .result import IdentificationResult, locate
+from .result import IdentificationResult, locate, plain
 from .sensors import GRADES
 from .stall import StallPrediction, predict_stall
 from .turbulence import LEVELS
@@ -39,10 +39,15 @@ from .turbulence import LEVELS
 RECURSIVE_DURATION_SEC = 180.0  # the default encounter: the ramp and 90 s of full ice after it
 
 
-def _seed(text: str) -> str:
-    """A seed as typed (a whole number >= 0); kept as text: a seed is no quantity."""
-    if not text.isdigit():
-        raise argparse.ArgumentTypeError(f"a seed is a whole number >= 0, got {text!r}")
+def seed_text(text: str, maximum: int | None = None) -> str:
+    """A seed option's value as typed (a whole number >= 0, at most ``maximum``); kept as
+    text: a seed is no quantity. The one parser of ``--seed`` (``pyicing identify``,
+    ``pyicing identify-study``); argparse names the option on a bad one. ASCII digits only:
+    ``str.isdigit`` also takes '²', which ``int`` refuses."""
+    whole = text.isascii() and text.isdigit()
+    if not whole or (maximum is not None and int(text) > maximum):
+        allowed = ">= 0" if maximum is None else f"in [0, {maximum}]"
+        raise argparse.ArgumentTypeError(f"a seed is a whole number {allowed}, got {text!r}")
     return text
 
 
@@ -139,7 +144,7 @@ def register(sub) -> None:
     p.add_argument("--sensor-grade", choices=tuple(GRADES), default="research", help="sensors measuring the flight")
     p.add_argument("--noise-free", action="store_true", help="the grade's sample rates without noise or bias")
     p.add_argument(
-        "--seed", type=_seed, default="0", help="seed of the sensors' noise and biases and of the turbulence"
+        "--seed", type=seed_text, default="0", help="seed of the sensors' noise and biases and of the turbulence"
     )
     p.add_argument("--method", choices=METHODS, default="auto", help="estimator (docs/identify.md)")
     p.add_argument(
@@ -153,7 +158,12 @@ def register(sub) -> None:
         help="the equation error evaluates the model at this rate, a divisor of the pitch-rate gyro's "
         "(default: every gyro sample; lower is faster, docs/identify.md)",
     )
-    p.add_argument("--json", action="store_true", help="print the truth and the result as JSON")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print the truth and the result as JSON; a number that is undefined (a time that never came, "
+        "an estimate that could not be made) is null",
+    )
     p.set_defaults(func=_identify)
 
 
@@ -197,7 +207,7 @@ def _identify(args) -> int:
         }
         if stall is not None:
             document["stall"] = stall.as_dict() | {"properties": stall.properties()}
-        print(json.dumps(document, indent=2))
+        print(_json(document))
     else:
         print(format_identification(result, truth))
         if stall is not None:
@@ -247,7 +257,7 @@ def _recursive(args) -> int:
         }
         if stall is not None:
             document["stall"] = stall.as_dict() | {"properties": stall.properties()}
-        print(json.dumps(document, indent=2, default=_json_number))
+        print(_json(document))
     else:
         print(format_recursive(run, detection, duration))
         if stall is not None:
@@ -255,8 +265,12 @@ def _recursive(args) -> int:
     return EXIT_OK
 
 
-def _json_number(value):
-    return None if isinstance(value, float) and not math.isfinite(value) else value
+def _json(document: dict) -> str:
+    """The --json document as ``pyicing trim --json`` prints its own: an undefined number
+    (NaN: the envelope never left, a severity never crossed) is null, and the dump is strict
+    (``allow_nan=False``), so that nothing that is not JSON is printed. ``json.dumps``'s
+    ``default`` is no way to do it: it is never called for a float."""
+    return json.dumps(plain(document), indent=2, allow_nan=False)
 
 
 def _seconds(value: float) -> str:

@@ -26,6 +26,7 @@ option: ``--help``); :func:`register` adds the same as ``pyicing identify-study`
 from __future__ import annotations
 
 import argparse
+import functools
 import math
 import sys
 from collections.abc import Sequence
@@ -36,10 +37,12 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from ..errors import TrimError
-from ..outputs import DEFAULT_DPI, FIGURE_FORMATS, check_output_dir, figure_file_name, write_csv, write_figure
+from ..errors import TrimError, finite
+from ..outputs import DEFAULT_DPI, check_output_dir, figure_file_name, write_csv, write_figure
+from ..studies.commands import add_figure_options
 from ..studies.runner import Study, StudyRun, run_study
-from ..studies.store import Column, finite
+from ..studies.store import Column
+from .commands import seed_text
 from .experiment import simulate_experiment
 from .maneuver import METHODS, SHAPES, Maneuver, identify_maneuver
 from .result import LOCATION_THRESHOLD, locate
@@ -53,6 +56,7 @@ DEFAULT_CASES = 20
 DEFAULT_SEED = 20261215
 DEFAULT_AMPLITUDE_DEG = Maneuver().amplitude_deg
 MAX_SEED = 2**32 - 1
+FIGURE_DPI = 150  # the command's figures, as before (write_figures, from Python, defaults to DEFAULT_DPI)
 
 COLUMNS = (
     Column("case", float),
@@ -195,7 +199,9 @@ def maneuver_of(point: IdentifyPoint, params: dict) -> Maneuver:
 
 
 def identify_point(point: IdentifyPoint, params: dict, context=None) -> dict:
-    """Fly and identify one point; never raises for a physical failure (no trim: ``failed``)."""
+    """Fly and identify one point; never raises for a physical failure (no trim: ``failed``).
+    A bad ``params`` is refused (``ValueError``) before the flight, by the study's own check."""
+    params = parameters(**params)
     out = dict.fromkeys(RESULT_COLUMNS, math.nan)
     out.update(
         case=float(point.case),
@@ -455,13 +461,6 @@ def write_figures(table: pd.DataFrame, out_dir: Path, fmt: str = "png", dpi: flo
 EXIT_INTERRUPTED = 130
 
 
-def _seed_text(text: str) -> str:
-    """A seed as typed (a whole number >= 0); kept as text: a seed is no quantity."""
-    if not text.isdigit() or int(text) > MAX_SEED:
-        raise argparse.ArgumentTypeError(f"a seed is a whole number in [0, {MAX_SEED}], got {text!r}")
-    return text
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The study's options (shared by ``python -m pyicing.identify.study`` and :func:`register`)."""
     parser.add_argument("--cases", type=int, default=DEFAULT_CASES, help="true ice distributions per setting")
@@ -480,14 +479,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--method", choices=METHODS, default="auto", help="estimator (docs/identify.md)")
     parser.add_argument(
-        "--seed", type=_seed_text, default=str(DEFAULT_SEED), help="seed of the true distributions and the flights"
+        "--seed",
+        type=functools.partial(seed_text, maximum=MAX_SEED),
+        default=str(DEFAULT_SEED),
+        help="seed of the true distributions and the flights",
     )
     parser.add_argument("--out", default="out/identify-study", help="the study's store, table and figures")
     parser.add_argument("--fresh", action="store_true", help="set an existing store aside (<out>/set-aside/) first")
     parser.add_argument("--workers", type=int, metavar="N", help="local processes, a count (default: one per core)")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler address (default: a local pool)")
-    parser.add_argument("--format", dest="figure_format", choices=FIGURE_FORMATS, default="png", help="figure format")
-    parser.add_argument("--dpi", type=int, default=150, help="figure resolution, dots per inch")
+    # The studies' own --format and --dpi: a --dpi 0 is refused when parsed (it was taken, and
+    # refused by the figure writer once the whole study had run and its CSVs were written).
+    add_figure_options(parser, dpi=FIGURE_DPI)
 
 
 def register(subparsers) -> None:
