@@ -61,7 +61,7 @@ INITIAL_GAMMA_RAD = 0.0
 # their Jacobian, the unknowns: at every trim `pyicing generate` writes, a residual of
 # TOLERANCE is at most 7e-6 deg of alpha, 4e-7 of elevator command, 2e-6 of power lever and
 # 3e-5 deg of flight-path angle (the iced cases' gamma, through the clean trim's power
-# lever); tests/test_trim.py computes that bound from JSBSim. Two trims of one request, on
+# lever); tests/test_portability.py computes that bound from JSBSim. Two trims of one request, on
 # any two machines, so agree within TRIM_AGREEMENT (degrees, ft/s and control fractions
 # alike), with margin above that bound; any change of the model that matters moves a trim
 # by far more (a severity of 0.01 moves alpha by about 0.008 deg).
@@ -69,7 +69,7 @@ TRIM_AGREEMENT = 1e-4
 # Files hold a trim to WRITTEN_DECIMALS places: rounding moves each residual by at most
 # about 2e-9 (q-dot, through the elevator), 50 times below TOLERANCE, so the file's state
 # is still a trim; and machines whose trims differ in the last bits write the same text,
-# except for a number within 1e-13 of a rounding boundary (about one in 10^4), which the
+# except for a number within 1e-13 of a rounding boundary (about one in 5,000), which the
 # freshness check allows for.
 WRITTEN_DECIMALS = 9
 
