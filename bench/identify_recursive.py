@@ -37,7 +37,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pyicing.icing import Icing
+from pyicing.core.outputs import check_output_dir, write_csv
+from pyicing.core.provenance import provenance
+from pyicing.flight.icing import Icing
 from pyicing.identify.recursive import (
     ALARM_HOLD_SEC,
     ALARM_SEVERITY,
@@ -49,8 +51,6 @@ from pyicing.identify.recursive import (
     simulate_encounter,
 )
 from pyicing.identify.turbulence import LEVELS
-from pyicing.outputs import check_output_dir, write_csv
-from pyicing.provenance import provenance
 
 DETECTION_TARGET_SEC = 60.0
 SPEED_TARGET = 100.0
@@ -149,7 +149,7 @@ def figure(encounter: tuple, clean: tuple | None, path: Path, prov: dict) -> Non
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from pyicing.outputs import write_figure
+    from pyicing.core.outputs import write_figure
 
     panels = 3 if clean is not None else 2
     fig, axes = plt.subplots(panels, 1, figsize=(8.0, 2.6 * panels), constrained_layout=True)

@@ -7,7 +7,7 @@ Prints, with medians over repeats where it says so:
      (target ratio <= 1.2), and the C208B climb's real-time factor (target >= 500);
   2. trim time at 15,000 ft (target median <= 50 ms) and trim success over a grid of
      180 conditions: 500-20,000 ft, 90-160 KCAS, 7,000-8,750 lb, severity 0-1 (target >= 98 %);
-  3. the LTI reference, 700 s at h = 0.01 s: modal recursion (pyicing.lti) vs a plain
+  3. the LTI reference, 700 s at h = 0.01 s: modal recursion (pyicing.paper.lti) vs a plain
      Python loop over numpy (target >= 20x faster), with their largest difference;
   4. parallel efficiency of a 4 x 4 sweep on every core vs one core (target >= 80 %);
   5. the time of an 11 x 11 map of 700 s climbs on every core (target < 2 minutes).
@@ -26,13 +26,13 @@ import jsbsim
 import numpy as np
 from common import dhc6
 
-from pyicing import conditions, lti
-from pyicing.errors import TrimError
-from pyicing.icing import Icing
-from pyicing.lti import WING_AREA_FT2
-from pyicing.model import C208B
+from pyicing.core.errors import TrimError
+from pyicing.flight.icing import Icing
+from pyicing.flight.trim import max_trimmed_lift_coefficient, trim
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions, lti
+from pyicing.paper.lti import WING_AREA_FT2
 from pyicing.studies import grid, run_climb_map
-from pyicing.trim import max_trimmed_lift_coefficient, trim
 
 STEPS_700S = 700 * 120
 

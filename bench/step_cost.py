@@ -16,9 +16,9 @@ import time
 import jsbsim
 from common import dhc6
 
-from pyicing import conditions
-from pyicing.model import C208B
-from pyicing.trim import trim
+from pyicing.flight.trim import trim
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
 
 
 def _c208b() -> jsbsim.FGFDMExec:

@@ -11,10 +11,10 @@ from __future__ import annotations
 
 from common import shipped_model
 
-from pyicing import conditions
-from pyicing import properties as P
-from pyicing.model import C208B
-from pyicing.trim import trim
+from pyicing.flight.trim import trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
 
 
 def pc7() -> None:

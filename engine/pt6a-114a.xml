@@ -129,7 +129,7 @@
        linearization evaluation (JSBSim runs every channel while trimming): the thrust
        follows airspeed and levers within 0.1 s, and the dynamics (time constants of
        0.5 s and more) are integrated at 0.1 s.  JSBSim gives each component the
-       channel's time step when it loads: set dt before loading (pyicing.model does). -->
+       channel's time step when it loads: set dt before loading (pyicing.jsbsim.model does). -->
   <channel name="PT6A-114A powerplant" execrate="12">
 
     <!-- ==================== Levers ==================== -->

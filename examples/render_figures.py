@@ -19,7 +19,7 @@ import nbformat
 from nbclient import NotebookClient
 from nbformat.v4 import new_code_cell
 
-from pyicing.outputs import write_atomic
+from pyicing.core.outputs import write_atomic
 
 EXAMPLES = Path(__file__).resolve().parent
 FIGURES = EXAMPLES.parent / "docs" / "notebooks"

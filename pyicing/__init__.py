@@ -5,7 +5,14 @@ ice, and a thin Python layer that loads it, trims it, linearizes it, flies the m
 of Lampton & Valasek (2007) [1]_ and compares them with the paper. The airplane, ice
 included, is the JSBSim XML; Python sets properties, runs JSBSim and reads it back.
 
-Importing ``pyicing`` loads nothing else: import the module you need.
+The names most work starts from are here, each loaded when first used (importing
+``pyicing`` loads nothing else): :class:`C208B`, :class:`Icing` (with :class:`Ramp` and
+:class:`Boots`), :class:`TrimRequest` and :func:`trim`, :func:`linearize`,
+:func:`longitudinal_modes`, :class:`PilotInput` and :class:`ElevatorTable`,
+:func:`simulate`, and :func:`run_case` with :data:`CASES`. The rest is in the rooms:
+``pyicing.core``, ``pyicing.jsbsim``, ``pyicing.flight``, ``pyicing.paper``,
+``pyicing.performance``, ``pyicing.studies``, ``pyicing.identify``,
+``pyicing.flightgear`` and ``pyicing.cli`` (docs/architecture.md).
 
 Attributes
 ----------
@@ -15,12 +22,12 @@ __version__ : str
 
 See Also
 --------
-pyicing.model : The JSBSim model, with checked property writes.
-pyicing.trim : Trim at one of the paper's conditions or any other.
-pyicing.linearize : Linear models about a trim; :mod:`pyicing.modal` gives their modes.
-pyicing.cases : The paper's maneuvers; :mod:`pyicing.runs` flies any JSBSim script.
+pyicing.jsbsim.model : The JSBSim model, with checked property writes.
+pyicing.flight.trim : Trim at one of the paper's conditions or any other.
+pyicing.flight.linearize : Linear models about a trim; :mod:`pyicing.flight.modal` gives their modes.
+pyicing.paper.cases : The paper's maneuvers; :mod:`pyicing.jsbsim.runs` flies any JSBSim script.
 pyicing.studies : Severity maps and overcontrol envelopes.
-pyicing.report : The reproduction of the paper (``pyicing reproduce``).
+pyicing.paper.report : The reproduction of the paper (``pyicing reproduce``).
 
 References
 ----------
@@ -31,9 +38,42 @@ References
 
 from importlib import metadata
 
-# Read here rather than from pyicing.provenance, which imports jsbsim: importing the
+# Read here rather than from pyicing.core.provenance, which imports jsbsim: importing the
 # package must stay free of that cost.
 try:
     __version__ = metadata.version("pyicing")
 except metadata.PackageNotFoundError:  # a source tree that was never installed
     __version__ = "0+unknown"
+
+# The curated namespace: each name and the module that defines it (its one home). Loaded
+# on first use (PEP 562), so that ``import pyicing`` stays free of JSBSim and SciPy.
+_EXPORTS = {
+    "C208B": "pyicing.jsbsim.model",
+    "Icing": "pyicing.flight.icing",
+    "Ramp": "pyicing.flight.icing",
+    "Boots": "pyicing.flight.icing",
+    "TrimRequest": "pyicing.flight.trim",
+    "trim": "pyicing.flight.trim",
+    "linearize": "pyicing.flight.linearize",
+    "longitudinal_modes": "pyicing.flight.modal",
+    "PilotInput": "pyicing.flight.inputs",
+    "ElevatorTable": "pyicing.flight.inputs",
+    "simulate": "pyicing.flight.simulate",
+    "run_case": "pyicing.paper.cases",
+    "CASES": "pyicing.paper.cases",
+}
+__all__ = ["__version__", *_EXPORTS]
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        from importlib import import_module
+
+        value = getattr(import_module(_EXPORTS[name]), name)
+        globals()[name] = value  # looked up once
+        return value
+    raise AttributeError(f"module 'pyicing' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_EXPORTS})

@@ -14,7 +14,7 @@
   is the weight at loading: the payload stays what was loaded while the fuel burns
   (propulsion/engine[0]/fuel-used-lbs counts what has been burned).
 
-  Constants (their sources are in c208b.xml's mass_balance and pyicing/derivation.py,
+  Constants (their sources are in c208b.xml's mass_balance and pyicing/paper/derivation.py,
   MassModel): empty weight 4900 lb at x = 186.0 in; tanks at x = 203.8 in; leading
   edge of the reference chord at x = 177.6 in; reference chord 64.28 in (5.3566 ft).
 

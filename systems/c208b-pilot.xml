@@ -33,7 +33,7 @@
   <property value="1.0">pilot/input/duration-sec</property>
   <property value="0.0">pilot/input/power-amplitude-norm</property>
 
-  <!-- Replay: an elevator time history written by Python each step (pyicing.cases). -->
+  <!-- Replay: an elevator time history written by Python each step (pyicing.paper.cases). -->
   <property value="0.0">pilot/replay/elevator-deg</property>
 
   <property value="0">pilot/climb/engage</property>

@@ -11,9 +11,9 @@ import pandas as pd
 import pytest
 from lxml import etree
 
-from pyicing import conditions
-from pyicing.model import C208B
-from pyicing.trim import trim
+from pyicing.flight.trim import trim
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
 SHARED = REPO.parent / "shared"
@@ -109,11 +109,11 @@ def committed_trim(case_name: str):
     """The trim the committed files of a case start from: its fresh trim (for the request,
     the ice and what JSBSim reads back) with the unknowns the files hold, read from its
     reset file and script. A flight from it starts where the committed script starts, on
-    any machine; a fresh trim agrees with it only within pyicing.trim.TRIM_AGREEMENT (its
+    any machine; a fresh trim agrees with it only within pyicing.flight.trim.TRIM_AGREEMENT (its
     last bits follow the machine's BLAS kernel)."""
     import dataclasses
 
-    from pyicing.cases import CASES, trim_case
+    from pyicing.paper.cases import CASES, trim_case
 
     c = CASES[case_name]
     reset = etree.parse(str(REPO / "aircraft" / "c208b" / f"{c.reset}.xml"))

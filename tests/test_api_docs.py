@@ -18,9 +18,11 @@ REPO = Path(__file__).resolve().parent.parent
 SOURCE = REPO / "docs" / "api"
 # The public modules the reference must cover (the user-facing API, and the exceptions users catch).
 PUBLIC = (
-    "model", "icing", "trim", "linearize", "modal", "reference", "conditions", "paper",
-    "columns", "inputs", "script_files", "cases", "simulate", "runs",
-    "envelope", "properties", "units", "metrics", "lti", "studies", "report", "errors",
+    "jsbsim.model", "flight.icing", "flight.trim", "flight.linearize", "flight.modal",
+    "paper.reference", "paper.conditions", "paper.numbers", "jsbsim.columns", "flight.inputs",
+    "flight.script_files", "paper.cases", "flight.simulate", "jsbsim.runs", "jsbsim.envelope",
+    "jsbsim.properties", "core.units", "paper.metrics", "paper.lti", "studies", "paper.report",
+    "core.errors",
 )  # fmt: skip
 
 
@@ -82,14 +84,14 @@ def test_the_index_links_every_module_page_and_gives_pyprojects_version(build):
 @pytest.mark.parametrize(
     ("module", "anchor"),
     [
-        ("trim", "pyicing.trim.TrimRequest"),
-        ("trim", "pyicing.trim.trim"),
-        ("model", "pyicing.model.check_write"),
-        ("model", "pyicing.model.C208B.check_write"),
-        ("icing", "pyicing.icing.Icing"),
+        ("flight.trim", "pyicing.flight.trim.TrimRequest"),
+        ("flight.trim", "pyicing.flight.trim.trim"),
+        ("jsbsim.model", "pyicing.jsbsim.model.check_write"),
+        ("jsbsim.model", "pyicing.jsbsim.model.C208B.check_write"),
+        ("flight.icing", "pyicing.flight.icing.Icing"),
         ("studies", "pyicing.studies.run_study"),
-        ("report", "pyicing.report.write_report"),
-        ("errors", "pyicing.errors.PyicingError"),
+        ("paper.report", "pyicing.paper.report.write_report"),
+        ("core.errors", "pyicing.core.errors.PyicingError"),
     ],
 )
 def test_the_api_is_documented_by_name(build, module, anchor):

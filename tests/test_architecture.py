@@ -1,9 +1,10 @@
 """docs/architecture.md's package diagram is the rule the imports follow.
 
 The diagram is read from the page itself (its one home): each row is a layer, top to
-bottom. A module may import from any layer below its own and, within its layer, only
-from a module listed before it; a subpackage (``report/``, ``studies/``, ``lti/``) counts
-as one node, free inside. Imports inside functions count too. Every module of the
+bottom, of modules named by their path in the package (``flight/trim``). A module may
+import from any layer below its own and, within its layer, only from a module listed
+before it; a subpackage written with a trailing slash (``studies/``, ``paper/report/``)
+counts as one node, free inside. Imports inside functions count too. Every module of the
 package must be in the diagram, so a new one is placed, not slipped in.
 """
 
@@ -18,17 +19,46 @@ from conftest import REPO
 PACKAGE = REPO / "pyicing"
 
 
-def _nodes() -> set[str]:
-    """The package's top-level modules and subpackages (what the diagram must place)."""
-    modules = {p.stem for p in PACKAGE.glob("*.py") if p.stem not in ("__init__", "__main__")}
-    packages = {p.name for p in PACKAGE.iterdir() if (p / "__init__.py").is_file()}
-    return modules | packages
+def _module_of(path, package=PACKAGE) -> list[str]:
+    """A file's module as parts below the package (``flight/trim.py``: ["flight", "trim"])."""
+    parts = list(path.relative_to(package).with_suffix("").parts)
+    return parts[:-1] if parts[-1] == "__init__" else parts
+
+
+def _free_packages(package=PACKAGE, text: str | None = None) -> set[str]:
+    """The subpackages the diagram places whole (written with a trailing "/": free inside)."""
+    block = _block(text if text is not None else (REPO / "docs" / "architecture.md").read_text(encoding="utf-8"))
+    tokens = {t for line in block.splitlines() if line and not line[0].isspace() for t in line.split()}
+    return {t.rstrip("/") for t in tokens if t.endswith("/") and (package / t / "__init__.py").is_file()}
+
+
+def _node(parts: list[str], free: set[str]) -> str | None:
+    """The diagram's node of a module: its free subpackage, else its path (``flight/trim``);
+    None for the package itself or a room's ``__init__``."""
+    for n in range(len(parts), 0, -1):
+        if "/".join(parts[:n]) in free:
+            return "/".join(parts[:n])
+    return "/".join(parts) if parts else None
+
+
+def _nodes(package=PACKAGE, free: set[str] | None = None) -> set[str]:
+    """Every module of the package (a free subpackage counts as one): what the diagram must place."""
+    free = _free_packages(package) if free is None else free
+    out = set()
+    for path in package.rglob("*.py"):
+        if path.name in ("__init__.py", "__main__.py") and _node(_module_of(path, package), free) not in free:
+            continue  # a room's __init__ (a docstring) or the package's own
+        out.add(_node(_module_of(path, package), free))
+    return out
+
+
+def _block(text: str) -> str:
+    return text.split("## Packages and modules", 1)[1].split("```", 2)[1]
 
 
 def _layers(text: str, nodes: set[str]) -> list[list[str]]:
-    block = text.split("## Packages and modules", 1)[1].split("```", 2)[1]
     layers = []
-    for line in block.splitlines():
+    for line in _block(text).splitlines():
         if not line or line[0].isspace():
             continue  # a description line ("  |  ...") or blank
         names = []
@@ -41,37 +71,40 @@ def _layers(text: str, nodes: set[str]) -> list[list[str]]:
     return layers
 
 
-def _imports(path, package=PACKAGE) -> set[str]:
-    """The top-level pyicing nodes a file imports (relative or absolute, anywhere in it)."""
-    inside = path.parent != package  # a file of a subpackage: level 1 is the subpackage itself
+def _is_module(parts: list[str], package=PACKAGE) -> bool:
+    path = package.joinpath(*parts) if parts else package
+    return path.with_suffix(".py").is_file() or (path / "__init__.py").is_file()
+
+
+def _imports(path, package=PACKAGE, free: set[str] | None = None) -> set[str]:
+    """The nodes of the package a file imports (relative or absolute, anywhere in it)."""
+    free = _free_packages(package) if free is None else free
+    own = _module_of(path, package)
+    here = own if path.name == "__init__.py" else own[:-1]
     found = set()
     for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        targets = []
         if isinstance(node, ast.ImportFrom):
             if node.level == 0:
                 parts = (node.module or "").split(".")
-                if parts[0] == "pyicing" and len(parts) > 1:
-                    found.add(parts[1])
-                elif parts == ["pyicing"]:
-                    found.update(a.name for a in node.names)
-                continue
-            top_level = (node.level == 1 and not inside) or (node.level == 2 and inside)
-            if not top_level:
-                continue  # inside the same subpackage
-            if node.module:
-                found.add(node.module.split(".")[0])
+                if parts[0] != "pyicing":
+                    continue
+                base = parts[1:]
             else:
-                found.update(a.name for a in node.names)
+                base = here[: len(here) - (node.level - 1)] + (node.module.split(".") if node.module else [])
+            # "from package import name": the module name if it is one, else the package
+            targets = [[*base, a.name] if _is_module([*base, a.name], package) else base for a in node.names]
         elif isinstance(node, ast.Import):
-            for alias in node.names:
-                parts = alias.name.split(".")
-                if parts[0] == "pyicing" and len(parts) > 1:
-                    found.add(parts[1])
+            targets = [a.name.split(".")[1:] for a in node.names if a.name.split(".")[0] == "pyicing"]
+        for parts in targets:
+            target = _node(parts, free)
+            if target is not None and (target in free or (package.joinpath(*parts).with_suffix(".py")).is_file()):
+                found.add(target)
     return found
 
 
-def _own_node(path) -> str:
-    rel = path.relative_to(PACKAGE)
-    return rel.parts[0] if len(rel.parts) > 1 else rel.stem
+def _own_node(path, free: set[str]) -> str | None:
+    return _node(_module_of(path), free)
 
 
 def _layers_of_the_page() -> list[list[str]]:
@@ -86,12 +119,13 @@ def test_the_diagram_places_every_module_once():
 
 def _violations(layers: list[list[str]]) -> list[str]:
     position = {name: (row, col) for row, layer in enumerate(layers) for col, name in enumerate(layer)}
+    free = _free_packages()
     bad = []
     for path in sorted(PACKAGE.rglob("*.py")):
-        own = _own_node(path)
-        if own in ("__init__", "__main__") or own not in position:
-            continue
-        for target in sorted(_imports(path) - {own, "__version__"}):
+        own = _own_node(path, free)
+        if own not in position:
+            continue  # the package's __init__ and __main__, a room's __init__
+        for target in sorted(_imports(path, free=free) - {own}):
             if target not in position:
                 continue  # a name imported from the package itself (e.g. __version__)
             (r_own, c_own), (r_target, c_target) = position[own], position[target]
@@ -108,21 +142,28 @@ def test_imports_only_point_down():
 def test_the_check_can_fail():
     """The same check on the diagram turned upside down finds the imports that point down."""
     flipped = list(reversed(_layers_of_the_page()))
-    assert any(re.search(r"imports (model|units|properties) ", v) for v in _violations(flipped))
+    assert any(re.search(r"imports (jsbsim/model|core/units|jsbsim/properties) ", v) for v in _violations(flipped))
 
 
 @pytest.mark.parametrize(
-    ("source", "expected"),
+    ("where", "source", "expected"),
     [
-        ("from .model import C208B\n", {"model"}),
-        ("from . import properties as P\n", {"properties"}),
-        ("from pyicing.trim import trim\n", {"trim"}),
-        ("def f():\n    from .lint import require_clean\n", {"lint"}),
+        ("flight/probe.py", "from ..jsbsim.model import C208B\n", {"jsbsim/model"}),
+        ("flight/probe.py", "from ..jsbsim import properties as P\n", {"jsbsim/properties"}),
+        ("flight/probe.py", "from .trim import trim\n", {"flight/trim"}),
+        ("flight/probe.py", "from pyicing.flight.trim import trim\n", {"flight/trim"}),
+        ("flight/probe.py", "def f():\n    from ..jsbsim.lint import require_clean\n", {"jsbsim/lint"}),
+        ("flight/probe.py", "from ..studies.store import Store\n", {"studies"}),
+        ("studies/probe.py", "from .store import Store\n", {"studies"}),
     ],
 )
-def test_imports_are_read_in_every_form(tmp_path, source, expected):
+def test_imports_are_read_in_every_form(tmp_path, where, source, expected):
     package = tmp_path / "pyicing"
-    package.mkdir()
-    probe = package / "probe.py"
+    for folder in ("flight", "jsbsim", "studies"):
+        (package / folder).mkdir(parents=True)
+        (package / folder / "__init__.py").write_text("", encoding="utf-8")
+    for module in ("flight/trim.py", "jsbsim/model.py", "jsbsim/lint.py", "jsbsim/properties.py", "studies/store.py"):
+        (package / module).write_text("", encoding="utf-8")
+    probe = package / where
     probe.write_text(source, encoding="utf-8")
-    assert _imports(probe, package) == expected
+    assert _imports(probe, package, free={"studies"}) == expected

@@ -1,4 +1,4 @@
-"""The paper's maneuvers as JSBSim scripts and Python runs (pyicing.cases)."""
+"""The paper's maneuvers as JSBSim scripts and Python runs (pyicing.paper.cases)."""
 
 from __future__ import annotations
 
@@ -11,14 +11,14 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
-from pyicing import conditions, lti
-from pyicing.cases import CASES, case_files, run_case
-from pyicing.errors import DivergenceError, UnknownPropertyError
-from pyicing.generate import trim_text_difference
-from pyicing.inputs import PilotInput
-from pyicing.model import C208B
-from pyicing.runs import run_script
-from pyicing.trim import trim
+from pyicing.core.errors import DivergenceError, UnknownPropertyError
+from pyicing.flight.inputs import PilotInput
+from pyicing.flight.trim import trim
+from pyicing.jsbsim.model import C208B
+from pyicing.jsbsim.runs import run_script
+from pyicing.paper import conditions, lti
+from pyicing.paper.cases import CASES, case_files, run_case
+from pyicing.paper.generate import trim_text_difference
 
 G = 32.174
 
@@ -32,7 +32,7 @@ def runs():
 def test_committed_case_files_hold_the_current_trim(name):
     """Regenerate with `pyicing generate`. The trim's last bits follow the machine's BLAS
     kernel, so the committed numbers are held to the trim computed here within what the
-    trim guarantees (pyicing.trim.TRIM_AGREEMENT), the text between them to the letter."""
+    trim guarantees (pyicing.flight.trim.TRIM_AGREEMENT), the text between them to the letter."""
     for rel, text in case_files(CASES[name]).items():
         difference = trim_text_difference((REPO / rel).read_text(encoding="utf-8"), text)
         assert difference is None, f"{rel} is stale: {difference}"

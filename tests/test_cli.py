@@ -12,18 +12,18 @@ import pytest
 from conftest import REPO
 from lxml import etree
 
-from pyicing import conditions
-from pyicing import properties as P
-from pyicing.cli import main
-from pyicing.icing import Icing
-from pyicing.linearize import linearize
-from pyicing.modal import longitudinal_modes
-from pyicing.model import C208B
-from pyicing.provenance import model_sha256
-from pyicing.script_files import trimmed
-from pyicing.trim import TRIM_AGREEMENT, WRITTEN_DECIMALS, trim
+from pyicing.cli.main import main
+from pyicing.core.provenance import model_sha256
+from pyicing.flight.icing import Icing
+from pyicing.flight.linearize import linearize
+from pyicing.flight.modal import longitudinal_modes
+from pyicing.flight.script_files import trimmed
+from pyicing.flight.trim import TRIM_AGREEMENT, WRITTEN_DECIMALS, trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
 
-# The paper's numbers, read here with tomllib alone (not through pyicing.paper).
+# The paper's numbers, read here with tomllib alone (not through pyicing.paper.numbers).
 PAPER = tomllib.loads((REPO / "pyicing" / "data" / "paper_reference.toml").read_text(encoding="utf-8"))
 # The JSON documents' names of the API's fields that do not carry their unit.
 RENAMED = {"cg_fraction": "cg_fraction_mac", "throttle": "throttle_norm", "max_residual": "max_scaled_residual"}

@@ -14,7 +14,7 @@ The rule:
   control's travel 0..1; -mac: a fraction of the mean aerodynamic chord; -severity and
   -severities: the paper's ice severity eta, 0..1). Conversely, an option whose name ends
   with a unit takes a number;
-* an old spelling (``pyicing.cli.OLD_SPELLINGS``) is hidden from the help, parses to what
+* an old spelling (``pyicing.cli.main.OLD_SPELLINGS``) is hidden from the help, parses to what
   the new one does, and says its new name on stderr in one line once the command has run
   (not after a usage error, which stays the one line).
 """
@@ -27,7 +27,7 @@ import re
 
 import pytest
 
-from pyicing.cli import OLD_SPELLINGS, build_parser, main
+from pyicing.cli.main import OLD_SPELLINGS, build_parser, main
 
 UNIT_SUFFIXES = ("sec", "ft", "kts", "deg", "fpm", "lbs", "hz", "dpi", "norm", "mac", "severity", "severities")
 COUNTS = frozenset({"--wing-steps", "--tail-steps", "--workers", "--cases"})

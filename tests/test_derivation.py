@@ -1,4 +1,4 @@
-"""The XML's longitudinal numbers are the derivation's (pyicing/derivation.py), and the
+"""The XML's longitudinal numbers are the derivation's (pyicing/paper/derivation.py), and the
 derivation is consistent with the paper where the paper gives an independent figure."""
 
 from __future__ import annotations
@@ -9,10 +9,10 @@ import pytest
 from conftest import REPO
 from lxml import etree
 
-from pyicing import conditions
-from pyicing.derivation import Geometry, adopt, appendix_conditions, empty_inertias, implied_derivatives
-from pyicing.model import C208B
-from pyicing.trim import trim
+from pyicing.flight.trim import trim
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
+from pyicing.paper.derivation import Geometry, adopt, appendix_conditions, empty_inertias, implied_derivatives
 
 AIRCRAFT = REPO / "aircraft" / "c208b" / "c208b.xml"
 
@@ -106,9 +106,9 @@ def test_xml_drag_terms_are_the_derivations(xml, adopted):
 
 
 def test_xml_pod_drag_is_the_buildup(xml):
-    """The cargo pod's zero-lift drag in the XML is pyicing.pod's buildup, to its printed
+    """The cargo pod's zero-lift drag in the XML is pyicing.paper.pod's buildup, to its printed
     five decimals (tests/test_pod.py checks the buildup's formulas)."""
-    from pyicing.pod import pod_drag
+    from pyicing.paper.pod import pod_drag
 
     (cd0_pod,) = _values(xml, "aero/coefficient/CD0_pod_wf")
     assert cd0_pod == pytest.approx(round(pod_drag().delta_cd0, 5), abs=1e-12)

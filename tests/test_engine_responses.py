@@ -21,7 +21,7 @@ import pathlib
 import numpy as np
 import pytest
 
-from pyicing.units import RHO_SL_SLUG_FT3
+from pyicing.core.units import RHO_SL_SLUG_FT3
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
 SCRIPT = REPO / "tools" / "engine_responses.py"

@@ -8,14 +8,14 @@ import xml.etree.ElementTree as ElementTree
 
 import pytest
 
-from pyicing import conditions
-from pyicing import properties as P
-from pyicing.envelope import LIMITS, STATUSES, EnvelopeMonitor, worse
-from pyicing.errors import EnvelopeError
-from pyicing.icing import Icing
-from pyicing.inputs import SHAPES
-from pyicing.model import C208B
-from pyicing.trim import trim
+from pyicing.core.errors import EnvelopeError
+from pyicing.flight.icing import Icing
+from pyicing.flight.inputs import SHAPES
+from pyicing.flight.trim import trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.envelope import LIMITS, STATUSES, EnvelopeMonitor, worse
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
 
 XML = pathlib.Path(__file__).resolve().parent.parent / "aircraft" / "c208b" / "c208b.xml"
 

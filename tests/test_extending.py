@@ -17,16 +17,16 @@ import pytest
 from conftest import REPO
 from lxml import etree
 
-from pyicing import conditions
-from pyicing.cases import Case, case_files
-from pyicing.icing import Icing
-from pyicing.inputs import PilotInput
-from pyicing.model import C208B
-from pyicing.paper import paper
-from pyicing.runs import run_script
+from pyicing.flight.icing import Icing
+from pyicing.flight.inputs import PilotInput
+from pyicing.flight.trim import TrimRequest, trim
+from pyicing.jsbsim.model import C208B
+from pyicing.jsbsim.runs import run_script
+from pyicing.paper import conditions
+from pyicing.paper.cases import Case, case_files
+from pyicing.paper.numbers import paper
 from pyicing.studies.runner import Study, run_study
 from pyicing.studies.store import Column
-from pyicing.trim import TrimRequest, trim
 
 pytestmark = pytest.mark.slow
 
@@ -39,7 +39,7 @@ def _root_copy(tmp_path):
 
 
 def test_a_new_maneuver_is_one_case_definition(tmp_path):
-    """'add a maneuver': a Case in pyicing/cases.py, whose files pyicing generate writes.
+    """'add a maneuver': a Case in pyicing/paper/cases.py, whose files pyicing generate writes.
     Here a 20 s half-iced doublet, defined in the test, written into a copy of the root by
     the same case_files the generator uses, and flown from its script alone."""
     maneuver = Case(

@@ -21,12 +21,13 @@ from matplotlib.collections import QuadMesh
 from matplotlib.figure import Figure
 from PIL import Image
 
-from pyicing.cases import CASES
-from pyicing.errors import OutputError
-from pyicing.metrics import INITIAL_WINDOW_SEC
-from pyicing.outputs import DEFAULT_DPI, FIGURE_FORMATS, write_figure
-from pyicing.paper import paper
-from pyicing.report.figures import BOUND_LABEL, FIGURES, PAPER_LABEL, ZOOM_SEC, figure, figure_file, write_figures
+from pyicing.core.errors import OutputError
+from pyicing.core.outputs import DEFAULT_DPI, FIGURE_FORMATS, write_figure
+from pyicing.core.units import COUNTS_PER_UNIT_CD, FPS_TO_FPM
+from pyicing.paper.cases import CASES
+from pyicing.paper.metrics import INITIAL_WINDOW_SEC
+from pyicing.paper.numbers import paper
+from pyicing.paper.report.figures import BOUND_LABEL, FIGURES, PAPER_LABEL, ZOOM_SEC, figure, figure_file, write_figures
 from pyicing.studies.plots import (
     MAP_PANELS,
     STATUS_MARKS,
@@ -37,7 +38,6 @@ from pyicing.studies.plots import (
     write_maps,
 )
 from pyicing.studies.plots import PAPER_LABEL as MAP_PAPER_LABEL
-from pyicing.units import COUNTS_PER_UNIT_CD, FPS_TO_FPM
 
 REF = paper()
 REPO = Path(__file__).resolve().parent.parent
@@ -256,8 +256,8 @@ def test_figure_draws_into_a_given_figure(results):
 
 @pytest.mark.slow
 def test_case3_figure_from_short_real_runs():
-    from pyicing import lti
-    from pyicing.cases import run_case
+    from pyicing.paper import lti
+    from pyicing.paper.cases import run_case
 
     end = ZOOM_SEC
     results = {"jsbsim": {}, "lti": {}}
@@ -432,7 +432,7 @@ def test_a_papers_case_outside_the_map_is_left_out():
 
 @pytest.mark.slow
 def test_study_commands_write_the_format_and_dpi_asked(tmp_path):
-    from pyicing.cli import main
+    from pyicing.cli.main import main
 
     sweep = tmp_path / "sweep"
     common = ["--workers", "1", "--format", "svg", "--dpi", "50"]
@@ -540,9 +540,9 @@ def test_no_backend_is_selected(tmp_path):
     code = (
         "import matplotlib\n"
         "before = matplotlib.get_backend()\n"
-        "import pyicing.report.figures, pyicing.studies.plots, pyicing.studies.commands\n"
+        "import pyicing.paper.report.figures, pyicing.studies.plots, pyicing.studies.commands\n"
         "from matplotlib.figure import Figure\n"
-        "from pyicing.outputs import write_figure\n"
+        "from pyicing.core.outputs import write_figure\n"
         "fig = Figure()\n"
         "fig.subplots().plot([0, 1])\n"
         "for fmt in ('png', 'svg', 'pdf'):\n"

@@ -40,14 +40,14 @@ import pytest
 from conftest import REPO
 from PIL import Image  # matplotlib's dependency
 
-from pyicing import properties as P
-from pyicing.errors import OutputError
+from pyicing.core.errors import OutputError
+from pyicing.flight.icing import Icing
+from pyicing.flight.trim import TrimRequest, trim
 from pyicing.flightgear import assemble, default_start, fgfs_command, register
 from pyicing.flightgear.bindings import ENGINE_CONTROLS, ENGINE_INSTRUMENTS, FLIGHT_CONTROLS
 from pyicing.flightgear.telnet import PropertyClient
-from pyicing.icing import Icing
-from pyicing.model import C208B
-from pyicing.trim import TrimRequest, trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
 
 FGFS = Path("/usr/games/fgfs")  # FlightGear's standard Debian install
 FG_ROOT = Path("/usr/share/games/flightgear")

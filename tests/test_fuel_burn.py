@@ -8,14 +8,14 @@ import pytest
 from conftest import REPO, committed_trim
 from lxml import etree
 
-from pyicing import conditions
-from pyicing import properties as P
-from pyicing.cases import CASES
-from pyicing.linearize import linearize
-from pyicing.model import C208B
-from pyicing.trim import trim
+from pyicing.flight.linearize import linearize
+from pyicing.flight.trim import trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
+from pyicing.paper.cases import CASES
 
-DT_SEC = 1.0 / 120.0  # the model's time step (pyicing.model)
+DT_SEC = 1.0 / 120.0  # the model's time step (pyicing.jsbsim.model)
 
 
 def _fly(model: C208B, seconds: float) -> dict[str, np.ndarray]:
@@ -116,11 +116,11 @@ def test_the_paper_cases_hold_the_weight():
 
 
 def test_simulate_burns_from_a_trim_and_holds_a_case():
-    """pyicing.simulate: free flight from a trim burns (the model's default), a paper case holds
+    """pyicing.flight.simulate: free flight from a trim burns (the model's default), a paper case holds
     the weight, and fuel_burn= says otherwise for either; the choice is in the attrs."""
-    from pyicing.inputs import PilotInput
-    from pyicing.simulate import simulate
-    from pyicing.trim import TrimRequest
+    from pyicing.flight.inputs import PilotInput
+    from pyicing.flight.simulate import simulate
+    from pyicing.flight.trim import TrimRequest
 
     fc1 = TrimRequest.from_condition("FC1")
     singlet = PilotInput("singlet", -1.0, 1.0, 1.0)

@@ -1,4 +1,4 @@
-"""Generated files (pyicing.generate): the icing system from its template and Table 1."""
+"""Generated files (pyicing.paper.generate): the icing system from its template and Table 1."""
 
 from __future__ import annotations
 
@@ -12,10 +12,17 @@ import pytest
 from conftest import REPO
 from lxml import etree
 
-from pyicing import generate
-from pyicing.errors import OutputError
-from pyicing.generate import F_ICE_NAMES, ICING_SYSTEM, generated_files, icing_system_text, stale_files, write_files
-from pyicing.paper import parse_paper, reference_text
+from pyicing.core.errors import OutputError
+from pyicing.paper import generate
+from pyicing.paper.generate import (
+    F_ICE_NAMES,
+    ICING_SYSTEM,
+    generated_files,
+    icing_system_text,
+    stale_files,
+    write_files,
+)
+from pyicing.paper.numbers import parse_paper, reference_text
 
 
 def _with_table1_value(text: str, name: str, value: float) -> str:
@@ -48,7 +55,7 @@ def root_copy(tmp_path: Path) -> Path:
 
 
 def test_committed_icing_system_is_what_the_generator_writes():
-    """Regenerate with `pyicing generate` (or pyicing.generate.write_files())."""
+    """Regenerate with `pyicing generate` (or pyicing.paper.generate.write_files())."""
     assert (REPO / ICING_SYSTEM).read_bytes() == icing_system_text().encode("utf-8")
     assert stale_files(REPO, only=[ICING_SYSTEM]) == []
 

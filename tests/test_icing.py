@@ -13,15 +13,15 @@ import pytest
 from conftest import DOUBLET_SCRIPT, REPO, assert_identical, run_script
 from lxml import etree
 
-from pyicing import conditions
-from pyicing import properties as P
-from pyicing.errors import TrimError, UnknownPropertyError
-from pyicing.formatting import derivative_value, format_trim_change
-from pyicing.icing import Boots, Icing, Ramp
-from pyicing.linearize import linearize
-from pyicing.model import C208B
-from pyicing.paper import paper
-from pyicing.trim import trim
+from pyicing.cli.formatting import derivative_value, format_trim_change
+from pyicing.core.errors import TrimError, UnknownPropertyError
+from pyicing.flight.icing import Boots, Icing, Ramp
+from pyicing.flight.linearize import linearize
+from pyicing.flight.trim import trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
+from pyicing.paper.numbers import paper
 
 F_ICE = {"Z_alpha": -0.10, "Z_q": -0.014, "Z_de": -0.095, "M_alpha": -0.099, "M_q": -0.035, "M_de": -0.10}
 ENTRIES = {

@@ -16,10 +16,10 @@ import pandas as pd
 import pytest
 import test_cli_help as cli_rule
 
-from pyicing import properties as P
-from pyicing.cli import Parser
-from pyicing.cli import main as cli_main
-from pyicing.errors import ReadOnlyPropertyError
+from pyicing.cli.main import Parser
+from pyicing.cli.main import main as cli_main
+from pyicing.core.errors import ReadOnlyPropertyError
+from pyicing.flight.inputs import input_history_table
 from pyicing.identify import (
     GRADES,
     MAX_RECORD_SEC,
@@ -37,8 +37,8 @@ from pyicing.identify.flight import SENSED_COLUMNS, check_rate
 from pyicing.identify.result import IdentificationResult
 from pyicing.identify.sensors import RESEARCH
 from pyicing.identify.turbulence import RANDOM_SEED, SEVERITY, TURB_TYPE, WINDSPEED_20FT, Turbulence
-from pyicing.inputs import input_history_table
-from pyicing.model import C208B
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
 
 # --- the maneuver ---------------------------------------------------------------------
 
@@ -361,7 +361,7 @@ def test_the_command_refuses_a_bad_seed_in_one_line(capsys):
 def test_both_seed_options_refuse_a_bad_seed_naming_the_option(capsys, command, seed):
     """'pyicing identify --seed ²' said "invalid literal for int() with base 10" after the
     flight had started, naming no option; both commands now parse --seed with one parser."""
-    from pyicing.cli import build_parser
+    from pyicing.cli.main import build_parser
 
     with pytest.raises(SystemExit) as stop:
         build_parser().parse_args([command, "--seed", seed])

@@ -13,17 +13,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pyicing.cli import main
-from pyicing.icing import Icing, Ramp
+from pyicing.cli.main import main
+from pyicing.flight.icing import Icing, Ramp
+from pyicing.flight.inputs import ElevatorTable
 from pyicing.identify import identify_recursive, simulate_encounter
-from pyicing.identify.recursive import (
-    MAX_IDENTIFIABLE_SIGMA,
-    MIN_RECORD_SEC,
-    Tuning,
-    alarm_time,
-    crossing_time,
-)
-from pyicing.inputs import ElevatorTable
+from pyicing.identify.recursive import MAX_IDENTIFIABLE_SIGMA, MIN_RECORD_SEC, Tuning, alarm_time, crossing_time
 
 # The noise-free target: the true severities within 0.02.
 NOISE_FREE_TOLERANCE = 0.02

@@ -1,9 +1,9 @@
 """The pilot-facing stall predictions (pyicing.identify.stall): the XML's own stall angles at
-the estimate and its interval, the stall speed of pyicing.performance, monotone in the ice,
+the estimate and its interval, the stall speed of pyicing.performance.measure, monotone in the ice,
 and their display properties.
 
 Expected values come from JSBSim (a model given the ice, its properties read back) or from
-pyicing.performance.stall_speed, never from numbers written here: the lead changes the
+pyicing.performance.measure.stall_speed, never from numbers written here: the lead changes the
 airplane's drag and propeller meanwhile.
 """
 
@@ -15,12 +15,12 @@ from dataclasses import asdict
 
 import pytest
 
-from pyicing import properties as P
-from pyicing.icing import Icing
+from pyicing.flight.icing import Icing
 from pyicing.identify import IDENTIFICATION_CONDITION, IdentificationResult, SurfaceEstimate, predict_stall
 from pyicing.identify.stall import PROPERTIES, TAIL_ALPHA_STALL, WING_ALPHA_STALL, publish, stall_angles_deg
-from pyicing.model import C208B
-from pyicing.performance import STALL_TOLERANCE_KTS, stall_speed
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.performance.measure import STALL_TOLERANCE_KTS, stall_speed
 
 C = IDENTIFICATION_CONDITION
 

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pyicing.errors import StoreError
+from pyicing.core.errors import StoreError
 from pyicing.identify import identify_maneuver, locate, simulate_experiment
 from pyicing.identify.study import (
     COLUMNS,
@@ -89,7 +89,7 @@ def test_a_bad_figure_option_is_refused_before_any_work(tmp_path, monkeypatch, c
     """'identify-study --dpi 0' ran the whole study, wrote the store and both CSVs, then
     failed on the dpi; every command writing figures now refuses it when parsing (exit 2,
     one line naming the option), before a point is run or a folder made."""
-    from pyicing.cli import main
+    from pyicing.cli.main import main
     from pyicing.identify import study as study_module
 
     def no_study(*args, **kwargs):
@@ -178,7 +178,7 @@ def test_a_point_called_directly_checks_its_parameters_as_the_study_does(monkeyp
 
 
 def test_a_point_that_cannot_be_trimmed_is_recorded_as_failed(monkeypatch):
-    from pyicing.errors import TrimError
+    from pyicing.core.errors import TrimError
     from pyicing.identify import study as study_module
 
     def no_trim(*args, **kwargs):

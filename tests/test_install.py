@@ -55,11 +55,11 @@ def test_installed_package_loads_trims_and_linearizes(installed, tmp_path):
     code = (
         "import sys; sys.path.insert(0, sys.argv[1])\n"
         "import pyicing, pathlib\n"
-        "from pyicing.paths import jsbsim_root\n"
-        "from pyicing.model import C208B\n"
-        "from pyicing.trim import trim\n"
-        "from pyicing.linearize import linearize\n"
-        "from pyicing import conditions\n"
+        "from pyicing.core.paths import jsbsim_root\n"
+        "from pyicing.jsbsim.model import C208B\n"
+        "from pyicing.flight.trim import trim\n"
+        "from pyicing.flight.linearize import linearize\n"
+        "from pyicing.paper import conditions\n"
         "assert pathlib.Path(pyicing.__file__).is_relative_to(sys.argv[1]), pyicing.__file__\n"
         "root = jsbsim_root()\n"
         "assert root == pathlib.Path(sys.argv[1]).resolve() / 'pyicing' / 'jsbsim_root', root\n"
@@ -85,7 +85,7 @@ def test_installed_run_writes_a_fresh_csv_from_an_empty_directory(installed, tmp
     stale.write_text("Time,altitude_ft\n0,1\n", encoding="utf-8")
     code = (
         "import sys; sys.path.insert(0, sys.argv[1])\n"
-        "from pyicing.cli import main\n"
+        "from pyicing.cli.main import main\n"
         "sys.exit(main(['run', 'case1-iced', '--out', 'out']))\n"
     )
     proc = subprocess.run(

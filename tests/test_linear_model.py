@@ -13,13 +13,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pyicing import conditions
-from pyicing.linearize import linearize, linearize_lateral
-from pyicing.modal import lateral_modes, longitudinal_modes
-from pyicing.model import C208B
-from pyicing.paper import paper
-from pyicing.reference import paper_linear_model
-from pyicing.trim import trim
+from pyicing.flight.linearize import linearize, linearize_lateral
+from pyicing.flight.modal import lateral_modes, longitudinal_modes
+from pyicing.flight.trim import trim
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
+from pyicing.paper.numbers import paper
+from pyicing.paper.reference import paper_linear_model
 
 CONDITIONS = ("FC1", "FC2")
 

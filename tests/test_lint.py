@@ -17,11 +17,11 @@ import pandas as pd
 import pytest
 from conftest import DOUBLET_SCRIPT, REPO
 
-from pyicing import lint
-from pyicing.errors import OutOfBoundsError, PyicingError
-from pyicing.lint import Problem, lint_script
-from pyicing.model import C208B
-from pyicing.paths import jsbsim_root
+from pyicing.core.errors import OutOfBoundsError, PyicingError
+from pyicing.core.paths import jsbsim_root
+from pyicing.jsbsim import lint
+from pyicing.jsbsim.lint import Problem, lint_script
+from pyicing.jsbsim.model import C208B
 
 SCRIPTS = sorted((REPO / "scripts").glob("*.xml"))
 DOUBLET_TEXT = (REPO / DOUBLET_SCRIPT).read_text(encoding="utf-8")

@@ -1,4 +1,4 @@
-"""The LTI reference (the paper's method, pyicing/lti/)."""
+"""The LTI reference (the paper's method, pyicing/paper/lti/)."""
 
 from __future__ import annotations
 
@@ -9,15 +9,15 @@ import pytest
 from scipy.integrate import quad_vec
 from scipy.linalg import expm
 
-from pyicing import conditions, lti
-from pyicing.cases import CASES, run_case
-from pyicing.icing import Icing
-from pyicing.inputs import PilotInput
-from pyicing.linearize import linearize
-from pyicing.modal import longitudinal_modes
-from pyicing.model import C208B
-from pyicing.reference import paper_linear_model
-from pyicing.trim import trim
+from pyicing.flight.icing import Icing
+from pyicing.flight.inputs import PilotInput
+from pyicing.flight.linearize import linearize
+from pyicing.flight.modal import longitudinal_modes
+from pyicing.flight.trim import trim
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions, lti
+from pyicing.paper.cases import CASES, run_case
+from pyicing.paper.reference import paper_linear_model
 
 
 def test_discretization_matches_eq_14_and_15_computed_independently():
@@ -109,7 +109,7 @@ def test_singlet_phugoid_response_agrees_with_the_lti(singlet):
 
 
 def test_open_loop_modal_simulation_equals_the_plain_recursion():
-    """pyicing.lti.simulate_open_loop against the recursion of Eq. (13) written out."""
+    """pyicing.paper.lti.simulate_open_loop against the recursion of Eq. (13) written out."""
     cond = lti.table3_condition()
     h = 0.01
     inputs = np.zeros((3000, 2))  # elevator (rad) and power lever

@@ -10,10 +10,10 @@ import pytest
 from conftest import REPO, XSD_DIR
 from lxml import etree
 
-from pyicing import properties as P
-from pyicing.derivation import MassModel
-from pyicing.errors import LoadingError, UnknownPropertyError
-from pyicing.model import C208B
+from pyicing.core.errors import LoadingError, UnknownPropertyError
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.paper.derivation import MassModel
 
 OUR_XML = sorted(
     [
@@ -109,7 +109,7 @@ def test_impossible_loading_raises_and_changes_nothing(model, weight, cg):
 def test_iyy_at_fc1_loading_is_the_appendix_implied_value(model):
     # The derivation's target, Iyy = m Z_de l_H / M_de averaged over FC1 and FC2,
     # recomputed here from the paper's B matrices (independent of the XML).
-    from pyicing.derivation import Geometry, appendix_conditions
+    from pyicing.paper.derivation import Geometry, appendix_conditions
 
     geo = Geometry()
     values = []

@@ -108,7 +108,12 @@ def test_every_module_imports_without_dask_and_keeps_the_matplotlib_backend():
     assert seen["dask"] == []
     # The walk reached the package's layers, subpackages included (a walk that found
     # nothing would pass the checks above).
-    for module in ("pyicing.model", "pyicing.cli", "pyicing.studies.runner", "pyicing.report.figures"):
+    for module in (
+        "pyicing.jsbsim.model",
+        "pyicing.cli.main",
+        "pyicing.studies.runner",
+        "pyicing.paper.report.figures",
+    ):
         assert module in seen["modules"], seen["modules"]
 
 
@@ -116,7 +121,7 @@ def test_a_dask_scheduler_without_dask_fails_in_one_line_before_any_work(tmp_pat
     out = tmp_path / "out"
     code = NO_DASK + textwrap.dedent(
         """
-        from pyicing.cli import main
+        from pyicing.cli.main import main
         from pyicing.studies import grid, run_climb_map
         try:
             run_climb_map(grid(1, 1), sys.argv[1], scheduler="tcp://127.0.0.1:9")
@@ -127,7 +132,7 @@ def test_a_dask_scheduler_without_dask_fails_in_one_line_before_any_work(tmp_pat
         """
     )
     done = _python(code, str(out), timeout=60)
-    assert done.returncode == 2, done.stderr  # a usage error (pyicing.errors.EXIT_USAGE)
+    assert done.returncode == 2, done.stderr  # a usage error (pyicing.core.errors.EXIT_USAGE)
     assert "pip install 'pyicing[dask]'" in done.stdout  # the Python call's ValueError
     assert "Traceback" not in done.stderr
     lines = done.stderr.splitlines()
@@ -275,3 +280,17 @@ def test_changelog_has_an_unreleased_section_and_one_for_this_version():
     headings = [line for line in text.splitlines() if line.startswith("## ")]
     assert headings[0] == "## Unreleased"
     assert any(h.startswith(f"## {PROJECT['version']} ") for h in headings), headings
+
+
+def test_the_curated_namespace_is_each_names_own_definition():
+    """`from pyicing import trim` is pyicing.flight.trim.trim itself (one home, no copy), and
+    the namespace lists only what it can give."""
+    import importlib
+
+    import pyicing
+
+    for name, module in pyicing._EXPORTS.items():
+        assert getattr(pyicing, name) is getattr(importlib.import_module(module), name), name
+        assert name in dir(pyicing) and name in pyicing.__all__
+    with pytest.raises(AttributeError, match="no attribute 'tirm'"):
+        _ = pyicing.tirm

@@ -1,6 +1,6 @@
 """The model against the 208B's published performance (cargo version with pod, 8750 lb, ISA).
 
-Each figure is measured on the JSBSim model through trims (pyicing.performance) and
+Each figure is measured on the JSBSim model through trims (pyicing.performance.measure) and
 compared with the published value of pyicing/data/poh_reference.toml, within a tolerance
 built from the publication's rounding and the conditions the model cannot reproduce
 exactly (each tolerance's parts are written beside it). A figure the model misses today is
@@ -16,12 +16,12 @@ import math
 
 import pytest
 
-from pyicing import performance as perf
-from pyicing import properties as P
-from pyicing.errors import TrimError
-from pyicing.icing import Icing
-from pyicing.model import C208B
-from pyicing.trim import trim
+from pyicing.core.errors import TrimError
+from pyicing.flight.icing import Icing
+from pyicing.flight.trim import trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.performance import measure as perf
 
 POH = perf.poh()
 

@@ -36,7 +36,7 @@ def _cost(fit, efficiency: float, p_ref_hp: float) -> float:
 
 
 def test_the_committed_constants_are_the_fits_optimum(fit):
-    from pyicing.model import C208B
+    from pyicing.jsbsim.model import C208B
 
     model = C208B()
     efficiency = model.get("powerplant/param/installed-efficiency")

@@ -1,10 +1,10 @@
-"""The cargo pod's drag buildup (pyicing/pod.py) against the textbook formulas' known values."""
+"""The cargo pod's drag buildup (pyicing/paper/pod.py) against the textbook formulas' known values."""
 
 from __future__ import annotations
 
 import pytest
 
-from pyicing import pod
+from pyicing.paper import pod
 
 
 def test_skin_friction_is_the_prandtl_schlichting_value():
@@ -40,7 +40,7 @@ def test_the_pod_is_tens_of_counts():
 
 
 def test_pyicing_derive_prints_the_buildup(capsys):
-    from pyicing.cli import main
+    from pyicing.cli.main import main
 
     assert main(["derive"]) == 0
     out = capsys.readouterr().out

@@ -2,7 +2,7 @@
 
 A trim's last bits follow the BLAS kernel under SciPy's least-squares solver (4.605117939307291
 deg of alpha with one OpenBLAS kernel, ...523 with another), so the generated files are
-written to the precision the trim guarantees (pyicing.trim.WRITTEN_DECIMALS) and checked as
+written to the precision the trim guarantees (pyicing.flight.trim.WRITTEN_DECIMALS) and checked as
 numbers within what the trim means (TRIM_AGREEMENT), never as text to the bit. These tests
 compute that guarantee from JSBSim, and emulate another machine without touching the BLAS
 settings: a trim started elsewhere and stopped sooner (as a different kernel's rounding
@@ -19,15 +19,15 @@ import pytest
 from conftest import REPO, committed_trim
 from lxml import etree
 
-import pyicing.trim as trim_module
-from pyicing import generate
-from pyicing import properties as P
-from pyicing.cases import CASES, trim_case
-from pyicing.cli import main
-from pyicing.generate import stale_files, trim_text_difference
-from pyicing.model import C208B
-from pyicing.script_files import trimmed
-from pyicing.trim import TOLERANCE, TRIM_AGREEMENT, WRITTEN_DECIMALS, TrimRequest
+import pyicing.flight.trim as trim_module
+from pyicing.cli.main import main
+from pyicing.flight.script_files import trimmed
+from pyicing.flight.trim import TOLERANCE, TRIM_AGREEMENT, WRITTEN_DECIMALS, TrimRequest
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.paper import generate
+from pyicing.paper.cases import CASES, trim_case
+from pyicing.paper.generate import stale_files, trim_text_difference
 
 G_FTPS2 = 32.174
 

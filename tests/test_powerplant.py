@@ -773,11 +773,11 @@ def test_jsbsim_engine_properties_are_published(fdm):
 
 
 def test_c208b_dynamics_run_at_any_time_step():
-    """pyicing.model sets JSBSim's time step before loading (each flight-control
+    """pyicing.jsbsim.model sets JSBSim's time step before loading (each flight-control
     component takes its channel's step when read): the spool-up takes the same time at
     1/60 s as at 1/120 s (within one 0.1 s channel period).  Loaded first and then set,
     the lags would run at half speed at 1/60 s (6.4 s instead of 3.2 s)."""
-    from pyicing.model import C208B
+    from pyicing.jsbsim.model import C208B
 
     times = []
     for dt in (1.0 / 120.0, 1.0 / 60.0):

@@ -1,4 +1,4 @@
-"""`pyicing reproduce` (the pyicing.report package): end to end shortened (cases cut at
+"""`pyicing reproduce` (the pyicing.paper.report package): end to end shortened (cases cut at
 60 s) and full, the targets' row ids, the output checks and the provenance."""
 
 from __future__ import annotations
@@ -16,16 +16,16 @@ import pytest
 from conftest import REPO
 from PIL import Image
 
-from pyicing.cli import main
-from pyicing.errors import OutputError
-from pyicing.outputs import write_atomic as _atomic
-from pyicing.paper import reference_text
-from pyicing.report import Row, metrics, run_all, targets
-from pyicing.report import commands as report_commands
-from pyicing.report.figures import FIGURES
-from pyicing.report.rows import cell, fmt
-from pyicing.report.targets import GOALS, TARGET_ROW_IDS
-from pyicing.report.writers import check_out_dir, report_text
+from pyicing.cli.main import main
+from pyicing.core.errors import OutputError
+from pyicing.core.outputs import write_atomic as _atomic
+from pyicing.paper.numbers import reference_text
+from pyicing.paper.report import Row, metrics, run_all, targets
+from pyicing.paper.report import commands as report_commands
+from pyicing.paper.report.figures import FIGURES
+from pyicing.paper.report.rows import cell, fmt
+from pyicing.paper.report.targets import GOALS, TARGET_ROW_IDS
+from pyicing.paper.report.writers import check_out_dir, report_text
 
 # Every published result of the paper (docs/paper-data.md) that a 60 s run can show, by report row.
 EXPECTED_ROWS = (
@@ -98,7 +98,7 @@ def test_quick_reproduce_writes_report_figures_and_csvs(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_run_all_frames_and_files_carry_provenance(tmp_path):
-    from pyicing.report import write_report
+    from pyicing.paper.report import write_report
 
     results = run_all(quick=True)
     frame = results["jsbsim"]["case1-iced"]
@@ -135,7 +135,7 @@ def test_full_report_holds_every_published_result(full_rows):
     """The report's table holds every published number of the paper ("Published
     results" (stored in paper_reference.toml) and the modal values, each beside a
     JSBSim or LTI figure (or a note saying why there is none)."""
-    ref = tomllib.loads(reference_text())  # the TOML read directly, not through pyicing.paper
+    ref = tomllib.loads(reference_text())  # the TOML read directly, not through pyicing.paper.numbers
     for section in ("modes_fc1", "case1", "case2", "case3", "verification"):
         for key, value in ref[section].items():
             if key in NOT_RESULTS or not isinstance(value, float):
@@ -306,7 +306,7 @@ def test_importing_the_report_selects_no_backend():
     ``matplotlib.use("Agg")`` (the old pyicing.reproduce) turns the backend to agg, so
     this check can fail; with MPLBACKEND unset both would resolve to agg headless."""
     code = (
-        "import matplotlib, pyicing.report, pyicing.report.commands, pyicing.report.figures;"
+        "import matplotlib, pyicing.paper.report, pyicing.paper.report.commands, pyicing.paper.report.figures;"
         "print(matplotlib.get_backend())"
     )
     env = {**os.environ, "MPLBACKEND": "svg"}

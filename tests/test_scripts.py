@@ -13,9 +13,9 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
-from pyicing import conditions
-from pyicing import properties as P
-from pyicing.trim import trim
+from pyicing.flight.trim import trim
+from pyicing.jsbsim import properties as P
+from pyicing.paper import conditions
 
 SCRIPT = "scripts/c208b-table3-60s.xml"
 CSV = "c208b-table3-60s.csv"

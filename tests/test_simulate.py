@@ -1,4 +1,4 @@
-"""pyicing.simulate: a trim (or a case) flown with an input and ice, as a time-indexed DataFrame."""
+"""pyicing.flight.simulate: a trim (or a case) flown with an input and ice, as a time-indexed DataFrame."""
 
 from __future__ import annotations
 
@@ -13,19 +13,19 @@ import pytest
 from conftest import committed_trim
 from conftest import run_script as raw_jsbsim_run
 
-import pyicing.simulate as simulate_module
-from pyicing import properties as P
-from pyicing.cases import CASES, run_case, trim_case
-from pyicing.cli import main
-from pyicing.columns import COLUMNS, UNITLESS_COLUMNS
-from pyicing.errors import OutOfBoundsError, ReadOnlyPropertyError, UnknownPropertyError
-from pyicing.icing import Boots, Icing, Ramp
-from pyicing.inputs import ElevatorTable, PilotInput
-from pyicing.linearize import LONGITUDINAL_INPUTS, LONGITUDINAL_STATES, linearize
-from pyicing.model import C208B
-from pyicing.provenance import model_sha256
-from pyicing.simulate import simulate
-from pyicing.trim import TRIM_AGREEMENT, TrimRequest, trim
+import pyicing.flight.simulate as simulate_module
+from pyicing.cli.main import main
+from pyicing.core.errors import OutOfBoundsError, ReadOnlyPropertyError, UnknownPropertyError
+from pyicing.core.provenance import model_sha256
+from pyicing.flight.icing import Boots, Icing, Ramp
+from pyicing.flight.inputs import ElevatorTable, PilotInput
+from pyicing.flight.linearize import LONGITUDINAL_INPUTS, LONGITUDINAL_STATES, linearize
+from pyicing.flight.simulate import simulate
+from pyicing.flight.trim import TRIM_AGREEMENT, TrimRequest, trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.columns import COLUMNS, UNITLESS_COLUMNS
+from pyicing.jsbsim.model import C208B
+from pyicing.paper.cases import CASES, run_case, trim_case
 
 FC1 = TrimRequest.from_condition("FC1")
 TABLE3 = TrimRequest.from_condition("table3")
@@ -34,7 +34,7 @@ SINGLET = PilotInput("singlet", -2.0, 5.0, 1.0)
 # An encounter: full ice built over 60 s from t = 10 s, the wing's boots cycled at 90 s.
 ENCOUNTER = Icing(wing=1.0, tail=1.0, ramp=Ramp(onset_time_sec=10.0, transient_time_sec=60.0), wing_boots=Boots(90.0))
 
-# Units as the catalog (pyicing.properties) spells them, and the suffix of a column name
+# Units as the catalog (pyicing.jsbsim.properties) spells them, and the suffix of a column name
 # that carries each; a JSBSim name's own suffix gives the unit of a property the catalog
 # does not list.
 SUFFIX_OF_UNIT = {"ft": "_ft", "kn": "_kts", "deg": "_deg", "rad/s": "_rad_sec", "ft/s": "_fps", "lbf": "_lbs"}

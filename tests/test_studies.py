@@ -19,9 +19,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pyicing.cases import run_case
-from pyicing.envelope import STATUSES
-from pyicing.errors import OutputError, StoreError
+from pyicing.core.errors import OutputError, StoreError
+from pyicing.jsbsim.envelope import STATUSES
+from pyicing.paper.cases import run_case
 from pyicing.studies import (
     ClimbPoint,
     OvershootPoint,
@@ -112,7 +112,7 @@ def test_a_changed_model_is_noticed(tmp_path):
 def test_a_store_of_other_code_is_refused(tmp_path, monkeypatch):
     """Results computed by other pyicing code (an estimator, a metric changed, the version
     number unchanged) are not resumed: the store keys on the package's code and data."""
-    from pyicing import provenance
+    from pyicing.core import provenance
     from pyicing.studies import store
 
     first = run_climb_map([ClimbPoint(0.0, 0.0)], tmp_path, duration_sec=SHORT, workers=1)
@@ -125,11 +125,11 @@ def test_a_store_of_other_code_is_refused(tmp_path, monkeypatch):
 
 def test_the_code_hash_follows_every_source_file(tmp_path, monkeypatch):
     """The hash reads the package's files afresh: one byte changed in one of them changes it."""
-    from pyicing import provenance
+    from pyicing.core import provenance
 
     copy = tmp_path / "pyicing"
-    shutil.copytree(Path(provenance.__file__).parent, copy, ignore=shutil.ignore_patterns("__pycache__"))
-    monkeypatch.setattr(provenance, "__file__", str(copy / "provenance.py"))
+    shutil.copytree(Path(provenance.__file__).parent.parent, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(provenance, "__file__", str(copy / "core" / "provenance.py"))
     before = provenance.code_sha256()
     (copy / "data" / "poh_reference.toml").write_text((copy / "data" / "poh_reference.toml").read_text() + "\n")
     assert provenance.code_sha256() != before
@@ -455,7 +455,7 @@ def test_a_killed_study_leaves_no_worker_and_no_resource_tracker(tmp_path, tagge
 
 def test_sigint_to_the_cli_gives_one_line_130_and_a_resumable_store(tmp_path, tagged):
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "pyicing.cli", "sweep", "--wing-steps", "3", "--tail-steps", "2"]
+    cmd = [sys.executable, "-m", "pyicing.cli.main", "sweep", "--wing-steps", "3", "--tail-steps", "2"]
     cmd += ["--duration-sec", "60", "--workers", "1", "--out", str(out)]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=tagged.env)
     deadline = time.monotonic() + 120
@@ -484,7 +484,7 @@ def test_sigint_to_the_cli_gives_one_line_130_and_a_resumable_store(tmp_path, ta
     ],
 )
 def test_cli_bad_inputs_give_one_line_and_exit_2(tmp_path, args, tagged):
-    cmd = [sys.executable, "-m", "pyicing.cli", *args, "--out", str(tmp_path / "out")]
+    cmd = [sys.executable, "-m", "pyicing.cli.main", *args, "--out", str(tmp_path / "out")]
     start = time.monotonic()
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=60, check=False, env=tagged.env)
     assert done.returncode == 2, done.stderr
@@ -497,7 +497,7 @@ def test_cli_bad_inputs_give_one_line_and_exit_2(tmp_path, args, tagged):
 def test_cli_out_that_is_a_file_exits_2(tmp_path, tagged):
     blocker = tmp_path / "file"
     blocker.write_text("x")
-    cmd = [sys.executable, "-m", "pyicing.cli", "sweep", "--out", str(blocker / "sub")]
+    cmd = [sys.executable, "-m", "pyicing.cli.main", "sweep", "--out", str(blocker / "sub")]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=60, check=False, env=tagged.env)
     assert done.returncode == 2 and "lies under the file" in done.stderr
     assert os.path.isfile(blocker)

@@ -6,12 +6,12 @@ import math
 
 import pytest
 
-from pyicing import conditions
-from pyicing import properties as P
-from pyicing.errors import TrimError
-from pyicing.formatting import format_trim
-from pyicing.icing import Icing
-from pyicing.trim import max_trimmed_lift_coefficient, trim
+from pyicing.cli.formatting import format_trim
+from pyicing.core.errors import TrimError
+from pyicing.flight.icing import Icing
+from pyicing.flight.trim import max_trimmed_lift_coefficient, trim
+from pyicing.jsbsim import properties as P
+from pyicing.paper import conditions
 
 G = 32.174
 

@@ -17,10 +17,9 @@ import pandas as pd
 import pytest
 from conftest import REPO
 
-from pyicing import conditions, errors
-from pyicing import properties as P
-from pyicing.cli import main
-from pyicing.errors import (
+from pyicing.cli.main import main
+from pyicing.core import errors
+from pyicing.core.errors import (
     EnvelopeError,
     EnvelopeWarning,
     LoadingError,
@@ -29,15 +28,17 @@ from pyicing.errors import (
     ReadOnlyPropertyError,
     UnknownPropertyError,
 )
-from pyicing.icing import Icing
-from pyicing.linearize import linearize
-from pyicing.model import C208B
-from pyicing.paper import paper, reference_text
-from pyicing.runs import run_script
-from pyicing.trim import TrimRequest, trim
+from pyicing.flight.icing import Icing
+from pyicing.flight.linearize import linearize
+from pyicing.flight.trim import TrimRequest, trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.model import C208B
+from pyicing.jsbsim.runs import run_script
+from pyicing.paper import conditions
+from pyicing.paper.numbers import paper, reference_text
 
 SCRIPT = "scripts/c208b-table3-60s.xml"
-LIMIT_ALPHA_DEG = 30.0  # the post-stall data's upper limit (pyicing/envelope.py, Limits.alpha_max_deg)
+LIMIT_ALPHA_DEG = 30.0  # the post-stall data's upper limit (pyicing/jsbsim/envelope.py, Limits.alpha_max_deg)
 
 
 # --- item 2: checked writes that would do nothing ----------------------------------------
@@ -180,7 +181,7 @@ def _dive(**_):
 
 def _simulated_overshoot(**_):
     # The same overcontrol through simulate (its own script, run_script underneath).
-    from pyicing.simulate import PilotInput, simulate
+    from pyicing.flight.simulate import PilotInput, simulate
 
     return simulate("case3-iced", PilotInput("singlet", -30.0, 0.0, 4.0), duration_sec=30.0).reset_index()
 
@@ -251,12 +252,12 @@ def test_an_airspeed_too_slow_to_mean_anything_is_refused_before_the_trim(capsys
     divided by it (ZeroDivisionError). No wing trims below 1 kn (it would need a lift
     coefficient in the thousands), so the request is refused there, naming the option;
     40 kn still reaches the solver (test above)."""
-    import pyicing.commands
+    import pyicing.cli.flight
 
     def no_trim(*args, **kwargs):
         raise AssertionError("a trim was started")
 
-    monkeypatch.setattr(pyicing.commands, "trim", no_trim)
+    monkeypatch.setattr(pyicing.cli.flight, "trim", no_trim)
     slow = ["trim", "--altitude-ft", "15000", "--airspeed-kts", "1e-9", "--airspeed-type", "calibrated"]
     assert main([*slow, "--weight-lbs", "8704", "--cg-fraction-mac", "0.34"]) == 2
     err = capsys.readouterr().err.strip()
@@ -433,7 +434,7 @@ def test_run_names_the_file_it_wrote_and_refuses_an_unknown_case(tmp_path, capsy
 def test_written_files_get_the_mode_a_new_file_would(tmp_path):
     """Atomic writes go through a private temporary file (0600); the result must not stay
     private: 0666 less the umask, what open(path, "w") gives (checked with open itself)."""
-    from pyicing.outputs import write_text
+    from pyicing.core.outputs import write_text
 
     reference = tmp_path / "plain.txt"
     with open(reference, "w", encoding="utf-8") as fh:

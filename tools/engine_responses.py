@@ -3,8 +3,8 @@
 
 The PT6A-114A powerplant (``engine/pt6a-114a.xml``) flown in the whole airplane, for the
 issue "A real Super Cargomaster" (docs/powerplant.md, "Step responses, glide and reverse
-(figures)"). Everything is computed by JSBSim through :class:`pyicing.model.C208B`; every
-write goes through the model's check (:meth:`pyicing.model.C208B.set`); Python only sets
+(figures)"). Everything is computed by JSBSim through :class:`pyicing.jsbsim.model.C208B`; every
+write goes through the model's check (:meth:`pyicing.jsbsim.model.C208B.set`); Python only sets
 levers, reads properties back and measures times and ratios on them.
 
 Three manoeuvres, each a function returning a DataFrame with the time in ``time_sec``,
@@ -16,7 +16,7 @@ measured from the lever movement (negative before it):
   calibrated airspeed with the elevator, so that the engine sees nearly the airspeed and
   altitude it started at while the airplane changes from descent to climb. The other way
   of isolating the engine, writing the initial condition again at each step, was not
-  used: pyicing applies an initial condition with :meth:`pyicing.model.C208B.evaluate`,
+  used: pyicing applies an initial condition with :meth:`pyicing.jsbsim.model.C208B.evaluate`,
   a dt = 0 evaluation under trim status at which the engine's states jump to their
   commands (docs/powerplant.md, "Exactness"), so the step would show no dynamics at all.
   The price of flying is that the airspeed and altitude move a little;
@@ -32,7 +32,7 @@ Run::
     python tools/engine_responses.py --out docs/figures
 
 writes ``engine-step.png``, ``engine-feathered-glide.png`` and ``engine-reverse.png``
-(provenance in their PNG metadata, :func:`pyicing.outputs.write_figure`) and prints the
+(provenance in their PNG metadata, :func:`pyicing.core.outputs.write_figure`) and prints the
 numbers read off them.
 """
 
@@ -48,17 +48,17 @@ import pandas as pd
 from matplotlib.figure import Figure
 from scipy.optimize import minimize_scalar
 
-from pyicing import properties as P
-from pyicing.envelope import LIMITS
-from pyicing.model import C208B
-from pyicing.outputs import check_output_dir, write_figure
-from pyicing.provenance import provenance
-from pyicing.trim import TrimRequest, trim
-from pyicing.units import FPS_TO_FPM, KTS_TO_FPS
+from pyicing.core.outputs import check_output_dir, write_figure
+from pyicing.core.provenance import provenance
+from pyicing.core.units import FPS_TO_FPM, KTS_TO_FPS
+from pyicing.flight.trim import TrimRequest, trim
+from pyicing.jsbsim import properties as P
+from pyicing.jsbsim.envelope import LIMITS
+from pyicing.jsbsim.model import C208B
 
 # --- the conditions ------------------------------------------------------------------------
 
-# Table 3 loading (8,704 lb, CG 0.34 cbar), calibrated airspeed (pyicing.conditions).
+# Table 3 loading (8,704 lb, CG 0.34 cbar), calibrated airspeed (pyicing.paper.conditions).
 TABLE3 = TrimRequest.from_condition("table3")
 STEP_CONDITIONS = ((15000.0, 113.0), (0.0, 100.0))  # (altitude ft, KCAS): the brief's two
 GLIDE_ALTITUDE_FT = 10000.0
@@ -269,7 +269,7 @@ def _glide_trim(model: C208B, kcas: float, altitude_ft: float):
 def best_glide_kcas(altitude_ft: float = GLIDE_ALTITUDE_FT) -> tuple[float, float]:
     """The model's own best glide speed: the calibrated airspeed of the shallowest steady
     glide at flight idle with the propeller feathered (Table 3 loading), found on JSBSim
-    trims (:func:`pyicing.trim.trim` at power lever 0, flight path solved for).
+    trims (:func:`pyicing.flight.trim.trim` at power lever 0, flight path solved for).
 
     Returns
     -------

@@ -5,7 +5,7 @@
 The published figures (pyicing/data/poh_reference.toml): maximum rate of climb at sea
 level, maximum cruise at 10,000 and 20,000 ft, service ceiling. The model's drag is fixed
 beforehand (the Appendix's polar, docs/model.md, plus the cargo pod's buildup,
-pyicing/pod.py); the fit varies only
+pyicing/paper/pod.py); the fit varies only
 
 * ``powerplant/param/installed-efficiency``: the governed thrust over the isolated
   propeller table's (the sea-level climb is at the flat rating, so only thrust sets it);
@@ -15,7 +15,7 @@ pyicing/pod.py); the fit varies only
 
 Two parameters, four figures: the residuals printed are a test of the model, not zero by
 construction. Each figure is weighted by what it can be trusted to (25 ft/min, 2 kn, 300 ft;
-a few of the POH's rounding steps). The model is measured through pyicing.performance and the
+a few of the POH's rounding steps). The model is measured through pyicing.performance.measure and the
 parameters are written through the model's checked writes: nothing is recomputed here.
 The printed values go into tools/propeller_tables.py (INSTALLED_EFFICIENCY,
 THERMO_POWER_REF_HP), which prints the XML's constants.
@@ -33,8 +33,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import propeller_tables as pt
 
-from pyicing import performance
-from pyicing.model import C208B
+from pyicing.jsbsim.model import C208B
+from pyicing.performance.measure import measure_figure, poh
 
 FIGURES = ("max_rate_of_climb_sea_level", "max_cruise_10000_ft", "max_cruise_20000_ft", "service_ceiling")
 WEIGHTS = {  # what each figure is trusted to (a few POH rounding steps)
@@ -52,12 +52,12 @@ def measured(efficiency: float, p_ref_hp: float) -> dict[str, float]:
     model.set("powerplant/param/installed-efficiency", efficiency)
     model.set("powerplant/param/thermo-power-ref-hp", p_ref_hp)
     model.set("powerplant/param/idle-power-fraction", pt.IDLE_SL_HP / p_ref_hp)
-    return {key: performance.measure_figure(key, model).model for key in FIGURES}
+    return {key: measure_figure(key, model).model for key in FIGURES}
 
 
 def residuals(x: np.ndarray) -> np.ndarray:
     values = measured(float(x[0]), float(x[1]))
-    return np.array([(values[k] - performance.poh().figure(k).value) / WEIGHTS[k] for k in FIGURES])
+    return np.array([(values[k] - poh().figure(k).value) / WEIGHTS[k] for k in FIGURES])
 
 
 def main() -> None:
@@ -70,7 +70,7 @@ def main() -> None:
     rounded = measured(round(efficiency, 3), float(round(p_ref)))
     print(f"\n{'figure':<30}{'published':>10}{'model':>10}{'diff':>9}{'weight':>8}")
     for key in FIGURES:
-        published = performance.poh().figure(key).value
+        published = poh().figure(key).value
         print(f"{key:<30}{published:>10.0f}{rounded[key]:>10.1f}{rounded[key] - published:>+9.1f}{WEIGHTS[key]:>8.0f}")
 
 

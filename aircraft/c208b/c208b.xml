@@ -6,7 +6,7 @@
   of Light Airplanes", J. Guidance, Control, and Dynamics 30(3), 2007 ("the paper").
 
   Longitudinal aerodynamics: every number below comes from `pyicing derive`
-  (pyicing/derivation.py), which inverts the paper's Appendix state-space models at
+  (pyicing/paper/derivation.py), which inverts the paper's Appendix state-space models at
   FC1 and FC2 and splits each derivative into a wing-fuselage (_wf) and a horizontal
   tail (_ht) part by component buildup. docs/model.md explains each step.
   Lateral-directional aerodynamics: DATCOM-style estimates adopted from a similar
@@ -585,7 +585,7 @@
         </product>
       </function>
       <function name="aero/coefficient/CD0_pod_wf">
-        <description>Zero-lift drag of the underbelly cargo pod, 21 counts (component buildup, Raymer ch. 12; pyicing/pod.py, docs/performance.md)</description>
+        <description>Zero-lift drag of the underbelly cargo pod, 21 counts (component buildup, Raymer ch. 12; pyicing/paper/pod.py, docs/performance.md)</description>
         <product>
           <property>aero/qbar-area</property>
           <value> 0.00208 </value>

@@ -28,14 +28,14 @@ from dataclasses import dataclass
 from importlib import metadata, resources
 from pathlib import Path
 
-from .. import conditions
-from .. import properties as P
-from ..errors import OutputError
-from ..model import C208B
-from ..outputs import check_output_dir, write_atomic, write_text
-from ..paths import AIRCRAFT_NAME, jsbsim_root
-from ..provenance import git_describe, package_version, provenance
-from ..trim import TrimRequest, TrimResult, trim
+from ..core.errors import OutputError
+from ..core.outputs import check_output_dir, write_atomic, write_text
+from ..core.paths import AIRCRAFT_NAME, jsbsim_root
+from ..core.provenance import git_describe, package_version, provenance
+from ..flight.trim import TrimRequest, TrimResult, trim
+from ..jsbsim import properties as P
+from ..jsbsim.model import C208B
+from ..paper import conditions
 from .ac3d import METRES_PER_INCH, ac3d_text
 from .bindings import ENGINE_CONTROLS, ENGINE_INSTRUMENTS, nasal_table, set_file_aliases
 from .geometry import Shape, build_shape, read_airframe

@@ -5,7 +5,7 @@ reference chord, the tail area and arm, the aerodynamic reference point and the 
 point (``<metrics>`` of ``aircraft/c208b/c208b.xml``), the gear contact points
 (``<ground_reactions>``), the propeller hub (the ``propeller`` force of
 ``<external_reactions>``), the propeller diameter (``powerplant/param/prop-diameter-ft``
-of ``engine/pt6a-114a.xml``) and the wing incidence (:class:`pyicing.derivation.Geometry`).
+of ``engine/pt6a-114a.xml``) and the wing incidence (:class:`pyicing.paper.derivation.Geometry`).
 The rest of the outer shape does not enter the flight model; it is taken from the
 208B's public dimensions or estimated, each constant below with its source.
 
@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..derivation import Geometry
+from ..paper.derivation import Geometry
 
 Vertex = tuple[float, float, float]
 
@@ -205,7 +205,7 @@ def read_airframe(aircraft_xml: Path, engine_xml: Path) -> Airframe:
             "gear": f"{name} <ground_reactions>",
             "propeller hub": f"{name} <external_reactions> force 'propeller'",
             "propeller diameter": f"{engine_xml.name} powerplant/param/prop-diameter-ft",
-            "wing incidence": "pyicing.derivation.Geometry (the paper's Eq. 19)",
+            "wing incidence": "pyicing.paper.derivation.Geometry (the paper's Eq. 19)",
         },
     )
 

@@ -68,7 +68,7 @@ def thumbnail_figure(shape: Shape):
 
 
 def write_thumbnail(path: Path, shape: Shape, provenance: dict) -> Path:
-    """Write the thumbnail PNG (provenance in its metadata) through :func:`pyicing.outputs.write_figure`."""
-    from ..outputs import write_figure
+    """Write the thumbnail PNG (provenance in its metadata) through :func:`pyicing.core.outputs.write_figure`."""
+    from ..core.outputs import write_figure
 
     return write_figure(path, thumbnail_figure(shape), provenance, dpi=_DPI)

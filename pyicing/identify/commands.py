@@ -8,8 +8,8 @@ import argparse
 import json
 import math
 
-from ..errors import EXIT_OK
-from ..icing import Icing, Ramp
+from ..core.errors import EXIT_OK
+from ..flight.icing import Icing, Ramp
 from .experiment import simulate_experiment
 from .maneuver import (
     DEFAULT_INPUT_SEC,

@@ -3,7 +3,7 @@
 What the equation error of both estimators compares with the accelerometers and the
 differentiated pitch rate: for candidate severities, the specific forces and the pitch
 acceleration the model computes at the airmass-relative state the vane, gyro and pitot
-measure. Python computes no force: :meth:`pyicing.model.C208B.evaluate` runs every JSBSim
+measure. Python computes no force: :meth:`pyicing.jsbsim.model.C208B.evaluate` runs every JSBSim
 model once with dt = 0 at the state written.
 
 A model is prepared once per candidate (:func:`prepared_model`) and evaluated at as many
@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import properties as P
-from ..icing import Icing
-from ..model import C208B
+from ..flight.icing import Icing
+from ..jsbsim import properties as P
+from ..jsbsim.model import C208B
 
 # What evaluate_state returns, in order.
 OUTPUTS = ("nz_g", "nx_g", "qdot_rad_sec2", "alphadot_rad_sec", "true_airspeed_fps")
@@ -105,8 +105,8 @@ def evaluate_states(model: C208B, *state, alphadot_iterations: int = 8, **latera
     inertial alpha-dot does, through gravity (:func:`flight_path_angle`). The outputs are
     the specific forces (the non-gravitational body force over the weight, as an
     accelerometer at the CG senses it), the pitch acceleration, the inertial alpha-dot and
-    the true airspeed. Through :meth:`pyicing.model.C208B.evaluate_states` (every write
-    checked once per column); ``alphadot_iterations``: :meth:`pyicing.model.C208B.evaluate`'s.
+    the true airspeed. Through :meth:`pyicing.jsbsim.model.C208B.evaluate_states` (every write
+    checked once per column); ``alphadot_iterations``: :meth:`pyicing.jsbsim.model.C208B.evaluate`'s.
     """
     columns = _columns(*state, **lateral)
     n = max(np.size(v) for v in columns.values())

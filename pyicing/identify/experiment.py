@@ -13,9 +13,9 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
-from ..icing import Icing
-from ..model import C208B
-from ..trim import TrimRequest, TrimResult, trim
+from ..flight.icing import Icing
+from ..flight.trim import TrimRequest, TrimResult, trim
+from ..jsbsim.model import C208B
 from .flight import fly
 from .maneuver import IDENTIFICATION_CONDITION, Maneuver
 from .sensors import SensorSuite, grade

@@ -1,15 +1,15 @@
 """A trim flown with an elevator history, what the sensors sense recorded during the run.
 
-The runs' output columns (:data:`pyicing.columns.COLUMNS`, 10 Hz) lack the body rates p
+The runs' output columns (:data:`pyicing.jsbsim.columns.COLUMNS`, 10 Hz) lack the body rates p
 and r, the specific forces, sideslip, bank and the power lever, and a research data
 system samples faster than 10 Hz. :func:`fly` therefore records :data:`SENSED` itself,
 from inside the run, at the rate asked: it flies the trim exactly as
-:func:`pyicing.simulate.simulate` does (the script and reset file written from the trim by
-:func:`pyicing.script_files.flight_script_text` and :func:`~pyicing.script_files.reset_file_text`,
-run by :func:`pyicing.runs.run_script`: linted, every write through the model's one write
+:func:`pyicing.flight.simulate.simulate` does (the script and reset file written from the trim by
+:func:`pyicing.flight.script_files.flight_script_text` and :func:`~pyicing.flight.script_files.reset_file_text`,
+run by :func:`pyicing.jsbsim.runs.run_script`: linted, every write through the model's one write
 check, the envelope sampled, the output checked), and reads the properties in the
 ``each_step`` hook that run_script calls before every step, the elevator history being
-replayed by the same hook as :meth:`pyicing.inputs.ElevatorTable.each_step` does it.
+replayed by the same hook as :meth:`pyicing.flight.inputs.ElevatorTable.each_step` does it.
 Python computes no force.
 
 The specific forces (what an accelerometer at the CG senses) are JSBSim's total
@@ -30,13 +30,13 @@ import jsbsim
 import numpy as np
 import pandas as pd
 
-from .. import properties as P
-from ..columns import DT_S, TIME_INDEX
-from ..icing import Icing
-from ..inputs import ElevatorTable, PilotInput
-from ..provenance import provenance
-from ..script_files import fly_trim
-from ..trim import TrimResult
+from ..core.provenance import provenance
+from ..flight.icing import Icing
+from ..flight.inputs import ElevatorTable, PilotInput
+from ..flight.script_files import fly_trim
+from ..flight.trim import TrimResult
+from ..jsbsim import properties as P
+from ..jsbsim.columns import DT_S, TIME_INDEX
 
 SIM_RATE_HZ = round(1.0 / DT_S)  # 120 Hz: the rate every recording rate divides
 
@@ -127,7 +127,7 @@ def fly(
     Parameters
     ----------
     start : TrimResult
-        The trim flown (a result of :func:`pyicing.trim.trim`, with its request).
+        The trim flown (a result of :func:`pyicing.flight.trim.trim`, with its request).
     elevator : ElevatorTable or None
         Elevator (deg, trailing edge down positive) added to the trim elevator, flown
         through the pilot system's replay input; None: the trim's controls held.
@@ -148,7 +148,7 @@ def fly(
     """
     every = check_rate(rate_hz)
     if not isinstance(start, TrimResult) or start.request is None:
-        raise ValueError(f"start must be a TrimResult of pyicing.trim.trim (with its request), got {start!r}")
+        raise ValueError(f"start must be a TrimResult of pyicing.flight.trim.trim (with its request), got {start!r}")
     if isinstance(duration_sec, bool) or not math.isfinite(duration_sec) or duration_sec <= 0:
         raise ValueError(f"duration_sec must be a positive number of seconds, got {duration_sec!r}")
     flown_icing = icing if icing is not None else (start.icing if start.icing is not None else Icing())

@@ -14,7 +14,7 @@ bound corrected for colored residuals):
   air, unbiased by sensor noise; turbulence, which the model does not fly, accumulates in
   its response and dominates the residuals (docs/identify.md, "Method").
 * **equation error** (``method="equation-error"``): for candidate severities the model is
-  evaluated (JSBSim, dt = 0, :meth:`pyicing.model.C208B.evaluate`) at every measured
+  evaluated (JSBSim, dt = 0, :meth:`pyicing.jsbsim.model.C208B.evaluate`) at every measured
   state (alpha from the vane, pitch rate, airspeed, altitude, elevator, power lever; the
   pitch attitude, bank, sideslip, roll and yaw rates, which move the inertial alpha-dot
   the pitch gust is reconstructed from): its
@@ -41,12 +41,12 @@ import numpy as np
 import pandas as pd
 from scipy.signal import savgol_filter
 
-from .. import conditions
-from ..icing import Icing
-from ..inputs import ElevatorTable
-from ..model import C208B
-from ..provenance import provenance
-from ..trim import TrimRequest, trim
+from ..core.provenance import provenance
+from ..flight.icing import Icing
+from ..flight.inputs import ElevatorTable
+from ..flight.trim import TrimRequest, trim
+from ..jsbsim.model import C208B
+from ..paper import conditions
 from . import equations, solver
 from .flight import SIM_RATE_HZ, check_rate, fly
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate

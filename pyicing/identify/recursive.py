@@ -72,11 +72,11 @@ import numpy as np
 import pandas as pd
 from scipy.signal import savgol_filter
 
-from ..columns import TIME_INDEX
-from ..icing import Icing, Ramp
-from ..inputs import ElevatorTable
-from ..provenance import provenance
-from ..trim import TrimRequest
+from ..core.provenance import provenance
+from ..flight.icing import Icing, Ramp
+from ..flight.inputs import ElevatorTable
+from ..flight.trim import TrimRequest
+from ..jsbsim.columns import TIME_INDEX
 from . import equations, solver
 from .experiment import SimulatedFlight, setup_flight
 from .flight import SIM_RATE_HZ, check_rate, fly

@@ -125,7 +125,7 @@ class IdentificationResult:
         Other estimates computed on the way (``auto``: the method not chosen), as
         read-only dicts of :meth:`as_dict`.
     provenance : mapping
-        :func:`pyicing.provenance.provenance` of the call: versions, the model's hash, the
+        :func:`pyicing.core.provenance.provenance` of the call: versions, the model's hash, the
         parameters and the measurements' own provenance.
     """
 

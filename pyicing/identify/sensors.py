@@ -30,7 +30,7 @@ from types import MappingProxyType
 import numpy as np
 import pandas as pd
 
-from ..columns import TIME_INDEX
+from ..jsbsim.columns import TIME_INDEX
 from .flight import SENSED_COLUMNS, SIM_RATE_HZ, check_rate
 
 

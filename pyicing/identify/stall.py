@@ -5,7 +5,7 @@ Every number is the model's: the severities are set on a JSBSim model and the XM
 stall angles are read back (``aero/wf/alpha-stall-rad``, the wing's stall angle of attack,
 and ``aero/ht/alpha-stall-rad``, the tail's stall angle of its own angle of attack, both
 ``clean - severity * icing/<surface>/delta-alpha-stall-deg``: docs/icing.md, "Iced stall");
-the stall speed is :func:`pyicing.performance.stall_speed` (the slowest wings-level trim at
+the stall speed is :func:`pyicing.performance.measure.stall_speed` (the slowest wings-level trim at
 flight idle with the wing below its stall angle) at the loading and altitude flown.
 Python computes no aerodynamics.
 
@@ -31,11 +31,11 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
-from ..errors import UnknownPropertyError
-from ..icing import Icing
-from ..model import C208B
-from ..performance import stall_speed
-from ..trim import TrimRequest
+from ..core.errors import UnknownPropertyError
+from ..flight.icing import Icing
+from ..flight.trim import TrimRequest
+from ..jsbsim.model import C208B
+from ..performance.measure import stall_speed
 from .recursive import MAX_IDENTIFIABLE_SIGMA
 from .result import IdentificationResult
 

@@ -37,8 +37,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from ..errors import TrimError, finite
-from ..outputs import DEFAULT_DPI, check_output_dir, figure_file_name, write_csv, write_figure
+from ..core.errors import TrimError, finite
+from ..core.outputs import DEFAULT_DPI, check_output_dir, figure_file_name, write_csv, write_figure
 from ..studies.commands import add_figure_options
 from ..studies.runner import Study, StudyRun, run_study
 from ..studies.store import Column

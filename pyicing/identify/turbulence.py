@@ -26,17 +26,17 @@ condition leaves a round-off of about 6e-14 ft/s, whose sign makes ``psiw`` 0 or
 pitch gust's sign relative to the vertical gust differs between runs (measured). The
 equation error of :mod:`pyicing.identify.maneuver` takes that sign from the data.
 
-The properties are JSBSim's own inputs, in the catalog (:mod:`pyicing.properties`:
+The properties are JSBSim's own inputs, in the catalog (:mod:`pyicing.jsbsim.properties`:
 ``TURB_TYPE``, ``TURB_MILSPEC_SEVERITY``, ``TURB_MILSPEC_WINDSPEED_20FT``,
 ``TURB_RANDOM_SEED``), and written through the model's one write check
-(:meth:`pyicing.model.C208B.check_write`).
+(:meth:`pyicing.jsbsim.model.C208B.check_write`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .. import properties as P
+from ..jsbsim import properties as P
 
 TURB_TYPE = P.TURB_TYPE.name
 SEVERITY = P.TURB_MILSPEC_SEVERITY.name

@@ -2,7 +2,7 @@
 
 Each point is trimmed iced at the clean paper-climb power lever (the clean reference,
 computed once in the parent by :func:`prepare`), the climb pilot engaged, and the climb
-flown for ``duration_sec`` under an :class:`~pyicing.envelope.EnvelopeMonitor`. A point
+flown for ``duration_sec`` under an :class:`~pyicing.jsbsim.envelope.EnvelopeMonitor`. A point
 that left the model's envelope (``departed``, ``diverged``) keeps its status and message
 and has no climb figures.
 """
@@ -14,10 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import metrics
-from ..errors import TrimError, finite
-from ..icing import Icing
-from ..units import COUNTS_PER_UNIT_CD
+from ..core.errors import TrimError, finite
+from ..core.units import COUNTS_PER_UNIT_CD
+from ..flight.icing import Icing
+from ..paper import metrics
 from . import flight
 from .runner import Study, StudyRun, run_study
 from .store import Column

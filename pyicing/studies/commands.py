@@ -12,7 +12,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..outputs import DEFAULT_DPI, FIGURE_FORMATS, check_output_dir, write_csv
+from ..core.outputs import DEFAULT_DPI, FIGURE_FORMATS, check_output_dir, write_csv
 from .climb import DEFAULT_DURATION_SEC, grid, run_climb_map
 from .overshoot import DEFAULT_RUN_SEC, SURFACES, largest_safe_overshoot, overshoot_grid, run_overshoot
 from .plots import write_envelope, write_maps

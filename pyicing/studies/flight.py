@@ -8,15 +8,15 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import conditions
-from .. import properties as P
-from ..envelope import SAMPLE_EVERY_STEPS, EnvelopeMonitor
-from ..errors import TrimError
-from ..icing import Icing
-from ..model import C208B
-from ..trim import TrimResult, trim
+from ..core.errors import TrimError
+from ..flight.icing import Icing
+from ..flight.trim import TrimResult, trim
+from ..jsbsim import properties as P
+from ..jsbsim.envelope import SAMPLE_EVERY_STEPS, EnvelopeMonitor
+from ..jsbsim.model import C208B
+from ..paper import conditions
 
-SAMPLE_EVERY = SAMPLE_EVERY_STEPS  # recorded and checked at 10 Hz (pyicing.envelope)
+SAMPLE_EVERY = SAMPLE_EVERY_STEPS  # recorded and checked at 10 Hz (pyicing.jsbsim.envelope)
 
 
 def request(airspeed_kcas: float) -> dict:

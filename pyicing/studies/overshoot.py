@@ -3,7 +3,7 @@
 Each point trims the iced airplane in the Table 3 climb at the clean paper-climb power
 lever, pulls an elevator singlet of ``overshoot_deg`` (nose up negative) for
 ``duration_sec``, and lets the climb pilot hold airspeed from its end, flown for
-``run_sec`` under an :class:`~pyicing.envelope.EnvelopeMonitor`. ``stalled`` says a
+``run_sec`` under an :class:`~pyicing.jsbsim.envelope.EnvelopeMonitor`. ``stalled`` says a
 stall margin went below zero (whatever the status); a size is *safe* when its status is
 ``ok``.
 """
@@ -17,10 +17,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from .. import properties as P
-from ..errors import TrimError, finite
-from ..icing import Icing
-from ..inputs import SHAPES
+from ..core.errors import TrimError, finite
+from ..flight.icing import Icing
+from ..flight.inputs import SHAPES
+from ..jsbsim import properties as P
 from . import flight
 from .runner import Study, StudyRun, run_study
 from .store import Column

@@ -21,10 +21,10 @@ from matplotlib import patheffects
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ..cases import CASES
-from ..outputs import DEFAULT_DPI, figure_file_name, write_figure
-from ..paper import paper
-from ..units import COUNTS_PER_UNIT_CD
+from ..core.outputs import DEFAULT_DPI, figure_file_name, write_figure
+from ..core.units import COUNTS_PER_UNIT_CD
+from ..paper.cases import CASES
+from ..paper.numbers import paper
 from .overshoot import largest_safe_overshoot
 
 # (column, title, colour-bar unit)

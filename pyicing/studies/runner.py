@@ -24,8 +24,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..outputs import check_output_dir, write_csv
-from ..provenance import provenance
+from ..core.outputs import check_output_dir, write_csv
+from ..core.provenance import provenance
 from .store import Column, Store, identity
 
 SCHEDULER_TIMEOUT_SEC = 5.0
@@ -175,7 +175,7 @@ def run_study(
     parameters : dict
         Study-wide parameters (e.g. ``duration_sec``), already validated; with the model's
         identity they key the store: a store of other parameters or another model is
-        refused (:class:`~pyicing.errors.StoreError`) unless ``fresh``.
+        refused (:class:`~pyicing.core.errors.StoreError`) unless ``fresh``.
     workers, scheduler : int, str or distributed.Client
         A local pool of ``workers`` processes (default every core), or a Dask scheduler.
     root : Path

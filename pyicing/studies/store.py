@@ -25,10 +25,10 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from .. import envelope
-from ..errors import StoreError
-from ..outputs import check_output_dir, write_text
-from ..provenance import code_sha256, model_sha256, package_version
+from ..core.errors import StoreError
+from ..core.outputs import check_output_dir, write_text
+from ..core.provenance import code_sha256, model_sha256, package_version
+from ..jsbsim import envelope
 
 SCHEMA = 1
 _POINT_KEYS = ("schema", "kind", "key", "point", "parameters", "identity", "result", "provenance")

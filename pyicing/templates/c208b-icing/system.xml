@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  GENERATED FILE: do not edit. Written by pyicing.generate (the command pyicing generate)
+  GENERATED FILE: do not edit. Written by pyicing.paper.generate (the command pyicing generate)
   from the templates in pyicing/templates/c208b-icing/ and the paper's Table 1 (section
   table1 of pyicing/data/paper_reference.toml); edit those and regenerate.
 

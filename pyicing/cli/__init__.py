@@ -1,0 +1,1 @@
+"""The command line: the parser, the flight commands and their text tables."""

@@ -1,0 +1,2 @@
+"""Flying the airplane: ice, pilot inputs, trim, linearization, modes, the files a trim is
+flown from, and simulate()."""

@@ -1,0 +1,179 @@
+"""Airframe ice, per surface: an immutable, validated description applied to a model.
+
+The ice itself lives in ``systems/c208b-icing.xml``; this only validates a request and
+writes it through the checked property writer. Validation happens before anything is
+written, so a bad request leaves the model untouched.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, fields
+from types import MappingProxyType
+
+from ..core.errors import UnknownPropertyError
+from ..jsbsim.model import C208B
+from ..paper.numbers import paper
+
+SURFACES = ("wing", "tail")
+
+
+@dataclass(frozen=True)
+class Ramp:
+    """An encounter that starts at ``onset_time_sec`` and builds the ice linearly over
+    ``transient_time_sec`` (the UIUC Twin Otter model's iceTime and transientTime)."""
+
+    onset_time_sec: float = 0.0
+    transient_time_sec: float = 0.0
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            _check_time(f"ramp.{f.name}", getattr(self, f.name))
+
+
+@dataclass(frozen=True)
+class Boots:
+    """De-icing boot cycles on a surface: the first at ``first_cycle_time_sec``, then one
+    every ``period_sec`` (0: a single cycle). After a cycle ``residual`` of the ice stays,
+    and the ice rebuilds in ``reaccretion_time_sec``."""
+
+    first_cycle_time_sec: float
+    period_sec: float = 0.0
+    residual: float = 0.2
+    reaccretion_time_sec: float = 60.0
+
+    def __post_init__(self) -> None:
+        _check_time("boots.first_cycle_time_sec", self.first_cycle_time_sec)
+        _check_time("boots.period_sec", self.period_sec)
+        _check_time("boots.reaccretion_time_sec", self.reaccretion_time_sec)
+        _check_fraction("boots.residual", self.residual)
+        if self.reaccretion_time_sec == 0.0:
+            raise ValueError("boots.reaccretion_time_sec must be positive")
+
+
+def _check_fraction(name: str, value: float) -> None:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if not 0.0 <= value <= 1.0:
+        raise ValueError(f"{name} must lie in [0, 1], got {value!r}")
+
+
+def _check_time(name: str, value: float) -> None:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if value < 0.0:
+        raise ValueError(f"{name} must not be negative, got {value!r}")
+
+
+@dataclass(frozen=True)
+class Icing:
+    """Severity of the ice on each surface, 0 (clean) .. 1 (the paper's fully iced
+    airplane), reached at once or along a ramp, optionally with boot cycles per surface."""
+
+    wing: float = 0.0
+    tail: float = 0.0
+    ramp: Ramp = Ramp()
+    wing_boots: Boots | None = None
+    tail_boots: Boots | None = None
+
+    def __post_init__(self) -> None:
+        _check_fraction("wing", self.wing)
+        _check_fraction("tail", self.tail)
+        if not isinstance(self.ramp, Ramp):
+            raise ValueError(f"ramp must be a Ramp, got {self.ramp!r}")
+        for name in ("wing_boots", "tail_boots"):
+            value = getattr(self, name)
+            if value is not None and not isinstance(value, Boots):
+                raise ValueError(f"{name} must be Boots or None, got {value!r}")
+
+    @classmethod
+    def from_surfaces(cls, severities: Mapping[str, float], **options) -> Icing:
+        """``Icing.from_surfaces({"wing": 0.7, "tail": 0.4})``; unknown surfaces raise."""
+        unknown = sorted(set(severities) - set(SURFACES))
+        if unknown:
+            raise ValueError(f"unknown surface(s) {unknown}; the surfaces are {list(SURFACES)}")
+        return cls(**dict(severities), **options)
+
+    @classmethod
+    def preset(cls, name: str) -> Icing:
+        try:
+            return PRESETS[name]
+        except KeyError:
+            raise ValueError(f"unknown icing preset {name!r}; presets: {', '.join(PRESETS)}") from None
+
+    @property
+    def is_clean(self) -> bool:
+        return self.wing == 0.0 and self.tail == 0.0
+
+    def properties(self) -> dict[str, float]:
+        """The JSBSim properties (systems/c208b-icing.xml) this icing sets."""
+        out: dict[str, float] = {}
+        for surface, severity, boots in (("wing", self.wing, self.wing_boots), ("tail", self.tail, self.tail_boots)):
+            out[f"icing/{surface}/severity-final"] = float(severity)
+            out[f"icing/{surface}/onset-time-sec"] = float(self.ramp.onset_time_sec)
+            out[f"icing/{surface}/transient-time-sec"] = float(self.ramp.transient_time_sec)
+            out[f"icing/{surface}/boot-time-sec"] = -1.0 if boots is None else float(boots.first_cycle_time_sec)
+            out[f"icing/{surface}/boot-period-sec"] = 0.0 if boots is None else float(boots.period_sec)
+            if boots is not None:
+                out[f"icing/{surface}/boot-residual"] = float(boots.residual)
+                out[f"icing/{surface}/reaccretion-time-sec"] = float(boots.reaccretion_time_sec)
+        return out
+
+    def apply(self, model: C208B) -> None:
+        """Write this icing into ``model``. Every write is checked before any is made."""
+        props = self.properties()
+        missing = [name for name in props if not model.has(name)]
+        if missing:
+            raise UnknownPropertyError(
+                f"the model has no icing properties {missing} (is systems/c208b-icing.xml loaded?); nothing written"
+            )
+        checked = {name: model.check_write(name, value) for name, value in props.items()}
+        for name, value in checked.items():
+            model.set(name, value)
+
+    @classmethod
+    def from_model(cls, model: C208B) -> Icing:
+        """The icing a model has been given (its severity, ramp and boot inputs)."""
+
+        def surface_boots(surface: str) -> Boots | None:
+            first = model.get(f"icing/{surface}/boot-time-sec")
+            if first < 0.0:
+                return None
+            return Boots(
+                first,
+                model.get(f"icing/{surface}/boot-period-sec"),
+                model.get(f"icing/{surface}/boot-residual"),
+                model.get(f"icing/{surface}/reaccretion-time-sec"),
+            )
+
+        ramp = Ramp(model.get("icing/wing/onset-time-sec"), model.get("icing/wing/transient-time-sec"))
+        return cls(
+            wing=model.get("icing/wing/severity-final"),
+            tail=model.get("icing/tail/severity-final"),
+            ramp=ramp,
+            wing_boots=surface_boots("wing"),
+            tail_boots=surface_boots("tail"),
+        )
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+# The paper's case of each preset: "full" is case 1 (the full Table 1 factors on both
+# surfaces), "distributed" case 2; their severities are the paper's (the TOML).
+PAPER_CASE_OF_PRESET: Mapping[str, str] = MappingProxyType({"full": "case1", "distributed": "case2"})
+
+
+def _paper_icing(case_key: str) -> Icing:
+    case = paper().case(case_key)
+    return Icing(wing=case.wing_severity, tail=case.tail_severity)
+
+
+PRESETS: Mapping[str, Icing] = MappingProxyType(
+    {"clean": Icing(), **{preset: _paper_icing(key) for preset, key in PAPER_CASE_OF_PRESET.items()}}
+)

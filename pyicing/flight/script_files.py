@@ -1,0 +1,224 @@
+"""The JSBSim files written from a trim: reset (initialization) files, the ``<run>``
+properties that hold a trim, and a script flying it with the pilot, its input and ice."""
+
+from __future__ import annotations
+
+import tempfile
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import pandas as pd
+
+from ..jsbsim import properties as P
+from ..jsbsim.columns import COLUMNS, DT_S, OUTPUT_RATE_HZ
+from ..jsbsim.runs import run_script
+from .icing import Icing
+from .inputs import SHAPES, PilotInput
+from .trim import WRITTEN_DECIMALS, TrimResult
+
+
+def trimmed(value: float) -> str:
+    """A number the trim computed, as files hold it: rounded to
+    :data:`pyicing.flight.trim.WRITTEN_DECIMALS` places (the digits below mean nothing and differ
+    between machines), as the shortest text that reads back as that double (a noise-sized
+    ``-2.5e-14`` is ``0.0``). Numbers that were asked (altitude, loading, ice, inputs) are
+    written exactly, with ``repr``."""
+    return repr(round(float(value), WRITTEN_DECIMALS) + 0.0)  # + 0.0: no "-0.0"
+
+
+def _shown(value: float, places: int) -> str:
+    """A trimmed number in a comment, to ``places`` decimals; a level climb rate of -1e-12 is
+    0.00, not -0.00."""
+    return f"{round(float(value), places) + 0.0:.{places}f}"
+
+
+def reset_file_text(t: TrimResult, request: dict, name: str, comment: str) -> str:
+    """A JSBSim initialization (reset) file holding trim point ``t`` (controls go in the
+    script). A calibrated-airspeed request is written as such, so JSBSim converts it
+    exactly as the trim did; otherwise the true airspeed the trim was solved at. The
+    trimmed angles are :func:`trimmed`. ``comment`` must not hold "--" (XML)."""
+    if request.get("airspeed_type") == "calibrated":
+        speed = f'<vc unit="KTS"> {request["airspeed_kts"]!r} </vc>'
+    else:
+        speed = f'<vt unit="FT/SEC"> {trimmed(t.true_airspeed_fps)} </vt>'
+    return f"""<?xml version="1.0"?>
+<!--{comment}-->
+<initialize name="{name}">
+  <altitudeMSL unit="FT"> {t.altitude_ft!r} </altitudeMSL>
+  {speed}
+  <gamma unit="DEG"> {trimmed(t.gamma_deg)} </gamma>
+  <alpha unit="DEG"> {trimmed(t.alpha_deg)} </alpha>
+  <beta unit="DEG"> 0.0 </beta>
+  <phi unit="DEG"> 0.0 </phi>
+  <psi unit="DEG"> 0.0 </psi>
+</initialize>
+"""
+
+
+def ice_statement(icing: Icing, preset: str | None = None) -> str:
+    """Which airplane a trim is of, in words: 'the clean airplane (no ice)' or 'the iced
+    airplane (wing severity 1, tail severity 1, preset full)'."""
+    if icing.is_clean:
+        return "the clean airplane (no ice)"
+    named = f", preset {preset}" if preset else ""
+    return f"the iced airplane (wing severity {icing.wing:g}, tail severity {icing.tail:g}{named})"
+
+
+def trim_reset_text(t: TrimResult, request: dict, icing: Icing | None = None, preset: str | None = None) -> str:
+    """The reset file of a trim point asked with ``request`` (trim's keyword arguments), as
+    ``pyicing trim --reset-file`` and ``pyicing generate`` (reset-table2/3.xml) write it.
+
+    With ``icing`` (what ``t`` was trimmed with: ``pyicing trim`` passes it, clean or not)
+    the comment says which airplane the trim is of and, when iced, that a script flying it
+    sets the same ice from t = 0; without it (``pyicing generate``'s reset files of the
+    clean named conditions) the comment is as it always was, so the model's files and
+    their hash do not change."""
+    # XML comments may not hold "--", so the request is written as key = value pairs.
+    asked = ", ".join(f"{k} = {v}" for k, v in request.items())
+    of = "" if icing is None else f"\n  The trim of {ice_statement(icing, preset)}:"
+    sets = "those controls and the\n  loading (loading/gross-weight-lbs, loading/cg-fraction-mac)"
+    if icing is not None and not icing.is_clean:
+        ice = ", ".join(f"{name} {value:g}" for name, value in icing.properties().items())
+        sets = (
+            "those controls, the\n  loading (loading/gross-weight-lbs, loading/cg-fraction-mac) and the same ice,\n"
+            f"  there from t = 0 ({ice}),"
+        )
+    comment = f"""
+  Trim point written by pyicing trim ({asked}):{of}
+  {t.weight_lbs:.0f} lb at {t.cg_fraction:.3f} cbar, power lever {t.throttle_norm:.6f},
+  elevator command {_shown(t.elevator_cmd_norm, 6)} ({_shown(t.elevator_deg, 4)} deg),
+  rate of climb {_shown(t.rate_of_climb_fpm, 2)} ft/min. A script using it sets {sets} in its <run> section.
+"""
+    return reset_file_text(t, request, "c208b trim", comment)
+
+
+def trim_properties_text(t: TrimResult, request: dict, indent: str = "    ") -> str:
+    """The ``<run>`` properties a script flying trim point ``t`` sets: the asked loading,
+    exactly (repr), and the trimmed elevator and power lever (:func:`trimmed`)."""
+    props = {
+        P.GROSS_WEIGHT.name: repr(float(request["weight_lbs"])),
+        P.CG_FRACTION.name: repr(float(request["cg_fraction"])),
+        P.ELEVATOR_CMD.name: trimmed(t.elevator_cmd_norm),
+        P.THROTTLE_CMD.name: trimmed(t.throttle_norm),
+    }
+    return "\n".join(f'{indent}<property value="{v}">{k}</property>' for k, v in props.items())
+
+
+def flight_script_text(
+    t: TrimResult,
+    *,
+    name: str,
+    description: str,
+    reset: str,
+    icing: Icing,
+    pilot_input: PilotInput,
+    climb_pilot: bool,
+    climb_pilot_start_sec: float,
+    duration_sec: float,
+    output: str,
+    written_by: str = "pyicing generate",
+    extra: dict[str, float] | None = None,
+    fuel_burn: bool = True,
+) -> str:
+    """A JSBSim script flying trim point ``t`` from the reset file ``reset`` (a name in
+    the aircraft's folder, or an absolute path): the trim's loading and controls, the
+    ice, the climb pilot and the pilot input as ``<run>`` properties (each the exact
+    double), then ``extra`` ones, for ``duration_sec``, its output :data:`COLUMNS` at
+    :data:`OUTPUT_RATE_HZ` into ``output``; the trimmed controls are :func:`trimmed`.
+    ``description`` must not hold "--" (XML).
+    ``fuel_burn`` False holds the weight (the paper's cases); True burns the fuel flow, as
+    the model does in free flight.
+    """
+    asked = {
+        P.GROSS_WEIGHT.name: t.weight_lbs,
+        P.CG_FRACTION.name: t.cg_fraction,
+    }
+    trim_controls = {P.ELEVATOR_CMD.name: t.elevator_cmd_norm, P.THROTTLE_CMD.name: t.throttle_norm}
+    props = {
+        P.FUEL_BURN_ENABLED.name: 1.0 if fuel_burn else 0.0,
+        **icing.properties(),
+        P.CLIMB_PILOT_ENGAGE.name: 1.0 if climb_pilot else 0.0,
+        P.CLIMB_PILOT_START.name: climb_pilot_start_sec,
+        P.INPUT_SHAPE.name: float(SHAPES[pilot_input.shape]),
+        P.INPUT_AMPLITUDE.name: pilot_input.amplitude_deg,
+        P.INPUT_START.name: pilot_input.start_time_sec,
+        P.INPUT_DURATION.name: pilot_input.duration_sec,
+        P.INPUT_POWER_AMPLITUDE.name: pilot_input.power_amplitude_norm,
+        **(extra or {}),
+    }
+    values = {
+        **{k: repr(float(v)) for k, v in asked.items()},
+        **{k: trimmed(v) for k, v in trim_controls.items()},
+        **{k: repr(float(v)) for k, v in props.items()},
+    }
+    prop_lines = "\n".join(f'    <property value="{v}">{k}</property>' for k, v in values.items())
+    out_lines = "\n".join(f'    <property caption="{cap}">{prop}</property>' for cap, prop in COLUMNS)
+    return f"""<?xml version="1.0"?>
+<!--
+  {description}.
+  Written by {written_by} from the model's trim
+  ({t.weight_lbs:.0f} lb at {t.cg_fraction:.3f} cbar, alpha {_shown(t.alpha_deg, 4)} deg,
+  power lever {t.throttle_norm:.6f}, rate of climb {_shown(t.rate_of_climb_fpm, 2)} ft/min).
+  Run from the repository root: jsbsim with root . and this script.
+-->
+<runscript xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+           xsi:noNamespaceSchemaLocation="http://jsbsim.sf.net/JSBSimScript.xsd"
+           name={quoteattr(name)}>
+  <description>{description}</description>
+  <use aircraft="c208b" initialize={quoteattr(reset)}/>
+  <run start="0.0" end="{duration_sec!r}" dt="{DT_S!r}">
+{prop_lines}
+  </run>
+  <output name={quoteattr(output)} type="CSV" rate="{OUTPUT_RATE_HZ}">
+{out_lines}
+  </output>
+</runscript>
+"""
+
+
+def fly_trim(
+    t: TrimResult,
+    *,
+    caller: str,
+    icing: Icing,
+    pilot_input: PilotInput,
+    duration_sec: float,
+    climb_pilot: bool = False,
+    climb_pilot_start_sec: float = 0.0,
+    extra: dict[str, float] | None = None,
+    fuel_burn: bool = True,
+    properties: Mapping[str, float] | None = None,
+    each_step: Callable | None = None,
+    strict: bool = False,
+) -> pd.DataFrame:
+    """Fly trim point ``t`` from a reset file and a script written for it in a temporary
+    folder (:func:`reset_file_text`, :func:`flight_script_text`), through
+    :func:`pyicing.jsbsim.runs.run_script` (``properties``, ``each_step``, ``strict`` as there):
+    the one way a trim is flown, for ``caller`` (``simulate``, ``identify``: it names the
+    files and says who wrote them). The rest is :func:`flight_script_text`'s."""
+    request = t.request.as_kwargs() if t.request is not None else {}
+    with tempfile.TemporaryDirectory(prefix=f"pyicing-{caller}-") as tmp:
+        reset = Path(tmp) / f"reset-{caller}.xml"
+        comment = f" Trim point of a pyicing.{caller} flight, written from the trim. "
+        reset.write_text(reset_file_text(t, request, f"pyicing {caller}", comment), encoding="utf-8")
+        script = Path(tmp) / f"{caller}.xml"
+        text = flight_script_text(
+            t,
+            name=f"C208B {caller}",
+            description=f"A flight of pyicing.{caller} from a trim",
+            reset=str(reset),
+            icing=icing,
+            pilot_input=pilot_input,
+            climb_pilot=climb_pilot,
+            climb_pilot_start_sec=climb_pilot_start_sec,
+            duration_sec=duration_sec,
+            output=f"{caller}.csv",
+            written_by=f"pyicing.{caller}",
+            extra=extra,
+            fuel_burn=fuel_burn,
+        )
+        script.write_text(text, encoding="utf-8")
+        return run_script(
+            script, properties=dict(properties) if properties else None, each_step=each_step, strict=strict
+        )

@@ -1,0 +1,403 @@
+"""Steady, wings-level trim of the C208B, solved on JSBSim's own accelerations.
+
+JSBSim's built-in trim cannot be used: the airplane's powerplant is a system, not a
+JSBSim engine, so JSBSim has no throttle to trim with. Here the unknowns are
+(alpha, elevator command, and either the power lever or the flight-path angle); each
+residual evaluation writes the state as initial conditions and lets JSBSim compute
+the accelerations with dt = 0 (:meth:`C208B.evaluate`). Python computes no force.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, replace
+from typing import Literal
+
+import numpy as np
+from scipy.optimize import brentq, least_squares
+
+from ..core.errors import TrimError
+from ..core.units import G_FTPS2, KTS_TO_FPS
+from ..jsbsim import properties as P
+from ..jsbsim.model import C208B
+from .icing import Icing
+
+AirspeedType = Literal["true", "calibrated", "equivalent"]
+
+# Search box: the linear aerodynamics hold from -5 to 16 deg alpha; elevator and power
+# lever over their full travel; climb/descent within +/- 20 deg.
+ALPHA_BOUNDS_RAD = (math.radians(-5.0), math.radians(16.0))
+ELEVATOR_BOUNDS = P.ELEVATOR_CMD.bounds  # the controls' full travel, from the catalog
+THROTTLE_BOUNDS = P.THROTTLE_CMD.bounds
+ALTITUDE_BOUNDS_FT = P.IC_ALTITUDE.bounds
+GAMMA_BOUNDS_RAD = (math.radians(-20.0), math.radians(20.0))
+# The slowest airspeed a request may ask, of any type. No wing trims there: at 1 kn and sea
+# level the dynamic pressure is 0.0034 psf, and the lightest loading (5,901 lb on the wing's
+# 279 ft^2, 21 psf) would need a lift coefficient over 6,000 where a wing gives about 2. So
+# the bound refuses no trim that exists, and a slow but real request (40 kn, below the
+# stall) still reaches the solver and fails there with its residuals (TrimError). Below it
+# the numbers stop meaning anything: JSBSim converts a calibrated 1e-6 kn at 15,000 ft to a
+# true airspeed of exactly 0, and the residuals divide by the speed and its square. A
+# calibrated or equivalent 1 kn is still 0.98 kn true at the lowest altitude (-1,000 ft).
+MIN_AIRSPEED_KTS = 1.0
+# Trim only in free flight: the wheels hang envelope.LIMITS.gear_height_ft (4.6 ft) below
+# the CG; 10 ft keeps them clear with room.
+MIN_HEIGHT_ABOVE_TERRAIN_FT = 10.0
+# Converged when every scaled residual is below this: 1e-7 g of speed change, 1e-7 rad/s
+# of alpha rate and 1e-7 rad/s^2 of pitch acceleration, far below anything a 700 s run
+# could accumulate into a visible drift.
+TOLERANCE = 1e-7
+# The solver's own stopping tolerances (x, f and gradient), far below TOLERANCE: it polishes
+# the trim to the last bits it can reach, so a trim repeats bit for bit on one machine.
+# Those last bits follow the BLAS kernel and differ between machines (about 1e-13 deg).
+SOLVER_TOLERANCE = 1e-14
+# The start of the search: alpha, elevator command, and power lever (or flight-path angle).
+INITIAL_ALPHA_RAD = math.radians(4.0)
+INITIAL_ELEVATOR_CMD = 0.0
+INITIAL_THROTTLE = 0.6
+INITIAL_GAMMA_RAD = 0.0
+
+# What a trim's numbers mean, on any machine. TOLERANCE bounds the residuals and, through
+# their Jacobian, the unknowns: at every trim `pyicing generate` writes, a residual of
+# TOLERANCE is at most 7e-6 deg of alpha, 4e-7 of elevator command, 2e-6 of power lever and
+# 3e-5 deg of flight-path angle (the iced cases' gamma, through the clean trim's power
+# lever); tests/test_portability.py computes that bound from JSBSim. Two trims of one request, on
+# any two machines, so agree within TRIM_AGREEMENT (degrees, ft/s and control fractions
+# alike), with margin above that bound; any change of the model that matters moves a trim
+# by far more (a severity of 0.01 moves alpha by about 0.008 deg).
+TRIM_AGREEMENT = 1e-4
+# Files hold a trim to WRITTEN_DECIMALS places: rounding moves each residual by at most
+# about 2e-9 (q-dot, through the elevator), 50 times below TOLERANCE, so the file's state
+# is still a trim; and machines whose trims differ in the last bits write the same text,
+# except for a number within 1e-13 of a rounding boundary (about one in 5,000), which the
+# freshness check allows for.
+WRITTEN_DECIMALS = 9
+
+
+TARGETS = ("gamma_deg", "rate_of_climb_fpm", "throttle")
+
+
+@dataclass(frozen=True)
+class TrimRequest:
+    """What to trim at: altitude, airspeed (``airspeed_type`` true, calibrated or
+    equivalent), loading, and exactly one target: ``gamma_deg`` or ``rate_of_climb_fpm``
+    (the power lever is solved for) or ``throttle`` (the flight path is solved for).
+
+    Validated when made, so a bad request fails before anything is written to a model.
+    The terrain clearance is checked by :func:`trim` (it depends on the model's terrain).
+    """
+
+    altitude_ft: float
+    airspeed_kts: float
+    weight_lbs: float
+    cg_fraction: float
+    airspeed_type: AirspeedType = "true"
+    gamma_deg: float | None = None
+    rate_of_climb_fpm: float | None = None
+    throttle: float | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("altitude_ft", "airspeed_kts", "weight_lbs", "cg_fraction", *TARGETS):
+            value = getattr(self, name)
+            if name in TARGETS and value is None:
+                continue
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise ValueError(f"{name} must be a number, got {value!r}")
+            _validated(name, value)
+            object.__setattr__(self, name, float(value))
+        given = [name for name in TARGETS if getattr(self, name) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                "give exactly one of gamma_deg or rate_of_climb_fpm (throttle is solved for) or throttle "
+                f"(gamma is solved for); got {given or 'none'}"
+            )
+        if self.airspeed_type not in ("true", "calibrated", "equivalent"):
+            raise ValueError(f"airspeed_type must be 'true', 'calibrated' or 'equivalent', got {self.airspeed_type!r}")
+        if not self.airspeed_kts >= MIN_AIRSPEED_KTS:
+            raise ValueError(
+                f"airspeed_kts must be at least {MIN_AIRSPEED_KTS:g} kn (no airplane trims slower), "
+                f"got {self.airspeed_kts!r}"
+            )
+        lo, hi = ALTITUDE_BOUNDS_FT
+        if not lo <= self.altitude_ft <= hi:
+            raise ValueError(f"altitude_ft={self.altitude_ft} outside the model's range [{lo:g}, {hi:g}]")
+        if self.throttle is not None and not THROTTLE_BOUNDS[0] <= self.throttle <= THROTTLE_BOUNDS[1]:
+            raise ValueError(f"throttle={self.throttle} outside [0, 1]")
+        if (
+            self.gamma_deg is not None
+            and not GAMMA_BOUNDS_RAD[0] <= math.radians(self.gamma_deg) <= GAMMA_BOUNDS_RAD[1]
+        ):
+            raise ValueError(f"gamma_deg={self.gamma_deg} outside [-20, 20]")
+
+    @classmethod
+    def from_condition(cls, name: str) -> TrimRequest:
+        """A named condition of the paper (:mod:`pyicing.paper.conditions`)."""
+        from ..paper import conditions
+
+        return cls(**conditions.condition(name))
+
+    @property
+    def target(self) -> str:
+        """Which of :data:`TARGETS` is given."""
+        return next(name for name in TARGETS if getattr(self, name) is not None)
+
+    def with_target(self, **target: float) -> TrimRequest:
+        """The same request with another target, e.g. ``with_target(throttle=0.7)``."""
+        if len(target) != 1 or next(iter(target)) not in TARGETS:
+            raise ValueError(f"with_target takes exactly one of {', '.join(TARGETS)}, got {sorted(target)}")
+        return replace(self, **{**dict.fromkeys(TARGETS), **target})
+
+    def with_(self, **changes) -> TrimRequest:
+        """The same request with other fields (validated again)."""
+        return replace(self, **changes)
+
+    def as_kwargs(self) -> dict:
+        """Keyword arguments of :func:`trim` (the target alone among the three)."""
+        out = {k: v for k, v in asdict(self).items() if k not in TARGETS}
+        out[self.target] = getattr(self, self.target)
+        return out
+
+
+@dataclass(frozen=True)
+class TrimResult:
+    """A trimmed, wings-level steady state. Angles in degrees, speeds as named."""
+
+    altitude_ft: float
+    true_airspeed_fps: float  # exactly the initial-condition speed the trim was solved at
+    true_airspeed_kts: float
+    calibrated_airspeed_kts: float
+    equivalent_airspeed_kts: float
+    weight_lbs: float
+    cg_fraction: float
+    alpha_deg: float
+    theta_deg: float
+    gamma_deg: float
+    elevator_deg: float
+    elevator_cmd_norm: float
+    throttle_norm: float
+    CL: float
+    CD: float
+    thrust_lbs: float
+    shaft_power_hp: float
+    rate_of_climb_fpm: float
+    qbar_psf: float
+    max_residual: float
+    # What was asked and the ice the model had: a result carries its identity.
+    request: TrimRequest | None = None
+    icing: Icing | None = None
+    case: str | None = None  # the maneuver (pyicing.paper.cases) this trim starts, if any
+
+    def as_dict(self) -> dict[str, float]:
+        """The trimmed quantities (the request and the ice are attributes)."""
+        return {k: v for k, v in asdict(self).items() if k not in ("request", "icing", "case")}
+
+
+def _validated(name: str, value: float | None) -> float | None:
+    if value is None:
+        return None
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return value
+
+
+def _set_state(model: C208B, vt_fps: float, altitude_ft: float, alpha: float, gamma: float) -> None:
+    model.set(P.IC_ALTITUDE, altitude_ft)
+    model.set(P.IC_TRUE_AIRSPEED, vt_fps)
+    model.set(P.IC_BETA, 0.0)
+    model.set(P.IC_PHI, 0.0)
+    model.set(P.IC_P, 0.0)
+    model.set(P.IC_Q, 0.0)
+    model.set(P.IC_R, 0.0)
+    model.set(P.IC_GAMMA, gamma)
+    model.set(P.IC_ALPHA, alpha)
+
+
+def _residuals(model: C208B) -> np.ndarray:
+    """Scaled (V-dot / g, alpha-dot, q-dot) from JSBSim's body accelerations."""
+    u, w = model.get(P.U_BODY), model.get(P.W_BODY)
+    udot, wdot = model.get(P.UDOT), model.get(P.WDOT)
+    v = math.hypot(u, w)
+    vdot = (u * udot + w * wdot) / v
+    alphadot = (u * wdot - w * udot) / (v * v)
+    return np.array([vdot / G_FTPS2, alphadot, model.get(P.QDOT)])
+
+
+def true_airspeed_fps(model: C208B, airspeed_kts: float, airspeed_type: AirspeedType, altitude_ft: float) -> float:
+    """Convert an airspeed to true airspeed with JSBSim's own atmosphere."""
+    if airspeed_type == "true":
+        return airspeed_kts * KTS_TO_FPS
+    model.set(P.IC_ALTITUDE, altitude_ft)
+    if airspeed_type == "calibrated":
+        model.set(P.IC_CALIBRATED_AIRSPEED, airspeed_kts)
+    elif airspeed_type == "equivalent":
+        model.set(P.IC_EQUIVALENT_AIRSPEED, airspeed_kts)
+    else:
+        raise ValueError(f"airspeed_type must be 'true', 'calibrated' or 'equivalent', got {airspeed_type!r}")
+    return model.get(P.IC_TRUE_AIRSPEED)
+
+
+def max_trimmed_lift_coefficient(
+    model: C208B,
+    *,
+    altitude_ft: float,
+    airspeed_kts: float,
+    airspeed_type: AirspeedType = "true",
+    step_deg: float = 0.1,
+) -> float:
+    """The largest airplane CL at which the model balances its pitching moment within
+    trim's search box (alpha in ALPHA_BOUNDS_RAD, elevator in ELEVATOR_BOUNDS), at the
+    given altitude and airspeed, for the loading and ice already set on ``model``; NaN
+    if the moment balances nowhere.
+
+    Read from JSBSim (q-dot and CL at each alpha, the elevator that zeroes q-dot found by
+    Brent's method), not computed here: it tells a trim that cannot exist, because the
+    weight needs more lift than the iced airplane gives, from a solver failure."""
+    vt = true_airspeed_fps(model, airspeed_kts, airspeed_type, altitude_ft)
+    model.set(P.PITCH_TRIM_CMD, 0.0)
+
+    def pitch_acceleration(elevator: float, alpha: float) -> float:
+        model.set(P.ELEVATOR_CMD, elevator)
+        _set_state(model, vt, altitude_ft, alpha, 0.0)
+        model.evaluate()
+        return model.get(P.QDOT)
+
+    best = math.nan
+    for alpha in np.arange(ALPHA_BOUNDS_RAD[0], ALPHA_BOUNDS_RAD[1] + 1e-12, math.radians(step_deg)):
+        lo, hi = (pitch_acceleration(e, float(alpha)) for e in ELEVATOR_BOUNDS)
+        if lo * hi > 0.0:
+            continue
+        elevator = brentq(pitch_acceleration, *ELEVATOR_BOUNDS, args=(float(alpha),), xtol=1e-6)
+        pitch_acceleration(elevator, float(alpha))
+        cl = model.get(P.CL)
+        best = cl if math.isnan(best) else max(best, cl)
+    return best
+
+
+def trim(
+    model: C208B,
+    request: TrimRequest | None = None,
+    /,
+    *,
+    max_evaluations: int = 400,
+    **request_fields,
+) -> TrimResult:
+    """Trim wings-level at the given flight-path angle or rate of climb (power lever
+    solved for), or at the given power lever (flight-path angle solved for). Exactly one
+    of ``gamma_deg``, ``rate_of_climb_fpm`` and ``throttle`` must be given.
+
+    Leaves ``model`` at the trimmed state (as its initial condition) and returns the
+    trimmed quantities. Raises :class:`TrimError` if no steady state exists within
+    the search box, naming the condition and the residuals.
+    """
+    if request is None:
+        request = TrimRequest(**request_fields)
+    elif request_fields:
+        raise ValueError(f"give a TrimRequest or its fields, not both (got {sorted(request_fields)})")
+    elif not isinstance(request, TrimRequest):
+        raise ValueError(f"request must be a TrimRequest, got {request!r}")
+    altitude_ft, airspeed_kts, airspeed_type = request.altitude_ft, request.airspeed_kts, request.airspeed_type
+    weight_lbs, cg_fraction = request.weight_lbs, request.cg_fraction
+    gamma_deg, rate_of_climb_fpm, throttle = request.gamma_deg, request.rate_of_climb_fpm, request.throttle
+    terrain = model.get(P.IC_TERRAIN_ELEVATION)
+    if altitude_ft - terrain < MIN_HEIGHT_ABOVE_TERRAIN_FT:
+        raise ValueError(
+            f"altitude_ft={altitude_ft} is less than {MIN_HEIGHT_ABOVE_TERRAIN_FT:.0f} ft above the terrain "
+            f"({terrain} ft): the gear would touch it; trim is for free flight (lower ic/terrain-elevation-ft)"
+        )
+    model.set_loading(weight_lbs, cg_fraction)
+    vt = true_airspeed_fps(model, airspeed_kts, airspeed_type, altitude_ft)
+    if rate_of_climb_fpm is not None:
+        sin_gamma = rate_of_climb_fpm / 60.0 / vt
+        if not abs(sin_gamma) <= math.sin(GAMMA_BOUNDS_RAD[1]):
+            raise ValueError(f"rate_of_climb_fpm={rate_of_climb_fpm} needs a flight path beyond +/- 20 deg")
+        gamma_deg = math.degrees(math.asin(sin_gamma))
+    condition = {
+        "altitude_ft": altitude_ft,
+        "airspeed_kts": airspeed_kts,
+        "airspeed_type": airspeed_type,
+        "weight_lbs": weight_lbs,
+        "cg_fraction": cg_fraction,
+        "gamma_deg": gamma_deg,
+        "rate_of_climb_fpm": rate_of_climb_fpm,
+        "throttle": throttle,
+    }
+    solve_gamma = throttle is not None
+
+    def apply(x: np.ndarray) -> None:
+        alpha, elevator, third = x
+        gamma = third if solve_gamma else math.radians(gamma_deg)
+        model.set(P.ELEVATOR_CMD, elevator)
+        model.set(P.PITCH_TRIM_CMD, 0.0)
+        model.set(P.THROTTLE_CMD, throttle if solve_gamma else third)
+        _set_state(model, vt, altitude_ft, alpha, gamma)
+        model.evaluate()
+
+    def fun(x: np.ndarray) -> np.ndarray:
+        apply(x)
+        return _residuals(model)
+
+    x0 = np.array([INITIAL_ALPHA_RAD, INITIAL_ELEVATOR_CMD, INITIAL_GAMMA_RAD if solve_gamma else INITIAL_THROTTLE])
+    third_bounds = GAMMA_BOUNDS_RAD if solve_gamma else THROTTLE_BOUNDS
+    lower = np.array([ALPHA_BOUNDS_RAD[0], ELEVATOR_BOUNDS[0], third_bounds[0]])
+    upper = np.array([ALPHA_BOUNDS_RAD[1], ELEVATOR_BOUNDS[1], third_bounds[1]])
+    sol = least_squares(
+        fun,
+        x0,
+        bounds=(lower, upper),
+        method="trf",
+        xtol=SOLVER_TOLERANCE,
+        ftol=SOLVER_TOLERANCE,
+        gtol=SOLVER_TOLERANCE,
+        max_nfev=max_evaluations,
+    )
+    apply(sol.x)
+    res = _residuals(model)
+    worst = float(np.max(np.abs(res)))
+    if not worst < TOLERANCE:
+        names = ("vdot_g", "alphadot_rad_sec", "qdot_rad_sec2")
+        residuals = dict(zip(names, (float(r) for r in res), strict=True))
+        at_bounds = [
+            label
+            for label, xi, lo, hi in zip(
+                ("alpha", "elevator", "gamma" if solve_gamma else "throttle"), sol.x, lower, upper, strict=True
+            )
+            if xi <= lo + 1e-9 or xi >= hi - 1e-9
+        ]
+        detail = f"; at its limit: {', '.join(at_bounds)}" if at_bounds else ""
+        stalled = [
+            surface
+            for surface, prop in (("wing", P.WING_STALL_MARGIN), ("tail", P.TAIL_STALL_MARGIN))
+            if model.has(prop) and model.get(prop) < 0.5
+        ]
+        if stalled:
+            detail += f"; the {' and '.join(stalled)} at its stall angle: below the stall speed for this weight and ice"
+        raise TrimError(
+            f"trim failed at {condition}: residuals {residuals}{detail}",
+            condition=condition,
+            residuals=residuals,
+        )
+    return TrimResult(
+        altitude_ft=altitude_ft,
+        true_airspeed_fps=vt,
+        true_airspeed_kts=model.get(P.TRUE_AIRSPEED_KTS),
+        calibrated_airspeed_kts=model.get(P.CALIBRATED_AIRSPEED),
+        equivalent_airspeed_kts=model.get(P.EQUIVALENT_AIRSPEED),
+        weight_lbs=model.get(P.WEIGHT),
+        cg_fraction=model.get(P.CG_FRACTION),
+        alpha_deg=math.degrees(model.get(P.ALPHA)),
+        theta_deg=math.degrees(model.get(P.THETA)),
+        gamma_deg=math.degrees(model.get(P.GAMMA)),
+        elevator_deg=model.get(P.ELEVATOR_POS_DEG),
+        elevator_cmd_norm=model.get(P.ELEVATOR_CMD),
+        throttle_norm=model.get(P.THROTTLE_CMD),
+        CL=model.get(P.CL),
+        CD=model.get(P.CD),
+        thrust_lbs=model.get(P.THRUST),
+        shaft_power_hp=model.get(P.SHAFT_POWER) if model.has(P.SHAFT_POWER) else float("nan"),
+        rate_of_climb_fpm=model.get(P.CLIMB_RATE) * 60.0,
+        qbar_psf=model.get(P.QBAR),
+        max_residual=worst,
+        request=request,
+        icing=Icing.from_model(model) if model.has("icing/wing/severity-final") else None,
+    )

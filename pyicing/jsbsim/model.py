@@ -1,0 +1,278 @@
+"""Loading the C208B into JSBSim, and checked access to its properties."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import jsbsim
+import numpy as np
+
+from ..core.errors import LoadingError, ModelLoadError, OutOfBoundsError, ReadOnlyPropertyError, UnknownPropertyError
+from ..core.paths import AIRCRAFT_NAME, jsbsim_root
+from . import properties as P
+
+DEFAULT_DT_S = 1.0 / 120.0  # JSBSim's default rate, as in its shipped scripts
+
+# Loading limits: the airplane's maximum ramp weight (8,785 lb, 208B POH) and a CG range
+# wider than the certified one (the paper's cases lie inside it) but one the model's
+# linear aerodynamics still cover.
+MAX_WEIGHT_LBS = 8785.0
+CG_RANGE = (0.10, 0.50)
+
+
+class C208B:
+    """One JSBSim instance of the C208B.
+
+    Reading or writing goes through :meth:`get` and :meth:`set` (or ``model[name]``),
+    which refuse names the loaded model does not define: JSBSim would otherwise
+    create a new property silently and the write would do nothing.
+    """
+
+    def __init__(self, root: Path | str | None = None, dt_s: float = DEFAULT_DT_S):
+        self.root = Path(root) if root is not None else jsbsim_root()
+        jsbsim.FGJSBBase().debug_lvl = 0  # no banner on stdout
+        self.fdm = jsbsim.FGFDMExec(str(self.root))
+        self.fdm.set_debug_level(0)
+        # Before loading: JSBSim gives each flight-control component its channel's time step
+        # when it is read (FGFCSComponent), so the powerplant's lags and rate limits run at
+        # the rate they were loaded with (docs/powerplant.md, "Dynamics").
+        self.fdm.set_dt(dt_s)
+        try:
+            loaded = self.fdm.load_model(AIRCRAFT_NAME)
+        except Exception as exc:  # jsbsim raises its own BaseError subclasses
+            raise ModelLoadError(f"JSBSim failed to load {AIRCRAFT_NAME} from {self.root}: {exc}") from exc
+        if not loaded:
+            raise ModelLoadError(f"JSBSim failed to load {AIRCRAFT_NAME} from {self.root}")
+        self._pm = self.fdm.get_property_manager()
+        self._inputs: dict[str, P.Prop | None] = {}  # names found writable, with their catalog entry
+        self._nodes: dict[str, object] = {}  # property nodes read or written in a batch
+
+    # --- properties ----------------------------------------------------------
+    @property
+    def aircraft_xml(self) -> Path:
+        return self.root / "aircraft" / AIRCRAFT_NAME / f"{AIRCRAFT_NAME}.xml"
+
+    def has(self, name: str | P.Prop) -> bool:
+        return bool(self._pm.hasNode(str(name)))
+
+    def _check(self, name: str | P.Prop) -> str:
+        key = str(name)
+        if not self._pm.hasNode(key):
+            raise UnknownPropertyError(
+                f"property {key!r} is not defined by the {AIRCRAFT_NAME} model "
+                "(JSBSim would create it silently; check the spelling against pyicing.jsbsim.properties)"
+            )
+        return key
+
+    def _node(self, name: str | P.Prop):
+        """The property node of a name the model defines (looked up once)."""
+        key = str(name)
+        node = self._nodes.get(key)
+        if node is None:
+            node = self._nodes[key] = self._pm.get_node(self._check(key))
+        return node
+
+    def get(self, name: str | P.Prop) -> float:
+        return float(self.fdm[self._check(name)])
+
+    def check_write(self, name: str | P.Prop, value: float) -> float:
+        """The value a write of ``value`` to ``name`` would store, or an error: an unknown
+        name, a computed output or directory (the model would overwrite or ignore it), a
+        non-finite value, or one outside the input's bounds or the loading limits."""
+        key = str(name)
+        try:
+            prop = self._inputs[key]
+        except KeyError:
+            prop = self._inputs[key] = writable_input(self.fdm, self._check(key), self.aircraft_xml)
+        return check_value(self.fdm, key, prop, value)
+
+    def set(self, name: str | P.Prop, value: float) -> None:
+        key = str(name)
+        self.fdm[key] = self.check_write(key, value)
+
+    __getitem__ = get
+    __setitem__ = set
+
+    # --- loading ---------------------------------------------------------------
+    def set_loading(self, weight_lbs: float, cg_fraction: float) -> None:
+        """Load the airplane to ``weight_lbs`` at ``cg_fraction`` of the reference chord.
+
+        The payload point mass absorbs the difference from the empty airplane and fuel
+        (systems/c208b-loading.xml); the check below refuses what it cannot do.
+        """
+        check_loading(self.fdm, weight_lbs=weight_lbs, cg_fraction=cg_fraction)
+        self.set(P.GROSS_WEIGHT, weight_lbs)
+        self.set(P.CG_FRACTION, cg_fraction)
+
+    # --- evaluation ----------------------------------------------------------------
+    def evaluate(self, alphadot_iterations: int = 8) -> None:
+        """Evaluate every model once at the current state with dt = 0 (no time step).
+
+        The alpha-dot terms use JSBSim's previous accelerations, so the evaluation is
+        repeated until alpha-dot and the accelerations agree (a contraction: the
+        alpha-dot lift changes w-dot by only Z_alphadot/U ~ 1 % of itself).
+        """
+        # Trim status makes JSBSim run every flight-control channel at this evaluation,
+        # whatever its execrate, and keeps output files quiet.
+        self.fdm.set_trim_status(True)
+        try:
+            self.fdm.run_ic()
+            self.fdm.suspend_integration()
+            try:
+                for _ in range(alphadot_iterations):
+                    self.fdm.run()
+            finally:
+                self.fdm.resume_integration()
+        finally:
+            self.fdm.set_trim_status(False)
+
+    def evaluate_states(
+        self,
+        states: Mapping[str | P.Prop, Sequence[float] | np.ndarray],
+        outputs: Sequence[str | P.Prop],
+        alphadot_iterations: int = 8,
+    ) -> np.ndarray:
+        """:meth:`evaluate` at each of N states: ``outputs`` read after each, (N, len(outputs)).
+
+        ``states`` maps an input to its N values, written in the mapping's order before
+        each evaluation. Every write is checked as :meth:`set` checks it, once per column
+        before any work (the checks are intervals: the column's extremes and its finiteness
+        decide; an integer input's every value is checked whole); the loop then writes the
+        property nodes directly. The same states give the same outputs as :meth:`set` and
+        :meth:`evaluate` state by state, bit for bit (a test holds it).
+        """
+        columns = []
+        length = None
+        for name, values in states.items():
+            key = str(name)
+            array = np.asarray(values, dtype=float)
+            if array.ndim != 1 or array.size == 0:
+                raise ValueError(f"{key}: a state column must be a non-empty sequence of numbers")
+            if length is None:
+                length = array.size
+            elif array.size != length:
+                raise ValueError(f"{key} has {array.size} values, the first column {length}")
+            if array.size == 1:  # one state (the recursive estimator's): one check
+                self.check_write(key, float(array[0]))
+            else:
+                if not np.isfinite(array).all():
+                    self.check_write(key, float(array[~np.isfinite(array)][0]))  # raises, naming it
+                self.check_write(key, float(array.min()))
+                self.check_write(key, float(array.max()))
+                prop = self._inputs[key]
+                if prop is not None and prop.integer and not np.array_equal(array, np.round(array)):
+                    self.check_write(key, float(array[array != np.round(array)][0]))  # raises
+            columns.append((self._node(key), array))
+        readers = [self._node(name) for name in outputs]
+        if length is None:
+            raise ValueError("no state columns given")
+        result = np.empty((length, len(readers)))
+        fdm = self.fdm
+        fdm.set_trim_status(True)  # as in evaluate
+        try:
+            for k in range(length):
+                for node, array in columns:
+                    node.set_double_value(float(array[k]))
+                fdm.run_ic()
+                fdm.suspend_integration()
+                try:
+                    for _ in range(alphadot_iterations):
+                        fdm.run()
+                finally:
+                    fdm.resume_integration()
+                result[k] = [node.get_double_value() for node in readers]
+        finally:
+            fdm.set_trim_status(False)
+        return result
+
+    def run(self) -> bool:
+        return bool(self.fdm.run())
+
+
+def check_loading(fdm: jsbsim.FGFDMExec, weight_lbs: float | None = None, cg_fraction: float | None = None) -> None:
+    """Raise :class:`LoadingError` for a weight or CG the airplane cannot be loaded to (the
+    payload point mass absorbs the difference from the empty airplane and fuel,
+    systems/c208b-loading.xml; it cannot be negative)."""
+    for label, v in (("weight_lbs", weight_lbs), ("cg_fraction", cg_fraction)):
+        if v is not None and not math.isfinite(v):
+            raise LoadingError(f"{label} must be finite, got {v!r}")
+    if weight_lbs is not None:
+        fuel = sum(float(fdm[tank.name]) for tank in P.TANK_CONTENTS)
+        minimum = float(fdm[P.EMPTY_WEIGHT.name]) + fuel + 1.0
+        if not minimum <= weight_lbs <= MAX_WEIGHT_LBS:
+            raise LoadingError(
+                f"weight_lbs={weight_lbs} outside [{minimum:.0f}, {MAX_WEIGHT_LBS:.0f}] "
+                "(empty airplane plus fuel, maximum ramp weight)"
+            )
+    if cg_fraction is not None and not CG_RANGE[0] <= cg_fraction <= CG_RANGE[1]:
+        raise LoadingError(f"cg_fraction={cg_fraction} outside {CG_RANGE}")
+
+
+def _is_directory(fdm: jsbsim.FGFDMExec, name: str) -> bool:
+    prefix = name.rstrip("/") + "/"
+    return any(line.startswith(prefix) for line in fdm.query_property_catalog(prefix).splitlines())
+
+
+def _number(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        try:
+            value = float(value)
+        except (TypeError, ValueError):
+            raise OutOfBoundsError(f"{name} takes a number, got {value!r}") from None
+    value = float(value)
+    if not math.isfinite(value):
+        raise OutOfBoundsError(f"refusing to write non-finite value {value!r} to {name!r}")
+    return value
+
+
+def writable_input(
+    fdm: jsbsim.FGFDMExec, name: str, aircraft_xml: Path, script_inputs: frozenset[str] = frozenset()
+) -> P.Prop | None:
+    """The catalog entry of an input ``name`` (None for an input without one: a model
+    parameter the XML declares, one of JSBSim's initial conditions, or a variable a loaded
+    script declares); raises :class:`ReadOnlyPropertyError` for anything the model computes.
+
+    ``name`` must exist in ``fdm``. Everything not listed above is computed by the model or
+    JSBSim, and a write would be overwritten or ignored.
+    """
+    if _is_directory(fdm, name):
+        raise ReadOnlyPropertyError(f"{name!r} is a directory of properties, not a value")
+    if name in P.UNSERVED_JSBSIM_COMMANDS:
+        raise ReadOnlyPropertyError(f"{name!r}: {P.UNSERVED_JSBSIM_COMMANDS[name]}")
+    interface = P.model_interface(Path(aircraft_xml).resolve())
+    prop = P.BY_NAME.get(name)
+    writable = fdm.get_property_manager().get_node(name).get_attribute(jsbsim.Attribute.WRITE)
+    if prop is not None and prop.writable and writable:
+        return prop
+    if prop is None and writable and (name in interface.declared_inputs or name.startswith("ic/")):
+        return None
+    if name in script_inputs:
+        return None
+    control = P.controlled_by(name)
+    hint = f"; set {control} instead" if control else ""
+    raise ReadOnlyPropertyError(
+        f"{name!r} is computed by the model, not an input (a write would be overwritten or ignored){hint}"
+    )
+
+
+def check_value(fdm: jsbsim.FGFDMExec, name: str, prop: P.Prop | None, value) -> float:
+    """``value`` checked against the input's bounds (and the loading limits)."""
+    value = _number(name, value)
+    if prop is not None:
+        value = prop.check(value)
+    if name == P.GROSS_WEIGHT.name:
+        check_loading(fdm, weight_lbs=value)
+    elif name == P.CG_FRACTION.name:
+        check_loading(fdm, cg_fraction=value)
+    return value
+
+
+def check_write(
+    fdm: jsbsim.FGFDMExec, name: str, value: float, aircraft_xml: Path, script_inputs: frozenset[str] = frozenset()
+) -> float:
+    """The one check every write goes through (see :meth:`C208B.check_write`): the value to
+    store, or an error saying why the write would do nothing or is out of bounds."""
+    value = _number(name, value)
+    return check_value(fdm, name, writable_input(fdm, name, aircraft_xml, script_inputs), value)

@@ -1,0 +1,19 @@
+"""The report's table: every section's rows, in the report's order."""
+
+from __future__ import annotations
+
+from . import case3, climb, drag_climb, modes, singlet
+from .rows import Row
+
+
+def metrics(results: dict) -> list[Row]:
+    """The report's rows from :func:`pyicing.paper.report.run_all`'s ``results``."""
+    return (
+        modes.fc1_rows(results)
+        + singlet.nrms_rows(results)
+        + modes.fc2_rows(results)
+        + singlet.verification_rows(results)
+        + climb.rows(results)
+        + case3.rows(results)
+        + drag_climb.energy_balance_rows(results)
+    )
