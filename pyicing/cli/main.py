@@ -14,7 +14,14 @@ import warnings
 from collections.abc import Sequence
 
 from .. import flightgear
-from ..core.errors import COMPUTATION_ERRORS, EXIT_COMPUTATION, EXIT_USAGE, EnvelopeWarning, PyicingError
+from ..core.errors import (
+    COMPUTATION_ERRORS,
+    EXIT_COMPUTATION,
+    EXIT_INTERRUPTED,
+    EXIT_USAGE,
+    EnvelopeWarning,
+    PyicingError,
+)
 from ..core.provenance import package_version
 from ..identify import commands as identify_commands
 from ..identify import study as identify_study
@@ -152,7 +159,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             code = int(args.func(args))
         except KeyboardInterrupt:
             print(f"{name}: interrupted", file=sys.stderr)
-            return study_commands.EXIT_INTERRUPTED
+            return EXIT_INTERRUPTED
         except COMPUTATION_ERRORS as exc:
             print(f"{name}: {exc}", file=sys.stderr)
             code = EXIT_COMPUTATION

@@ -86,10 +86,12 @@ class StoreError(PyicingError, RuntimeError):
     """A study store holds results of another study or model, or cannot be used."""
 
 
-# Exit codes of the command line: 0 success, 1 a computation that failed, 2 a usage error.
+# Exit codes of the command line: 0 success, 1 a computation that failed, 2 a usage error,
+# 130 interrupted.
 EXIT_OK = 0
 EXIT_COMPUTATION = 1
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it (Ctrl-C; a study store resumes)
 COMPUTATION_ERRORS = (TrimError, DivergenceError, EnvelopeError)
 
 

@@ -12,12 +12,12 @@ import argparse
 import sys
 from pathlib import Path
 
+from ..core.errors import EXIT_INTERRUPTED
 from ..core.outputs import DEFAULT_DPI, FIGURE_FORMATS, check_output_dir, write_csv
 from .climb import DEFAULT_DURATION_SEC, grid, run_climb_map
 from .overshoot import DEFAULT_RUN_SEC, SURFACES, largest_safe_overshoot, overshoot_grid, run_overshoot
 from .plots import write_envelope, write_maps
 
-EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
 _STORE_HELP = (
     "output directory (study.json, points/, the table and figures); a store of other parameters "
     "or another model is refused"
