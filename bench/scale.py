@@ -28,7 +28,7 @@ from common import dhc6
 
 from pyicing.core.errors import TrimError
 from pyicing.flight.icing import Icing
-from pyicing.flight.trim import max_trimmed_lift_coefficient, trim
+from pyicing.flight.trim import TrimRequest, max_trimmed_lift_coefficient, trim
 from pyicing.jsbsim.model import C208B
 from pyicing.paper import conditions, lti
 from pyicing.paper.lti import WING_AREA_FT2
@@ -39,7 +39,7 @@ STEPS_700S = 700 * 120
 
 def _c208b() -> jsbsim.FGFDMExec:
     model = C208B()
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     model.set("pilot/climb/engage", 1.0)
     return model.fdm
 
@@ -69,7 +69,7 @@ def bench_trim() -> None:
     durations = []
     for _ in range(21):
         start = time.perf_counter()
-        trim(model, **request)
+        trim(model, request)
         durations.append(time.perf_counter() - start)
     print(f"2. trim at 15,000 ft: median {statistics.median(durations) * 1e3:.1f} ms over 21 (target <= 50 ms)")
     failures, total = [], 0
@@ -83,12 +83,14 @@ def bench_trim() -> None:
                     try:
                         trim(
                             m,
-                            altitude_ft=h,
-                            airspeed_kts=v,
-                            airspeed_type="calibrated",
-                            weight_lbs=w,
-                            cg_fraction=0.30,
-                            throttle=0.8,
+                            TrimRequest(
+                                altitude_ft=h,
+                                airspeed_kts=v,
+                                airspeed_type="calibrated",
+                                weight_lbs=w,
+                                cg_fraction=0.30,
+                                throttle=0.8,
+                            ),
                         )
                     except TrimError as exc:
                         reason = str(exc).split("}", 2)[-1].lstrip("; ") or "no steady state"

@@ -23,7 +23,7 @@ from pyicing.paper import conditions
 
 def _c208b() -> jsbsim.FGFDMExec:
     model = C208B()
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     return model.fdm
 
 

@@ -43,7 +43,7 @@ def pc7() -> None:
 
 def c208b() -> None:
     model = C208B()
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     at_trim = model.get(P.THRUST)
     model.run()
     print(f"C208B thrust at dt=0  : {at_trim:8.1f} lbf; after one step {model.get(P.THRUST):8.1f} lbf")

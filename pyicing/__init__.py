@@ -7,7 +7,7 @@ included, is the JSBSim XML; Python sets properties, runs JSBSim and reads it ba
 
 The names most work starts from are here, each loaded when first used (importing
 ``pyicing`` loads nothing else): :class:`C208B`, :class:`Icing` (with :class:`Ramp` and
-:class:`Boots`), :class:`TrimRequest` and :func:`trim`, :func:`linearize`,
+:class:`Boots`), :class:`TrimRequest` (the paper's: :func:`condition`) and :func:`trim`, :func:`linearize`,
 :func:`longitudinal_modes`, :class:`PilotInput` and :class:`ElevatorTable`,
 :func:`simulate`, and :func:`run_case` with :data:`CASES`. The rest is in the rooms:
 ``pyicing.core``, ``pyicing.jsbsim``, ``pyicing.flight``, ``pyicing.paper``,
@@ -53,6 +53,7 @@ _EXPORTS = {
     "Ramp": "pyicing.flight.icing",
     "Boots": "pyicing.flight.icing",
     "TrimRequest": "pyicing.flight.trim",
+    "condition": "pyicing.paper.conditions",
     "trim": "pyicing.flight.trim",
     "linearize": "pyicing.flight.linearize",
     "longitudinal_modes": "pyicing.flight.modal",

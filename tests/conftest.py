@@ -32,7 +32,7 @@ def trimmed_fc():
     out = {}
     for name in ("FC1", "FC2"):
         m = C208B()
-        out[name] = (m, trim(m, **conditions.condition(name)))
+        out[name] = (m, trim(m, conditions.condition(name)))
     return out
 
 

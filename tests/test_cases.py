@@ -203,7 +203,7 @@ def test_power_lever_input_reaches_the_engine():
     """The generator's power-lever amplitude is added to the commanded lever from the
     start time: the engine's lever is the command plus 0.1 after it, the command before."""
     model = C208B()
-    point = trim(model, **conditions.condition("table3"))
+    point = trim(model, conditions.condition("table3"))
     for name, value in {
         "pilot/input/shape": 1.0,  # step
         "pilot/input/start-time-sec": 1.0,

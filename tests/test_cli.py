@@ -119,10 +119,10 @@ def test_an_iced_trims_reset_file_holds_the_iced_trim_and_says_so(tmp_path, caps
     assert main(["trim", "--condition", "table3", "--icing", "full", "--reset-file", str(path)]) == 0
     out = capsys.readouterr().out
     request = conditions.condition("table3")
-    clean = trim(C208B(), **request)
+    clean = trim(C208B(), request)
     iced_model = C208B()
     Icing.preset("full").apply(iced_model)
-    iced = trim(iced_model, **request)
+    iced = trim(iced_model, request)
     # Case 1: ice raises the trim alpha by about 0.7 deg, so the two trims are told apart.
     assert iced.alpha_deg - clean.alpha_deg > 0.5
     written = etree.parse(str(path))
@@ -146,7 +146,7 @@ def test_an_iced_trims_reset_file_holds_the_iced_trim_and_says_so(tmp_path, caps
 def test_a_clean_trims_reset_file_says_it_is_clean(tmp_path, capsys):
     path = tmp_path / "reset.xml"
     assert main(["trim", "--condition", "table3", "--reset-file", str(path)]) == 0
-    clean = trim(C208B(), **conditions.condition("table3"))
+    clean = trim(C208B(), conditions.condition("table3"))
     written = etree.parse(str(path))
     assert float(written.findtext("alpha")) == pytest.approx(clean.alpha_deg, abs=1e-9)
     assert "the clean airplane (no ice)" in written.getroot().getprevious().text
@@ -162,13 +162,13 @@ def test_shipped_reset_files_hold_the_current_trim(model, name):
     """Regenerate with `pyicing generate` when the model changes. A trim computed here
     agrees with the committed one within what the trim guarantees (TRIM_AGREEMENT: its last
     bits follow the machine's BLAS kernel, and the files hold WRITTEN_DECIMALS places)."""
-    t = trim(model, **conditions.condition(name))
+    t = trim(model, conditions.condition(name))
     assert _reset_value(name, "alpha") == pytest.approx(t.alpha_deg, abs=TRIM_AGREEMENT)
     assert _reset_value(name, "gamma") == pytest.approx(t.gamma_deg, abs=TRIM_AGREEMENT)
 
 
 def test_shipped_script_holds_the_current_trim_controls(model):
-    t = trim(model, **conditions.condition("table3"))
+    t = trim(model, conditions.condition("table3"))
     run = etree.parse(str(REPO / "scripts" / "c208b-table3-60s.xml")).find("run")
     values = {p.text.strip(): float(p.get("value")) for p in run.findall("property")}
     # as above: within what the trim guarantees; the loading is asked, so exact
@@ -221,12 +221,12 @@ def test_trim_json_holds_what_the_api_returns(tmp_path, capsys):
     reset = tmp_path / "reset.xml"
     doc = _document(capsys, ["trim", "--condition", "table3", "--icing", "full", "--json", "--reset-file", str(reset)])
     request = conditions.condition("table3")
-    clean = trim(C208B(), **request)
+    clean = trim(C208B(), request)
     iced_model = C208B()
     Icing.preset("full").apply(iced_model)
-    iced = trim(iced_model, **request)
+    iced = trim(iced_model, request)
     assert doc["command"] == "trim" and doc["condition"] == "table3"
-    assert doc["request"] == _renamed(request)
+    assert doc["request"] == _renamed(request.as_kwargs())
     case1, table3 = PAPER["case1"], PAPER["table3"]
     assert doc["icing"] == {
         "preset": "full",
@@ -256,7 +256,7 @@ def test_trim_json_holds_what_the_api_returns(tmp_path, capsys):
 def test_linear_json_holds_what_the_api_returns(capsys):
     doc = _document(capsys, ["linear", "--condition", "FC1", "--icing", "full", "--json"])
     model = C208B()
-    point = trim(model, **conditions.condition("FC1"))
+    point = trim(model, conditions.condition("FC1"))
     clean = linearize(model, point)
     Icing.preset("full").apply(model)
     iced = linearize(model, point)  # the same flight state, as the command says

@@ -90,7 +90,7 @@ def test_zero_angle_terms_fly_table_3_at_the_papers_alpha():
     """The anchor: the JSBSim model trimmed at Table 3 flies the paper's alpha_1 = 4.66
     and theta_1 = 5.48 deg. The 0.1 deg covers the thrust's share of the lift, which the
     derivation neglects (T sin alpha, about 0.8 % of the weight)."""
-    t = trim(C208B(), **conditions.condition("table3"))
+    t = trim(C208B(), conditions.condition("table3"))
     assert t.alpha_deg == pytest.approx(4.66, abs=0.1)
     assert t.theta_deg == pytest.approx(5.48, abs=0.1)
 

@@ -201,7 +201,7 @@ def test_a_stall_inside_the_data_passes_check():
 def _fly(setup, run_sec: float, severity: float = 0.0) -> EnvelopeMonitor:
     model = C208B()
     Icing(wing=severity, tail=severity).apply(model)
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     setup(model)
     monitor = EnvelopeMonitor(model.fdm)
     monitor.update()
@@ -213,7 +213,7 @@ def _fly(setup, run_sec: float, severity: float = 0.0) -> EnvelopeMonitor:
 
 def _climb_pilot(model):
     model.set(P.CLIMB_PILOT_ENGAGE, 1.0)
-    model.set(P.CLIMB_PILOT_TARGET, conditions.condition("table3")["airspeed_kts"])
+    model.set(P.CLIMB_PILOT_TARGET, conditions.condition("table3").airspeed_kts)
 
 
 @pytest.mark.parametrize("severity", [0.0, 1.0])

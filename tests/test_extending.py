@@ -19,7 +19,7 @@ from lxml import etree
 
 from pyicing.flight.icing import Icing
 from pyicing.flight.inputs import PilotInput
-from pyicing.flight.trim import TrimRequest, trim
+from pyicing.flight.trim import trim
 from pyicing.jsbsim.model import C208B
 from pyicing.jsbsim.runs import run_script
 from pyicing.paper import conditions
@@ -78,7 +78,7 @@ class SpeedPoint:
 def level_power_point(point: SpeedPoint, parameters: dict, context: dict | None = None) -> dict:
     """The power lever for level flight at Table 3's altitude and loading (module level:
     the runner pickles it to its workers)."""
-    request = TrimRequest.from_condition("table3").with_(airspeed_kts=point.airspeed_kcas).with_target(gamma_deg=0.0)
+    request = conditions.condition("table3").with_(airspeed_kts=point.airspeed_kcas).with_target(gamma_deg=0.0)
     result = trim(C208B(), request)
     return {"airspeed_kcas": point.airspeed_kcas, "status": "ok", "message": "", "power_lever": result.throttle_norm}
 
@@ -146,7 +146,7 @@ def test_a_new_derivative_is_one_function_in_the_aircraft_xml(tmp_path):
         *_lift_functions(REPO / "aircraft/c208b/c208b.xml"),
     ]
 
-    request = TrimRequest.from_condition("table3")
+    request = conditions.condition("table3")
     f_ice = paper().table1.CZalpha
     base_alpha = {}
     for severity in (0.0, 1.0):

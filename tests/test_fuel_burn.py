@@ -34,7 +34,7 @@ def _fly(model: C208B, seconds: float) -> dict[str, np.ndarray]:
 @pytest.fixture(scope="module")
 def table3_flight():
     model = C208B()
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     start = {p.name: model.get(p.name) for p in P.TANK_CONTENTS}
     weight = model.get(P.WEIGHT)
     payload = model.get("inertia/pointmass-weight-lbs[0]")
@@ -69,7 +69,7 @@ def test_the_weight_falls_by_the_fuel_burned_and_the_payload_stays(table3_flight
 
 def test_switched_off_the_weight_is_held_bit_for_bit():
     model = C208B()
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     model.set(P.FUEL_BURN_ENABLED, 0)
     weight = model.get(P.WEIGHT)
     run = _fly(model, 5.0)
@@ -84,7 +84,7 @@ def test_trim_and_linearization_burn_nothing():
     for enabled in (1, 0):
         model = C208B()
         model.set(P.FUEL_BURN_ENABLED, enabled)
-        t = trim(model, **conditions.condition("table3"))
+        t = trim(model, conditions.condition("table3"))
         contents = [model.get(p) for p in P.TANK_CONTENTS]
         results[enabled] = (t.alpha_deg, t.throttle_norm, t.elevator_cmd_norm, contents, linearize(model, t).A.tolist())
         assert contents == [500.0, 500.0] and model.get(P.FUEL_USED) == 0.0
@@ -95,7 +95,7 @@ def test_the_tanks_run_dry_and_say_so():
     """With 0.05 lb in each tank the fuel lasts well under a second at climb power; the tanks
     stop at zero (not below), the fuel used is what they held, and the flag is set."""
     model = C208B()
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     for p in P.TANK_CONTENTS:
         model.set(p, 0.05)
     model.set(P.GROSS_WEIGHT, model.get(P.WEIGHT) - 999.9)  # the same payload, less fuel aboard
@@ -120,9 +120,8 @@ def test_simulate_burns_from_a_trim_and_holds_a_case():
     the weight, and fuel_burn= says otherwise for either; the choice is in the attrs."""
     from pyicing.flight.inputs import PilotInput
     from pyicing.flight.simulate import simulate
-    from pyicing.flight.trim import TrimRequest
 
-    fc1 = TrimRequest.from_condition("FC1")
+    fc1 = conditions.condition("FC1")
     singlet = PilotInput("singlet", -1.0, 1.0, 1.0)
     # The start the committed case holds (a fresh trim agrees with it only within
     # TRIM_AGREEMENT on another machine), so that the held flight is the case's to the bit.

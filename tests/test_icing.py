@@ -17,7 +17,7 @@ from pyicing.cli.formatting import derivative_value, format_trim_change
 from pyicing.core.errors import TrimError, UnknownPropertyError
 from pyicing.flight.icing import Boots, Icing, Ramp
 from pyicing.flight.linearize import linearize
-from pyicing.flight.trim import trim
+from pyicing.flight.trim import TrimRequest, trim
 from pyicing.jsbsim import properties as P
 from pyicing.jsbsim.model import C208B
 from pyicing.paper import conditions
@@ -45,7 +45,7 @@ def _coefficient(name: str) -> float:
 def linear_by_icing(request):
     """Linear models at one flight state (trimmed clean, not re-trimmed) for several icings."""
     model = C208B()
-    point = trim(model, **conditions.condition(request.param))
+    point = trim(model, conditions.condition(request.param))
     out = {}
     for key, icing in {
         "clean": Icing(),
@@ -138,7 +138,7 @@ def test_drag_rises_15_percent_shared_by_the_components(model, wing, tail):
     """Section VI: +15 % total drag when fully iced, shared by each component's drag.
     The lift factors are set to zero here so that the lift (and so the induced drag)
     stays the same at the fixed state, isolating the drag increment."""
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     model.evaluate()
     components = {name: model.get(f"aero/coefficient/{name}") for name in _drag_components()}
     wing_drag = sum(v for k, v in components.items() if k.endswith("_wf"))
@@ -159,10 +159,10 @@ def test_ice_raises_alpha_and_drag_and_lowers_climb(case, capsys):
     energy-consistent model: README, "How icing is modeled")."""
     ref = paper().case(case)
     icing = Icing(wing=ref.wing_severity, tail=ref.tail_severity)
-    clean = trim(C208B(), **conditions.condition("table3-max-power"))
+    clean = trim(C208B(), conditions.condition("table3-max-power"))
     m = C208B()
     icing.apply(m)
-    iced = trim(m, **conditions.condition("table3-max-power"))
+    iced = trim(m, conditions.condition("table3-max-power"))
     with capsys.disabled():
         print("\n" + format_trim_change(clean, iced, icing, ref))
     d_alpha, d_cd = iced.alpha_deg - clean.alpha_deg, iced.CD - clean.CD
@@ -204,7 +204,7 @@ def _pull_to_stall(icing: Icing) -> tuple[float, float]:
     """Pull the elevator from trim to full up over 6 s; return (CLmax, alpha at CLmax deg)."""
     m = C208B()
     icing.apply(m)
-    start = trim(m, **conditions.condition("table3")).elevator_cmd_norm
+    start = trim(m, conditions.condition("table3")).elevator_cmd_norm
     best = (-math.inf, 0.0)
     for k in range(12 * 120):
         t = k / 120.0
@@ -228,7 +228,7 @@ def test_overcontrolled_iced_airplane_stalls_at_lower_alpha():
 
 
 def test_stall_margins_are_published(model):
-    point = trim(model, **conditions.condition("table3"))
+    point = trim(model, conditions.condition("table3"))
     stall = model.get("aero/wf/alpha-stall-clean-deg")
     assert model.get("aero/wf/stall-margin-deg") == pytest.approx(stall - point.alpha_deg, abs=1e-9)
     Icing(wing=0.5, tail=1.0).apply(model)
@@ -285,10 +285,12 @@ def test_trim_below_the_iced_stall_speed_says_so(model):
     with pytest.raises(TrimError, match="stall speed"):
         trim(
             model,
-            altitude_ft=5000.0,
-            airspeed_kts=90.0,
-            airspeed_type="calibrated",
-            weight_lbs=8750.0,
-            cg_fraction=0.30,
-            throttle=0.8,
+            TrimRequest(
+                altitude_ft=5000.0,
+                airspeed_kts=90.0,
+                airspeed_type="calibrated",
+                weight_lbs=8750.0,
+                cg_fraction=0.30,
+                throttle=0.8,
+            ),
         )

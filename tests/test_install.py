@@ -64,7 +64,7 @@ def test_installed_package_loads_trims_and_linearizes(installed, tmp_path):
         "root = jsbsim_root()\n"
         "assert root == pathlib.Path(sys.argv[1]).resolve() / 'pyicing' / 'jsbsim_root', root\n"
         "m = C208B()\n"
-        "t = trim(m, **conditions.condition('FC1'))\n"
+        "t = trim(m, conditions.condition('FC1'))\n"
         "print(linearize(m, t).A[2, 1])\n"
     )
     proc = subprocess.run(

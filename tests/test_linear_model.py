@@ -148,7 +148,7 @@ def test_trim_and_linearization_are_deterministic(name):
     results = []
     for _ in range(2):
         m = C208B()
-        t = trim(m, **conditions.condition(name))
+        t = trim(m, conditions.condition(name))
         results.append((t, linearize(m, t)))
     (t1, s1), (t2, s2) = results
     assert t1 == t2

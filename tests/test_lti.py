@@ -41,7 +41,7 @@ def test_table3_reference_agrees_with_the_jsbsim_linearization():
     """Both come from the same nondimensional derivatives (the LTI at the paper's trim
     angles, JSBSim at its own): their short periods agree within 10 %."""
     m = C208B()
-    t = trim(m, **conditions.condition("table3"))
+    t = trim(m, conditions.condition("table3"))
     ours = longitudinal_modes(linearize(m, t).A)["short_period"]
     ref = longitudinal_modes(lti.table3_condition().a)["short_period"]
     assert ref.natural_frequency_rad_sec == pytest.approx(ours.natural_frequency_rad_sec, rel=0.10)
@@ -192,7 +192,7 @@ def test_singlet_theta_and_u_gap_is_the_appendix_M_u():
     M_u entry substituted: every state then agrees with the Appendix model within 2 %
     (NRMS). So the gap is that one entry, not the rest of the model."""
     model = C208B()
-    point = trim(model, **conditions.condition("FC1"))
+    point = trim(model, conditions.condition("FC1"))
     ours = linearize(model, point)
     appendix = lti.fc1_condition()
     a = np.array(ours.A)

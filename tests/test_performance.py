@@ -18,7 +18,7 @@ import pytest
 
 from pyicing.core.errors import TrimError
 from pyicing.flight.icing import Icing
-from pyicing.flight.trim import trim
+from pyicing.flight.trim import TrimRequest, trim
 from pyicing.jsbsim import properties as P
 from pyicing.jsbsim.model import C208B
 from pyicing.performance import measure as perf
@@ -144,12 +144,14 @@ def test_the_stall_speed_is_where_the_wing_reaches_its_stall_angle(flaps_norm):
     with pytest.raises(TrimError):
         trim(
             model,
-            altitude_ft=perf.SEA_LEVEL_FT,
-            airspeed_kts=slower,
-            airspeed_type="calibrated",
-            weight_lbs=POH.conditions.weight_lbs,
-            cg_fraction=POH.conditions.stall_cg_fraction_mac,
-            throttle=0.0,
+            TrimRequest(
+                altitude_ft=perf.SEA_LEVEL_FT,
+                airspeed_kts=slower,
+                airspeed_type="calibrated",
+                weight_lbs=POH.conditions.weight_lbs,
+                cg_fraction=POH.conditions.stall_cg_fraction_mac,
+                throttle=0.0,
+            ),
         )
 
 
@@ -173,12 +175,14 @@ def test_the_best_climb_is_a_maximum_over_airspeed():
     for step in (-5.0, 5.0):
         other = trim(
             model,
-            altitude_ft=perf.SEA_LEVEL_FT,
-            airspeed_kts=best.calibrated_airspeed_kts + step,
-            airspeed_type="calibrated",
-            weight_lbs=POH.conditions.weight_lbs,
-            cg_fraction=POH.conditions.performance_cg_fraction_mac,
-            throttle=1.0,
+            TrimRequest(
+                altitude_ft=perf.SEA_LEVEL_FT,
+                airspeed_kts=best.calibrated_airspeed_kts + step,
+                airspeed_type="calibrated",
+                weight_lbs=POH.conditions.weight_lbs,
+                cg_fraction=POH.conditions.performance_cg_fraction_mac,
+                throttle=1.0,
+            ),
         )
         assert other.rate_of_climb_fpm < best.rate_of_climb_fpm
 

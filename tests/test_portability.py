@@ -22,10 +22,10 @@ from lxml import etree
 import pyicing.flight.trim as trim_module
 from pyicing.cli.main import main
 from pyicing.flight.script_files import trimmed
-from pyicing.flight.trim import TOLERANCE, TRIM_AGREEMENT, WRITTEN_DECIMALS, TrimRequest
+from pyicing.flight.trim import TOLERANCE, TRIM_AGREEMENT, WRITTEN_DECIMALS
 from pyicing.jsbsim import properties as P
 from pyicing.jsbsim.model import C208B
-from pyicing.paper import generate
+from pyicing.paper import conditions, generate
 from pyicing.paper.cases import CASES, trim_case
 from pyicing.paper.generate import stale_files, trim_text_difference
 
@@ -77,7 +77,7 @@ def _guaranteed(case_name: str | None, condition: str | None = None) -> dict[str
     residuals are smooth there). A power-lever trim (the iced cases: the clean trim's
     power) also carries the clean trim's power-lever bound through d(residuals)/d(power)."""
     if case_name is None:
-        model, request = C208B(), TrimRequest.from_condition(condition)
+        model, request = C208B(), conditions.condition(condition)
         t = trim_module.trim(model, request)
         c = None
     else:
@@ -122,7 +122,7 @@ def test_rounding_to_the_written_decimals_leaves_each_residual_far_below_the_tol
     moves alpha, the elevator and the power lever; the residuals move by at most the
     Jacobian times that, which must stay well under TOLERANCE (trim.py: 50 times)."""
     model = C208B()
-    t = trim_module.trim(model, TrimRequest.from_condition("table3"))
+    t = trim_module.trim(model, conditions.condition("table3"))
     jacobian, _ = _jacobian(model, t, solve_gamma=False)
     half_unit = 0.5 * 10.0**-WRITTEN_DECIMALS
     step = np.array([math.radians(half_unit), half_unit, half_unit])  # alpha is written in degrees

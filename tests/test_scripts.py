@@ -30,7 +30,7 @@ def _jsbsim_command() -> list[str]:
 
 
 def test_python_api_flies_60_s_at_15000_ft(model):
-    trim(model, **conditions.condition("table3"))
+    trim(model, conditions.condition("table3"))
     altitude0 = model.get(P.ALTITUDE)
     while model.get(P.SIM_TIME) < 60.0 - 1e-9:
         assert model.run()

@@ -21,14 +21,15 @@ from pyicing.flight.icing import Boots, Icing, Ramp
 from pyicing.flight.inputs import ElevatorTable, PilotInput
 from pyicing.flight.linearize import LONGITUDINAL_INPUTS, LONGITUDINAL_STATES, linearize
 from pyicing.flight.simulate import simulate
-from pyicing.flight.trim import TRIM_AGREEMENT, TrimRequest, trim
+from pyicing.flight.trim import TRIM_AGREEMENT, trim
 from pyicing.jsbsim import properties as P
 from pyicing.jsbsim.columns import COLUMNS, UNITLESS_COLUMNS
 from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
 from pyicing.paper.cases import CASES, run_case, trim_case
 
-FC1 = TrimRequest.from_condition("FC1")
-TABLE3 = TrimRequest.from_condition("table3")
+FC1 = conditions.condition("FC1")
+TABLE3 = conditions.condition("table3")
 # The verification singlet of the paper (Table 2 / FC1): -2 deg (nose up) for 1 s at 5 s.
 SINGLET = PilotInput("singlet", -2.0, 5.0, 1.0)
 # An encounter: full ice built over 60 s from t = 10 s, the wing's boots cycled at 90 s.

@@ -9,7 +9,7 @@ import pytest
 from pyicing.cli.formatting import format_trim
 from pyicing.core.errors import TrimError
 from pyicing.flight.icing import Icing
-from pyicing.flight.trim import max_trimmed_lift_coefficient, trim
+from pyicing.flight.trim import TrimRequest, max_trimmed_lift_coefficient, trim
 from pyicing.jsbsim import properties as P
 from pyicing.paper import conditions
 
@@ -18,7 +18,7 @@ G = 32.174
 
 @pytest.mark.parametrize("name", ["table2", "table3", "table3-max-power", "FC2"])
 def test_trim_converges_at_the_papers_conditions(model, name, capsys):
-    result = trim(model, **conditions.condition(name))
+    result = trim(model, conditions.condition(name))
     with capsys.disabled():
         print(f"\n{name}\n{format_trim(result, conditions.PAPER_TRIM.get(name))}")
     assert result.max_residual < 1e-7
@@ -30,7 +30,7 @@ def test_trim_converges_at_the_papers_conditions(model, name, capsys):
 @pytest.mark.parametrize("name", ["table2", "table3", "table3-max-power"])
 def test_trim_satisfies_the_equations_of_steady_flight(model, name):
     """Independent physics: along and across the flight path the forces balance."""
-    r = trim(model, **conditions.condition(name))
+    r = trim(model, conditions.condition(name))
     a, g = math.radians(r.alpha_deg), math.radians(r.gamma_deg)
     qs = r.qbar_psf * 279.4
     lift, drag = r.CL * qs, r.CD * qs
@@ -47,7 +47,7 @@ def test_trim_satisfies_the_equations_of_steady_flight(model, name):
 
 
 def test_table3_is_flown_at_113_kcas_and_climbs_at_the_papers_rate(model):
-    r = trim(model, **conditions.condition("table3"))
+    r = trim(model, conditions.condition("table3"))
     assert r.calibrated_airspeed_kts == pytest.approx(113.0, abs=1e-6)
     assert r.rate_of_climb_fpm == pytest.approx(210.0, abs=1e-6)  # Section VI, case 1
     # theta - alpha is the flight-path angle; Table 3's 5.48 - 4.66 = 0.82 deg.
@@ -56,15 +56,18 @@ def test_table3_is_flown_at_113_kcas_and_climbs_at_the_papers_rate(model):
 
 
 def test_maximum_power_climbs_faster_than_the_papers_climb(model):
-    paper_climb = trim(model, **conditions.condition("table3"))
-    max_power = trim(model, **conditions.condition("table3-max-power"))
+    paper_climb = trim(model, conditions.condition("table3"))
+    max_power = trim(model, conditions.condition("table3-max-power"))
     assert max_power.rate_of_climb_fpm > paper_climb.rate_of_climb_fpm
     assert max_power.shaft_power_hp <= 675.0 + 1e-9  # A37CE flat rating
 
 
 def test_trim_at_40_kts_raises_trim_error(model):
     with pytest.raises(TrimError) as info:
-        trim(model, altitude_ft=15000.0, airspeed_kts=40.0, weight_lbs=8704.0, cg_fraction=0.34, gamma_deg=0.0)
+        trim(
+            model,
+            TrimRequest(altitude_ft=15000.0, airspeed_kts=40.0, weight_lbs=8704.0, cg_fraction=0.34, gamma_deg=0.0),
+        )
     err = info.value
     assert err.condition["airspeed_kts"] == 40.0
     assert set(err.residuals) == {"vdot_g", "alphadot_rad_sec", "qdot_rad_sec2"}
@@ -89,10 +92,10 @@ def test_trim_exists_just_below_the_largest_trimmed_lift_and_not_above(model, se
         return math.sqrt(2.0 * 8750.0 / (cl * 279.4 * 0.0023769)) / 1.6878099
 
     request = {"altitude_ft": 10000.0, "airspeed_type": "equivalent", "weight_lbs": 8750.0, "cg_fraction": 0.30}
-    ok = trim(model, airspeed_kts=equivalent_airspeed_kts(0.95 * cl_max), gamma_deg=0.0, **request)
+    ok = trim(model, TrimRequest(airspeed_kts=equivalent_airspeed_kts(0.95 * cl_max), gamma_deg=0.0, **request))
     assert ok.max_residual < 1e-7
     with pytest.raises(TrimError, match="below the stall speed"):
-        trim(model, airspeed_kts=equivalent_airspeed_kts(1.05 * cl_max), gamma_deg=0.0, **request)
+        trim(model, TrimRequest(airspeed_kts=equivalent_airspeed_kts(1.05 * cl_max), gamma_deg=0.0, **request))
 
 
 @pytest.mark.parametrize(
@@ -112,14 +115,17 @@ def test_trim_exists_just_below_the_largest_trimmed_lift_and_not_above(model, se
 def test_bad_trim_requests_raise_value_error(model, kwargs):
     request = {"altitude_ft": 15000.0, "airspeed_kts": 113.0, "weight_lbs": 8704.0, "cg_fraction": 0.34} | kwargs
     with pytest.raises(ValueError):
-        trim(model, **request)
+        trim(model, TrimRequest(**request))
 
 
 def test_airspeed_types_are_converted_by_jsbsim_atmosphere(model):
     # Near sea level in the standard atmosphere calibrated, equivalent and true agree.
     base = {"altitude_ft": 20.0, "airspeed_kts": 120.0, "weight_lbs": 7591.0, "cg_fraction": 0.291, "gamma_deg": 0.0}
-    speeds = [trim(model, **base, airspeed_type=t).true_airspeed_kts for t in ("true", "calibrated", "equivalent")]
+    speeds = [
+        trim(model, TrimRequest(**base, airspeed_type=t)).true_airspeed_kts
+        for t in ("true", "calibrated", "equivalent")
+    ]
     assert speeds == pytest.approx([120.0] * 3, rel=1e-3)
     # At 15,000 ft, TAS = EAS / sqrt(sigma), sigma = 0.6295 (ISA tables).
-    r = trim(model, **(base | {"altitude_ft": 15000.0}), airspeed_type="equivalent")
+    r = trim(model, TrimRequest(**(base | {"altitude_ft": 15000.0}), airspeed_type="equivalent"))
     assert r.true_airspeed_kts == pytest.approx(120.0 / math.sqrt(0.6295), rel=1e-3)

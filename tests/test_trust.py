@@ -275,7 +275,7 @@ def test_a_trim_request_is_validated_when_made():
         TrimRequest(15000, 113, 8704, 0.34, gamma_deg=0, throttle=1)
     with pytest.raises(ValueError, match="finite"):
         TrimRequest(math.nan, 113, 8704, 0.34, gamma_deg=0)
-    request = TrimRequest.from_condition("table3").with_target(throttle=1.0)
+    request = conditions.condition("table3").with_target(throttle=1.0)
     assert (request.target, request.rate_of_climb_fpm) == ("throttle", None)
 
 
@@ -327,7 +327,7 @@ def test_a_trim_at_vmo_high_up_is_no_longer_refused_by_the_speed_bound(altitude_
 def test_a_trim_result_carries_its_request_and_ice():
     model = C208B()
     Icing.preset("full").apply(model)
-    request = TrimRequest.from_condition("table3-max-power")
+    request = conditions.condition("table3-max-power")
     result = trim(model, request)
     assert result.request == request and result.icing == Icing.preset("full")
 
@@ -338,7 +338,7 @@ def test_linearization_at_full_power_differences_one_sided():
     0.001, computed here from JSBSim's accelerations. A central difference that let the
     lever past 1 would give half of it."""
     model = C208B()
-    point = trim(model, **conditions.condition("table3-max-power"))
+    point = trim(model, conditions.condition("table3-max-power"))
     b = linearize(model, point).B
 
     def vdot_at(lever: float) -> float:
@@ -388,7 +388,7 @@ def test_the_literal_check_can_fail(tmp_path):
 def test_conditions_and_presets_come_from_the_paper_data():
     ref = paper()
     t3 = conditions.condition("table3")
-    assert (t3["airspeed_kts"], t3["weight_lbs"], t3["altitude_ft"]) == (
+    assert (t3.airspeed_kts, t3.weight_lbs, t3.altitude_ft) == (
         ref.table3.airspeed_kts,
         ref.table3.weight_lbs,
         ref.table3.altitude_ft,

@@ -51,15 +51,16 @@ from scipy.optimize import minimize_scalar
 from pyicing.core.outputs import check_output_dir, write_figure
 from pyicing.core.provenance import provenance
 from pyicing.core.units import FPS_TO_FPM, KTS_TO_FPS
-from pyicing.flight.trim import TrimRequest, trim
+from pyicing.flight.trim import trim
 from pyicing.jsbsim import properties as P
 from pyicing.jsbsim.envelope import LIMITS
 from pyicing.jsbsim.model import C208B
+from pyicing.paper import conditions
 
 # --- the conditions ------------------------------------------------------------------------
 
 # Table 3 loading (8,704 lb, CG 0.34 cbar), calibrated airspeed (pyicing.paper.conditions).
-TABLE3 = TrimRequest.from_condition("table3")
+TABLE3 = conditions.condition("table3")
 STEP_CONDITIONS = ((15000.0, 113.0), (0.0, 100.0))  # (altitude ft, KCAS): the brief's two
 GLIDE_ALTITUDE_FT = 10000.0
 GLIDE_SEARCH_KCAS = (85.0, 130.0)  # above the 10,000 ft idle stall (trims fail at 75-80 KCAS)

@@ -76,7 +76,7 @@ def _request_from_args(args: argparse.Namespace) -> tuple[TrimRequest, dict | No
     if len(targets) > 1:  # argparse cannot tell an old spelling (--throttle) from another option
         raise ValueError("give at most one of --gamma-deg, --rate-of-climb-fpm and --throttle-norm")
     if args.condition:
-        request = TrimRequest.from_condition(args.condition)
+        request = conditions.condition(args.condition)
         if given:
             request = request.with_(**given)
         paper_trim = None if given else conditions.PAPER_TRIM.get(args.condition)
@@ -106,7 +106,7 @@ def _cmd_trim(args: argparse.Namespace) -> int:
     # given (the clean one is printed beside it, but a file has one trim), and says which.
     written = iced if iced is not None else result
     if args.reset_file:
-        write_reset_file(args.reset_file, written, request.as_kwargs(), icing, args.icing)
+        write_reset_file(args.reset_file, written, request, icing, args.icing)
     if args.json:
         document = trim_document(
             request,
@@ -129,7 +129,7 @@ def _cmd_trim(args: argparse.Namespace) -> int:
     if args.reset_file:
         print(f"\nwrote {args.reset_file}, the trim of {ice_statement(icing, args.icing)}; a script flying it sets,")
         print("in its <run> section:")
-        print(trim_properties_text(written, request.as_kwargs(), indent="  "))
+        print(trim_properties_text(written, request, indent="  "))
         for name, value in ({} if icing.is_clean else icing.properties()).items():
             print(f'  <property value="{value!r}">{name}</property>')
     return 0
@@ -147,7 +147,7 @@ def _icing_from_args(args: argparse.Namespace) -> tuple[Icing, dict | None]:
 
 
 def write_reset_file(
-    path: str, result: TrimResult, request: dict, icing: Icing | None = None, preset: str | None = None
+    path: str, result: TrimResult, request: TrimRequest, icing: Icing | None = None, preset: str | None = None
 ) -> None:
     """A JSBSim initialization file holding a trim point (controls go in the script), its
     comment saying which airplane (``icing``) it is the trim of."""
@@ -157,7 +157,7 @@ def write_reset_file(
 def _cmd_linear(args: argparse.Namespace) -> int:
     icing, _ = _icing_from_args(args)  # checked before any work
     model = C208B()
-    point = trim(model, **conditions.condition(args.condition))
+    point = trim(model, conditions.condition(args.condition))
     ours = linearize(model, point)
     iced = None
     if not icing.is_clean:
@@ -281,7 +281,7 @@ def _airspeed_type_help() -> str:
     """What ``--airspeed-type`` defaults to, condition by condition (from their definitions)."""
     by_type: dict[str, list[str]] = {}
     for name in conditions.NAMES:
-        by_type.setdefault(conditions.condition(name)["airspeed_type"], []).append(name)
+        by_type.setdefault(conditions.condition(name).airspeed_type, []).append(name)
     per_condition = "; ".join(f"{kind} for {', '.join(names)}" for kind, names in by_type.items())
     return (
         "how --airspeed-kts is read (default: the type the --condition uses: "

@@ -15,7 +15,7 @@ from ..jsbsim.columns import COLUMNS, DT_S, OUTPUT_RATE_HZ
 from ..jsbsim.runs import run_script
 from .icing import Icing
 from .inputs import SHAPES, PilotInput
-from .trim import WRITTEN_DECIMALS, TrimResult
+from .trim import WRITTEN_DECIMALS, TrimRequest, TrimResult
 
 
 def trimmed(value: float) -> str:
@@ -33,13 +33,20 @@ def _shown(value: float, places: int) -> str:
     return f"{round(float(value), places) + 0.0:.{places}f}"
 
 
-def reset_file_text(t: TrimResult, request: dict, name: str, comment: str) -> str:
+def _asked(request: TrimRequest) -> str:
+    """What was asked, as ``key = value`` pairs (XML comments may not hold "--"): the
+    condition, the loading, then the one target."""
+    fields = ("altitude_ft", "airspeed_kts", "airspeed_type", "weight_lbs", "cg_fraction", request.target)
+    return ", ".join(f"{k} = {getattr(request, k)}" for k in fields)
+
+
+def reset_file_text(t: TrimResult, request: TrimRequest | None, name: str, comment: str) -> str:
     """A JSBSim initialization (reset) file holding trim point ``t`` (controls go in the
     script). A calibrated-airspeed request is written as such, so JSBSim converts it
     exactly as the trim did; otherwise the true airspeed the trim was solved at. The
     trimmed angles are :func:`trimmed`. ``comment`` must not hold "--" (XML)."""
-    if request.get("airspeed_type") == "calibrated":
-        speed = f'<vc unit="KTS"> {request["airspeed_kts"]!r} </vc>'
+    if request is not None and request.airspeed_type == "calibrated":
+        speed = f'<vc unit="KTS"> {request.airspeed_kts!r} </vc>'
     else:
         speed = f'<vt unit="FT/SEC"> {trimmed(t.true_airspeed_fps)} </vt>'
     return f"""<?xml version="1.0"?>
@@ -65,8 +72,8 @@ def ice_statement(icing: Icing, preset: str | None = None) -> str:
     return f"the iced airplane (wing severity {icing.wing:g}, tail severity {icing.tail:g}{named})"
 
 
-def trim_reset_text(t: TrimResult, request: dict, icing: Icing | None = None, preset: str | None = None) -> str:
-    """The reset file of a trim point asked with ``request`` (trim's keyword arguments), as
+def trim_reset_text(t: TrimResult, request: TrimRequest, icing: Icing | None = None, preset: str | None = None) -> str:
+    """The reset file of a trim point asked with ``request`` (a TrimRequest), as
     ``pyicing trim --reset-file`` and ``pyicing generate`` (reset-table2/3.xml) write it.
 
     With ``icing`` (what ``t`` was trimmed with: ``pyicing trim`` passes it, clean or not)
@@ -74,8 +81,7 @@ def trim_reset_text(t: TrimResult, request: dict, icing: Icing | None = None, pr
     sets the same ice from t = 0; without it (``pyicing generate``'s reset files of the
     clean named conditions) the comment is as it always was, so the model's files and
     their hash do not change."""
-    # XML comments may not hold "--", so the request is written as key = value pairs.
-    asked = ", ".join(f"{k} = {v}" for k, v in request.items())
+    asked = _asked(request)
     of = "" if icing is None else f"\n  The trim of {ice_statement(icing, preset)}:"
     sets = "those controls and the\n  loading (loading/gross-weight-lbs, loading/cg-fraction-mac)"
     if icing is not None and not icing.is_clean:
@@ -93,12 +99,12 @@ def trim_reset_text(t: TrimResult, request: dict, icing: Icing | None = None, pr
     return reset_file_text(t, request, "c208b trim", comment)
 
 
-def trim_properties_text(t: TrimResult, request: dict, indent: str = "    ") -> str:
+def trim_properties_text(t: TrimResult, request: TrimRequest, indent: str = "    ") -> str:
     """The ``<run>`` properties a script flying trim point ``t`` sets: the asked loading,
     exactly (repr), and the trimmed elevator and power lever (:func:`trimmed`)."""
     props = {
-        P.GROSS_WEIGHT.name: repr(float(request["weight_lbs"])),
-        P.CG_FRACTION.name: repr(float(request["cg_fraction"])),
+        P.GROSS_WEIGHT.name: repr(request.weight_lbs),
+        P.CG_FRACTION.name: repr(request.cg_fraction),
         P.ELEVATOR_CMD.name: trimmed(t.elevator_cmd_norm),
         P.THROTTLE_CMD.name: trimmed(t.throttle_norm),
     }
@@ -197,11 +203,10 @@ def fly_trim(
     :func:`pyicing.jsbsim.runs.run_script` (``properties``, ``each_step``, ``strict`` as there):
     the one way a trim is flown, for ``caller`` (``simulate``, ``identify``: it names the
     files and says who wrote them). The rest is :func:`flight_script_text`'s."""
-    request = t.request.as_kwargs() if t.request is not None else {}
     with tempfile.TemporaryDirectory(prefix=f"pyicing-{caller}-") as tmp:
         reset = Path(tmp) / f"reset-{caller}.xml"
         comment = f" Trim point of a pyicing.{caller} flight, written from the trim. "
-        reset.write_text(reset_file_text(t, request, f"pyicing {caller}", comment), encoding="utf-8")
+        reset.write_text(reset_file_text(t, t.request, f"pyicing {caller}", comment), encoding="utf-8")
         script = Path(tmp) / f"{caller}.xml"
         text = flight_script_text(
             t,

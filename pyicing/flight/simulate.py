@@ -247,7 +247,7 @@ def simulate(
     --------
     >>> from pyicing.flight.inputs import PilotInput
     >>> from pyicing.flight.trim import TrimRequest
-    >>> df = simulate(TrimRequest.from_condition("FC1"), PilotInput("singlet", -2.0, 1.0, 1.0), 10.0)
+    >>> df = simulate(conditions.condition("FC1"), PilotInput("singlet", -2.0, 1.0, 1.0), 10.0)
     >>> df.index.name, float(df.index[-1])
     ('time_sec', 10.0)
     >>> bool(df["alpha_deg"].max() > df["alpha_deg"].iloc[0])  # nose up: alpha rises

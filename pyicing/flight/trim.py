@@ -129,13 +129,6 @@ class TrimRequest:
         ):
             raise ValueError(f"gamma_deg={self.gamma_deg} outside [-20, 20]")
 
-    @classmethod
-    def from_condition(cls, name: str) -> TrimRequest:
-        """A named condition of the paper (:mod:`pyicing.paper.conditions`)."""
-        from ..paper import conditions
-
-        return cls(**conditions.condition(name))
-
     @property
     def target(self) -> str:
         """Which of :data:`TARGETS` is given."""
@@ -274,28 +267,21 @@ def max_trimmed_lift_coefficient(
     return best
 
 
-def trim(
-    model: C208B,
-    request: TrimRequest | None = None,
-    /,
-    *,
-    max_evaluations: int = 400,
-    **request_fields,
-) -> TrimResult:
-    """Trim wings-level at the given flight-path angle or rate of climb (power lever
-    solved for), or at the given power lever (flight-path angle solved for). Exactly one
-    of ``gamma_deg``, ``rate_of_climb_fpm`` and ``throttle`` must be given.
+def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400) -> TrimResult:
+    """Trim wings-level as ``request`` asks: at its flight-path angle or rate of climb
+    (power lever solved for), or at its power lever (flight-path angle solved for). The
+    paper's conditions are :func:`pyicing.paper.conditions.condition`; any other is a
+    :class:`TrimRequest` made by hand.
 
     Leaves ``model`` at the trimmed state (as its initial condition) and returns the
     trimmed quantities. Raises :class:`TrimError` if no steady state exists within
     the search box, naming the condition and the residuals.
     """
-    if request is None:
-        request = TrimRequest(**request_fields)
-    elif request_fields:
-        raise ValueError(f"give a TrimRequest or its fields, not both (got {sorted(request_fields)})")
-    elif not isinstance(request, TrimRequest):
-        raise ValueError(f"request must be a TrimRequest, got {request!r}")
+    if not isinstance(request, TrimRequest):
+        raise ValueError(
+            "request must be a TrimRequest (pyicing.paper.conditions.condition(name) gives the paper's), "
+            f"got {request!r}"
+        )
     altitude_ft, airspeed_kts, airspeed_type = request.altitude_ft, request.airspeed_kts, request.airspeed_type
     weight_lbs, cg_fraction = request.weight_lbs, request.cg_fraction
     gamma_deg, rate_of_climb_fpm, throttle = request.gamma_deg, request.rate_of_climb_fpm, request.throttle

@@ -78,9 +78,7 @@ class Assembled:
 def default_start() -> TrimRequest:
     """The set file's start: Table 3's altitude, calibrated airspeed and loading (15,000 ft,
     113 KCAS, 8704 lb at 0.340 cbar), in level flight."""
-    kwargs = conditions.condition("table3")
-    kwargs.pop("rate_of_climb_fpm")
-    return TrimRequest(**kwargs, gamma_deg=0.0)
+    return conditions.condition("table3").with_target(gamma_deg=0.0)
 
 
 def start_label(request: TrimRequest) -> str:

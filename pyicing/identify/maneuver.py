@@ -109,11 +109,11 @@ MAX_GUST_GAIN = 2.0  # the Savitzky-Golay window of the equation error (2-3 Hz: 
 # peak of the default doublet).
 _TABLE3 = conditions.condition("table3")
 IDENTIFICATION_CONDITION = TrimRequest(
-    altitude_ft=_TABLE3["altitude_ft"],
+    altitude_ft=_TABLE3.altitude_ft,
     airspeed_kts=125.0,
     airspeed_type="calibrated",
-    weight_lbs=_TABLE3["weight_lbs"],
-    cg_fraction=_TABLE3["cg_fraction"],
+    weight_lbs=_TABLE3.weight_lbs,
+    cg_fraction=_TABLE3.cg_fraction,
     gamma_deg=0.0,
 )
 

@@ -23,7 +23,7 @@ import pandas as pd
 from ..flight.icing import Icing
 from ..flight.inputs import ElevatorTable, PilotInput, input_attrs
 from ..flight.script_files import flight_script_text, reset_file_text
-from ..flight.trim import TrimRequest, TrimResult, trim
+from ..flight.trim import TrimResult, trim
 from ..jsbsim import properties as P
 from ..jsbsim.columns import time_indexed
 from ..jsbsim.model import C208B
@@ -111,7 +111,7 @@ def case(name: str) -> Case:
 
 def trim_case(c: Case) -> TrimResult:
     """The trim a case starts from (a fresh model each time, so the result is reproducible)."""
-    request = TrimRequest.from_condition(c.condition)
+    request = conditions.condition(c.condition)
     if not c.icing.is_clean and c.same_power_as_clean:
         request = request.with_target(throttle=trim(C208B(), request).throttle_norm)
     model = C208B()

@@ -1,4 +1,4 @@
-"""The paper's flight conditions as trim requests (keyword arguments of :func:`trim`),
+"""The paper's flight conditions as trim requests (:class:`pyicing.flight.trim.TrimRequest`),
 built from the paper's data (``pyicing/data/paper_reference.toml``, the one home of its
 numbers) and the choices below.
 
@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from types import MappingProxyType
 
+from ..flight.trim import TrimRequest
 from .numbers import AppendixModel, paper
 
 _PAPER = paper()
@@ -27,27 +28,27 @@ PAPER_CLIMB_RATE_FPM = _PAPER.table3.rate_of_climb_fpm  # Section VI, case 1 cle
 TABLE3_AIRSPEED_TYPE = "calibrated"  # the choice above
 
 
-def _appendix(ref: AppendixModel) -> dict:
-    return {
-        "altitude_ft": ref.altitude_ft,
-        "airspeed_kts": ref.airspeed_true_kts,
-        "airspeed_type": "true",
-        "weight_lbs": ref.weight_lbs,
-        "cg_fraction": ref.cg_fraction_mac,
-        "gamma_deg": 0.0,
-    }
+def _appendix(ref: AppendixModel) -> TrimRequest:
+    return TrimRequest(
+        altitude_ft=ref.altitude_ft,
+        airspeed_kts=ref.airspeed_true_kts,
+        airspeed_type="true",
+        weight_lbs=ref.weight_lbs,
+        cg_fraction=ref.cg_fraction_mac,
+        gamma_deg=0.0,
+    )
 
 
-def _table3(**target: float) -> dict:
+def _table3(**target: float) -> TrimRequest:
     ref = _PAPER.table3
-    return {
-        "altitude_ft": ref.altitude_ft,
-        "airspeed_kts": ref.airspeed_kts,
-        "airspeed_type": TABLE3_AIRSPEED_TYPE,
-        "weight_lbs": ref.weight_lbs,
-        "cg_fraction": ref.cg_fraction_mac,
+    return TrimRequest(
+        altitude_ft=ref.altitude_ft,
+        airspeed_kts=ref.airspeed_kts,
+        airspeed_type=TABLE3_AIRSPEED_TYPE,
+        weight_lbs=ref.weight_lbs,
+        cg_fraction=ref.cg_fraction_mac,
         **target,
-    }
+    )
 
 
 _CONDITIONS = {
@@ -72,9 +73,9 @@ PAPER_TRIM = MappingProxyType(
 NAMES = tuple(_CONDITIONS)
 
 
-def condition(name: str) -> dict:
-    """Trim keyword arguments of a named condition (a fresh dict each call)."""
+def condition(name: str) -> TrimRequest:
+    """The trim request of a named condition (:data:`NAMES`; a frozen value, shared)."""
     try:
-        return dict(_CONDITIONS[name])
+        return _CONDITIONS[name]
     except KeyError:
         raise ValueError(f"unknown condition {name!r}; known: {', '.join(NAMES)}") from None

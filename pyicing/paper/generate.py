@@ -138,7 +138,7 @@ def trim_point_files() -> dict[Path, str]:
     trims = {}
     for name in TRIM_POINTS:
         request = conditions.condition(name)
-        trims[name] = (trim(C208B(), **request), request)
+        trims[name] = (trim(C208B(), request), request)
         files[Path("aircraft") / "c208b" / f"reset-{name}.xml"] = script_files.trim_reset_text(*trims[name])
     properties = script_files.trim_properties_text(*trims["table3"])
     for name in TRIM_SCRIPTS:

@@ -50,7 +50,7 @@ from scipy.optimize import brentq, minimize_scalar
 
 from ..core.errors import TrimError, finite
 from ..core.provenance import provenance
-from ..flight.trim import ALTITUDE_BOUNDS_FT, TrimResult, trim
+from ..flight.trim import ALTITUDE_BOUNDS_FT, TrimRequest, TrimResult, trim
 from ..jsbsim import properties as P
 from ..jsbsim.model import C208B, check_loading
 
@@ -268,12 +268,14 @@ def _trim_at(
     """A trim at the figure's loading and airspeed, with ``target`` (a power lever or a flight path)."""
     return trim(
         model,
-        altitude_ft=altitude_ft,
-        airspeed_kts=airspeed_kts,
-        airspeed_type=airspeed_type,
-        weight_lbs=weight_lbs,
-        cg_fraction=cg_fraction,
-        **target,
+        TrimRequest(
+            altitude_ft=altitude_ft,
+            airspeed_kts=airspeed_kts,
+            airspeed_type=airspeed_type,
+            weight_lbs=weight_lbs,
+            cg_fraction=cg_fraction,
+            **target,
+        ),
     )
 
 

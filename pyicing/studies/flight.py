@@ -10,7 +10,7 @@ import numpy as np
 
 from ..core.errors import TrimError
 from ..flight.icing import Icing
-from ..flight.trim import TrimResult, trim
+from ..flight.trim import TrimRequest, TrimResult, trim
 from ..jsbsim import properties as P
 from ..jsbsim.envelope import SAMPLE_EVERY_STEPS, EnvelopeMonitor
 from ..jsbsim.model import C208B
@@ -19,15 +19,13 @@ from ..paper import conditions
 SAMPLE_EVERY = SAMPLE_EVERY_STEPS  # recorded and checked at 10 Hz (pyicing.jsbsim.envelope)
 
 
-def request(airspeed_kcas: float) -> dict:
+def request(airspeed_kcas: float) -> TrimRequest:
     """The Table 3 climb's trim request at ``airspeed_kcas``."""
-    out = conditions.condition("table3")
-    out["airspeed_kts"] = airspeed_kcas
-    return out
+    return conditions.condition("table3").with_(airspeed_kts=airspeed_kcas)
 
 
 def table3_airspeed_kcas() -> float:
-    return float(conditions.condition("table3")["airspeed_kts"])
+    return conditions.condition("table3").airspeed_kts
 
 
 def trimmed(icing: Icing, airspeed_kcas: float, throttle: float, root: Path | None) -> tuple[C208B, TrimResult]:
@@ -35,10 +33,7 @@ def trimmed(icing: Icing, airspeed_kcas: float, throttle: float, root: Path | No
     model = C208B(root=root)
     icing.apply(model)
     model.set(P.FUEL_BURN_ENABLED, 0)  # the paper's climb cases hold the weight, and so do their studies
-    req = request(airspeed_kcas)
-    req.pop("rate_of_climb_fpm", None)
-    req["throttle"] = throttle
-    return model, trim(model, **req)
+    return model, trim(model, request(airspeed_kcas).with_target(throttle=throttle))
 
 
 def record(model: C208B, props: Sequence, duration_sec: float, every: int = SAMPLE_EVERY):
@@ -77,7 +72,7 @@ def clean_reference(airspeed_kcas: float, duration_sec: float, root: str | None)
     """The clean trim at the paper-climb rate and the clean climb's final altitude
     (``duration_sec`` 0: the trim alone). Deterministic, cached per process."""
     path = Path(root) if root is not None else None
-    clean_trim = trim(C208B(root=path), **request(airspeed_kcas))
+    clean_trim = trim(C208B(root=path), request(airspeed_kcas))
     if duration_sec == 0.0:
         return clean_trim, float("nan")
     data = fly_climb(Icing(), airspeed_kcas, clean_trim.throttle_norm, duration_sec, path)[1]

@@ -91,7 +91,7 @@ def thrust_per_lever_lbs(condition: str = "table3") -> float:
     by a central difference of +/- 0.01 read from JSBSim. The paper's thrust model is
     a table lookup it does not publish; this is the same derivative of ours."""
     model = C208B()
-    point = trim(model, **conditions.condition(condition))
+    point = trim(model, conditions.condition(condition))
     thrust = []
     for lever in (point.throttle_norm + 0.01, point.throttle_norm - 0.01):
         model.set(P.THROTTLE_CMD, lever)

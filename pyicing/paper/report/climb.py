@@ -53,7 +53,7 @@ def rows(results: dict) -> list[Row]:
                 row_id="clean.final_rate_of_climb",
             )
         )
-    speed_kts = conditions.condition("table3")["airspeed_kts"]
+    speed_kts = conditions.condition("table3").airspeed_kts
     for name in ("case1-clean", "case1-iced", "case2-iced"):
         out.append(
             Row(

@@ -62,7 +62,7 @@ def run_all(quick: bool = False, progress: Callable[[str], None] | None = None) 
     out["modes"] = {}
     for name in ("FC1", "FC2"):
         m = C208B()
-        t = trim(m, **conditions.condition(name))
+        t = trim(m, conditions.condition(name))
         out["modes"][name] = longitudinal_modes(linearize(m, t).A)
     table3 = lti.table3_condition()
     fc1 = lti.fc1_condition()
