@@ -3,11 +3,12 @@
 :func:`assemble` writes a FlightGear aircraft folder ``OUT/c208b`` (``pyicing flightgear
 --out OUT``): the JSBSim files laid out as FlightGear's JSBSim looks for them, the set
 file with a trimmed start, a 3D model and thumbnail generated from the model's own
-geometry (:mod:`.geometry`, :mod:`.ac3d`, :mod:`.thumbnail`), the icing dialog, HUD and
-Nasal script (templates in ``pyicing/templates/flightgear/``), and the license. The
-bindings between FlightGear's controls and instruments and the model's properties are
-tables in :mod:`.bindings`. :class:`~.telnet.PropertyClient` scripts a running
-FlightGear over its property server. docs/flightgear.md describes it all.
+geometry (:mod:`.airframe`, :mod:`.meshes`, :mod:`.geometry`, :mod:`.ac3d`,
+:mod:`.thumbnail`), the icing dialog, HUD and Nasal script (templates in
+``pyicing/templates/flightgear/``), and the license. The bindings between FlightGear's
+controls and instruments and the model's properties are tables in :mod:`.bindings`.
+:class:`~.telnet.PropertyClient` scripts a running FlightGear over its property server.
+docs/flightgear.md describes it all.
 
 The model's files are only read: the XML stays the single source of truth.
 """

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from .geometry import MATERIALS, Part
+from .geometry import MATERIALS
+from .meshes import Part
 
 METRES_PER_INCH = 0.0254
 SURF_SHADED = 0x10  # polygon (type 0), smooth-shaded

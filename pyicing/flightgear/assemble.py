@@ -12,10 +12,10 @@ searches. So the folder gets copies: every system file ``c208b.xml`` names goes 
 The originals are only read.
 
 Around the JSBSim files: the set file (``c208b-set.xml``), the 3D model
-(``Models/c208b.ac`` and its animation file, built by :mod:`.geometry`), the thumbnail,
-the Nasal script that joins the engine levers and instruments to the powerplant system
-(:mod:`.bindings`) and carries the ice commands, the icing dialog, a HUD, and the
-license. The templates are in ``pyicing/templates/flightgear/``.
+(``Models/c208b.ac`` and its animation file, built by :mod:`.geometry` from the
+dimensions :mod:`.airframe` reads), the thumbnail, the Nasal script that joins the engine
+levers and instruments to the powerplant system (:mod:`.bindings`) and carries the ice
+commands, the icing dialog, a HUD, and the license. The templates are in ``pyicing/templates/flightgear/``.
 """
 
 from __future__ import annotations
@@ -37,8 +37,9 @@ from ..jsbsim import properties as P
 from ..jsbsim.model import C208B
 from ..paper import conditions
 from .ac3d import METRES_PER_INCH, ac3d_text
+from .airframe import read_airframe
 from .bindings import ENGINE_CONTROLS, ENGINE_INSTRUMENTS, nasal_table, set_file_aliases
-from .geometry import Shape, build_shape, read_airframe
+from .geometry import Shape, build_shape
 from .thumbnail import write_thumbnail
 
 TEMPLATES = "templates/flightgear"
