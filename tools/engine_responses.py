@@ -2,8 +2,8 @@
 """Engine step responses, a feathered glide and reverse thrust of the C208B.
 
 The PT6A-114A powerplant (``engine/pt6a-114a.xml``) flown in the whole airplane, for the
-issue "A real Super Cargomaster" (docs/powerplant.md, "Step responses, glide and reverse
-(figures)"). Everything is computed by JSBSim through :class:`pyicing.jsbsim.model.C208B`; every
+issue "A real Super Cargomaster" (docs/powerplant-validation.md, "Step responses, glide and
+reverse (figures)"). Everything is computed by JSBSim through :class:`pyicing.jsbsim.model.C208B`; every
 write goes through the model's check (:meth:`pyicing.jsbsim.model.C208B.set`); Python only sets
 levers, reads properties back and measures times and ratios on them.
 

@@ -159,7 +159,7 @@ REVERSE_POWER_FRACTION = 0.6  # reverse power, fraction of idle-to-available: JS
 PROP_DIAMETER_IN = 106.0
 PROP_DIAMETER_FT = PROP_DIAMETER_IN / 12.0
 PROP_BLADES = 3
-# Loss-model parameters (engineering estimates, see docs/powerplant.md):
+# Loss-model parameters (engineering estimates, see docs/powerplant-derivation.md):
 PROP_SOLIDITY = 0.12  # B*c/(pi R): 3 blades, thrust-weighted chord about 6.7 in
 INDUCED_POWER_FACTOR = 1.08  # kappa: tip loss, non-uniform inflow, swirl
 CD_MIN = 0.009  # blade section minimum profile drag (incl. some tip compressibility)
