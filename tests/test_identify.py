@@ -231,7 +231,7 @@ def test_noise_free_equation_error_is_off_only_by_the_flights_alpha_dot_lag(wing
     # within 0.03: JSBSim's flight computes alpha-dot from the previous step's accelerations
     # and an evaluation from the current ones (the flight's pitch acceleration differs from
     # the evaluation's by 0.37 %, 99.995 % of it explained by that one-step lag), which
-    # moves the tail by a constant -0.022 (docs/identify.md, "Method").
+    # moves the tail by a constant -0.022 (docs/identify-method.md, "Method").
     experiment = simulate_experiment(wing, tail, noise=False)
     for rate in (None, 10.0):
         result = identify_maneuver(experiment.measurements, method="equation-error", evaluation_rate_hz=rate)

@@ -25,7 +25,7 @@ NOISE_FREE_TOLERANCE = 0.02
 
 def _doublets(duration_sec: float) -> ElevatorTable:
     """A -3 / +3 deg doublet (0.1 s ramps, 1 s each way) every 10 s: an excitation the tail
-    sees (the turbulence alone does not inform it: docs/identify.md)."""
+    sees (the turbulence alone does not inform it: docs/identify-method.md)."""
     times, values = [0.0], [0.0]
     for start in np.arange(2.0, duration_sec - 3.0, 10.0):
         times += [start, start + 0.1, start + 1.0, start + 1.1, start + 2.0, start + 2.1]
@@ -84,7 +84,7 @@ def test_no_excitation_is_flagged_not_identifiable(calm):
     assert run.result.tail.sigma == pytest.approx(Tuning().prior_sigma)
     assert not run.history["tail_identifiable"].any()
     # The wing: the sensors' noise in the measured state counts as some excitation (errors in
-    # the variables: docs/identify.md), so it may be flagged identifiable; it is then right
+    # the variables: docs/identify-accuracy.md), so it may be flagged identifiable; it is then right
     # within 2 sigma of the truth flown (clean), never a confident wrong number.
     if run.history["wing_identifiable"].iloc[-1]:
         assert abs(run.result.wing.severity - 0.0) <= 2.0 * run.result.wing.sigma
