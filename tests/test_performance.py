@@ -21,9 +21,10 @@ from pyicing.flight.icing import Icing
 from pyicing.flight.trim import trim
 from pyicing.jsbsim import properties as P
 from pyicing.jsbsim.model import C208B
+from pyicing.performance import commands, published
 from pyicing.performance import measure as perf
 
-POH = perf.poh()
+POH = published.poh()
 
 # Tolerances, in the figure's unit. Each is half the publication's resolution (its rounding)
 # plus what the model's measurement cannot pin to the published condition:
@@ -84,7 +85,7 @@ def _figure_param(key: str):
     return pytest.param(key, marks=marks, id=key)
 
 
-@pytest.mark.parametrize("key", [_figure_param(k) for k in perf.FIGURES])
+@pytest.mark.parametrize("key", [_figure_param(k) for k in published.FIGURES])
 def test_the_model_meets_the_published_figure(rows, key):
     row = rows[key]
     published = POH.figure(key).value  # the POH's number, from the TOML
@@ -95,13 +96,13 @@ def test_the_model_meets_the_published_figure(rows, key):
 
 
 def test_every_figure_has_a_tolerance_and_every_miss_a_figure():
-    assert set(TOLERANCE) == set(perf.FIGURES)
-    assert set(MISSES) <= set(perf.FIGURES)
+    assert set(TOLERANCE) == set(published.FIGURES)
+    assert set(MISSES) <= set(published.FIGURES)
 
 
 # --- the published data ---------------------------------------------------------------------
 def test_the_published_figures_carry_their_source_and_condition():
-    assert [f.key for f in POH.figures] == list(perf.FIGURES)
+    assert [f.key for f in POH.figures] == list(published.FIGURES)
     for f in POH.figures:
         assert f.value > 0.0 and f.resolution > 0.0, f.key
         assert f.source.startswith(("IM", "POH5")), f.key  # a source the TOML's header names
@@ -124,7 +125,7 @@ def test_the_published_figures_carry_their_source_and_condition():
 )
 def test_a_bad_reference_file_fails_at_load_naming_the_table(edit, message):
     with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("]", r"\]")):
-        perf.parse_poh(edit(perf.reference_text()))
+        published.parse_poh(edit(published.reference_text()))
 
 
 # --- the measurements: each is what it says, read from JSBSim --------------------------------
@@ -265,9 +266,9 @@ def test_a_ceiling_outside_the_search_is_one_clear_error():
 # --- the command --------------------------------------------------------------------------------
 def _run_command(argv, capsys, monkeypatch, rows) -> str:
     """``pyicing performance`` on the module's measurement (measured once, in ``rows``)."""
-    monkeypatch.setattr(perf, "measure", lambda model=None: tuple(rows.values()))
+    monkeypatch.setattr(commands, "measure", lambda model=None: tuple(rows.values()))
     parser = argparse.ArgumentParser(prog="pyicing")
-    perf.register(parser.add_subparsers(dest="command", required=True))
+    commands.register(parser.add_subparsers(dest="command", required=True))
     args = parser.parse_args(argv)
     assert args.func(args) == 0
     return capsys.readouterr().out
@@ -283,7 +284,7 @@ def test_the_command_prints_published_model_and_difference(capsys, monkeypatch, 
 def test_the_command_json_holds_each_figure_and_its_source(capsys, monkeypatch, rows):
     document = json.loads(_run_command(["performance", "--json"], capsys, monkeypatch, rows))
     figures = {f["key"]: f for f in document["figures"]}
-    assert list(figures) == list(perf.FIGURES)
+    assert list(figures) == list(published.FIGURES)
     for f in POH.figures:
         entry = figures[f.key]
         assert entry["published"] == f.value and entry["source"] == f.source
@@ -311,7 +312,7 @@ def _acceptance_param(key: str):
     return pytest.param(key, marks=marks, id=key)
 
 
-@pytest.mark.parametrize("key", [_acceptance_param(k) for k in perf.FIGURES])
+@pytest.mark.parametrize("key", [_acceptance_param(k) for k in published.FIGURES])
 def test_the_model_meets_the_acceptance_target(rows, key):
     row = rows[key]
     published = POH.figure(key).value

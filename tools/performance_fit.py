@@ -34,7 +34,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import propeller_tables as pt
 
 from pyicing.jsbsim.model import C208B
-from pyicing.performance.measure import measure_figure, poh
+from pyicing.performance.measure import measure_figure
+from pyicing.performance.published import poh
 
 FIGURES = ("max_rate_of_climb_sea_level", "max_cruise_10000_ft", "max_cruise_20000_ft", "service_ceiling")
 WEIGHTS = {  # what each figure is trusted to (a few POH rounding steps)

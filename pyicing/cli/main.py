@@ -21,7 +21,7 @@ from ..identify import study as identify_study
 from ..jsbsim import lint
 from ..paper import generate
 from ..paper.report import commands as report_commands
-from ..performance import measure as performance
+from ..performance import commands as performance_commands
 from ..studies import commands as study_commands
 from . import flight
 
@@ -124,7 +124,7 @@ def build_parser() -> argparse.ArgumentParser:
     lint.register(sub)
     generate.register(sub)
     flightgear.register(sub)
-    performance.register(sub)
+    performance_commands.register(sub)
     identify_commands.register(sub)
     identify_study.register(sub)
     parser.old_spellings_used = []  # (old, new) of each old spelling parsed

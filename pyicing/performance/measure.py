@@ -1,13 +1,10 @@
 """The airplane's published performance, measured on the JSBSim model through trims.
 
-The Cessna 208B's Information Manual and Pilot's Operating Handbook publish, for the cargo
-version with its underbelly pod at 8750 lb and ISA: the stall speeds (flaps up and full,
-power idle), the maximum rate of climb at sea level, the maximum cruise speed at 10,000
-and 20,000 ft and the service ceiling. Those figures, with their sources, are in
-``pyicing/data/poh_reference.toml`` (:func:`poh`); this module measures the same
-quantities on the model and compares them. Every number it reports is read from JSBSim at
-a trimmed state (:func:`pyicing.flight.trim.trim`): Python searches over airspeed or altitude
-and never computes a force.
+The figures of :mod:`pyicing.performance.published` (the 208B's stall speeds, maximum rate
+of climb, maximum cruise speeds and service ceiling, cargo version with pod at 8750 lb and
+ISA), measured on the model and set beside the published ones (:func:`measure`). Every
+number it reports is read from JSBSim at a trimmed state (:func:`pyicing.flight.trim.trim`):
+Python searches over airspeed or altitude and never computes a force.
 
 How each figure is measured (docs/performance.md):
 
@@ -28,31 +25,23 @@ How each figure is measured (docs/performance.md):
 Examples
 --------
 >>> from pyicing.jsbsim.model import C208B
->>> from pyicing.performance.measure import poh, stall_speed
->>> round(poh().figure("stall_flaps_up").value)
-78
+>>> from pyicing.performance.measure import stall_speed
 >>> stall = stall_speed(C208B(), flaps_norm=0.0)  # doctest: +SKIP
 """
 
 from __future__ import annotations
 
-import argparse
-import dataclasses
-import json
 import math
-import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import cache
-from importlib import resources
 
 from scipy.optimize import brentq, minimize_scalar
 
 from ..core.errors import TrimError, finite
-from ..core.provenance import provenance
 from ..flight.trim import ALTITUDE_BOUNDS_FT, TrimResult, trim
 from ..jsbsim import properties as P
 from ..jsbsim.model import C208B, check_loading
+from .published import FIGURES, PublishedFigure, poh
 
 # Sea level: the trims fly over terrain lowered to -1000 ft (the bound of
 # ic/terrain-elevation-ft) so that a sea-level point is in free flight, and the model has no
@@ -82,98 +71,6 @@ STALL_MARGIN_REACHED_DEG = 0.05
 # The climb search starts this factor above the flaps-up stall speed at idle: at full power
 # the thrust's lift lowers the stall speed, so every trim of the search is unstalled.
 STALL_MARGIN_FACTOR = 1.05
-
-FIGURES = (
-    "stall_flaps_up",
-    "stall_flaps_full",
-    "max_rate_of_climb_sea_level",
-    "max_cruise_10000_ft",
-    "max_cruise_20000_ft",
-    "service_ceiling",
-)
-
-
-# --- the published figures ----------------------------------------------------------------
-@dataclass(frozen=True)
-class Conditions:
-    """The conditions the published figures are for, and the choices made to measure them
-    (``pyicing/data/poh_reference.toml``, table ``conditions``, each key with its source)."""
-
-    weight_lbs: float
-    delta_t_isa_r: float
-    stall_cg_fraction_mac: float
-    performance_cg_fraction_mac: float
-    propeller_rpm: float
-    max_climb_itt_c: float
-    max_cruise_itt_c: float
-    cruise_power_fraction: float
-    service_ceiling_rate_fpm: float
-
-
-@dataclass(frozen=True)
-class PublishedFigure:
-    """One published figure: its value and unit as printed, the condition it is published
-    for, its source, and the resolution it is printed to."""
-
-    key: str
-    label: str
-    value: float
-    unit: str
-    condition: str
-    source: str
-    resolution: float
-
-
-@dataclass(frozen=True)
-class POH:
-    """The published performance (:func:`poh`)."""
-
-    conditions: Conditions
-    figures: tuple[PublishedFigure, ...]
-
-    def figure(self, key: str) -> PublishedFigure:
-        """The published figure ``key`` (one of :data:`FIGURES`)."""
-        for f in self.figures:
-            if f.key == key:
-                return f
-        raise ValueError(f"no published figure {key!r}; known: {', '.join(FIGURES)}")
-
-
-def _checked(cls, name: str, table: dict, extra: dict | None = None):
-    fields = {f.name: f for f in dataclasses.fields(cls)}
-    given = {**table, **(extra or {})}
-    unknown, missing = set(given) - set(fields), set(fields) - set(given)
-    if unknown or missing:
-        raise ValueError(f"poh_reference.toml [{name}]: unknown keys {sorted(unknown)}, missing keys {sorted(missing)}")
-    for key, value in table.items():
-        if fields[key].type == "float":
-            if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-                raise ValueError(f"poh_reference.toml [{name}] {key} = {value!r}: must be a number")
-            given[key] = float(value)
-        elif not isinstance(value, str):
-            raise ValueError(f"poh_reference.toml [{name}] {key} = {value!r}: must be a string")
-    return cls(**given)
-
-
-def parse_poh(text: str) -> POH:
-    """A :class:`POH` from the TOML ``text`` (every table and key checked)."""
-    tables = tomllib.loads(text)
-    expected = {"conditions", *FIGURES}
-    if set(tables) != expected:
-        raise ValueError(f"poh_reference.toml: tables {sorted(tables)}, expected {sorted(expected)}")
-    figures = tuple(_checked(PublishedFigure, key, tables[key], {"key": key}) for key in FIGURES)
-    return POH(_checked(Conditions, "conditions", tables["conditions"]), figures)
-
-
-def reference_text() -> str:
-    """The TOML text of the published performance, as shipped with the package."""
-    return resources.files("pyicing").joinpath("data/poh_reference.toml").read_text(encoding="utf-8")
-
-
-@cache
-def poh() -> POH:
-    """The published performance (read once; the value is frozen)."""
-    return parse_poh(reference_text())
 
 
 # --- measurements on the model ---------------------------------------------------------------
@@ -596,74 +493,3 @@ def measure(model: C208B | None = None) -> tuple[Row, ...]:
     """Every published figure beside the model's (:data:`FIGURES`, about 2 s)."""
     model = model or C208B()
     return tuple(measure_figure(key, model) for key in FIGURES)
-
-
-def format_rows(rows: tuple[Row, ...]) -> str:
-    """The comparison as a text table."""
-    lines = [f"{'figure':<38}{'unit':>8}{'published':>11}{'model':>10}{'diff':>9}{'diff %':>8}  detail"]
-    for r in rows:
-        f = r.figure
-        lines.append(
-            f"{f.label:<38}{f.unit:>8}{f.value:>11.0f}{r.model:>10.1f}{r.difference:>+9.1f}"
-            f"{r.difference_percent:>+8.1f}  {r.detail}"
-        )
-    c = poh().conditions
-    lines.append(
-        f"\n{c.weight_lbs:.0f} lb, ISA; stalls at {c.stall_cg_fraction_mac:.2f} cbar, the rest at "
-        f"{c.performance_cg_fraction_mac:.2f}; maximum cruise power {c.cruise_power_fraction:.2f} of the "
-        "ITT-limited power (docs/performance.md). Sources: pyicing/data/poh_reference.toml."
-    )
-    return "\n".join(lines)
-
-
-def rows_document(rows: tuple[Row, ...]) -> dict:
-    """The comparison as a JSON-ready document (units in the key names where they vary)."""
-    return {
-        "conditions": dataclasses.asdict(poh().conditions),
-        "figures": [
-            {
-                "key": r.figure.key,
-                "label": r.figure.label,
-                "unit": r.figure.unit,
-                "published": r.figure.value,
-                "model": r.model,
-                "difference": r.difference,
-                "difference_percent": r.difference_percent,
-                "resolution": r.figure.resolution,
-                "condition": r.figure.condition,
-                "source": r.figure.source,
-                "detail": r.detail,
-            }
-            for r in rows
-        ],
-        "provenance": provenance({"command": "performance"}),
-    }
-
-
-def _cmd_performance(args: argparse.Namespace) -> int:
-    rows = measure()
-    if args.json:
-        print(json.dumps(rows_document(rows), indent=2, allow_nan=False))
-    else:
-        print(format_rows(rows))
-    return 0
-
-
-def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add ``pyicing performance`` to the command line's subparsers."""
-    p = subparsers.add_parser(
-        "performance",
-        help="measure the published performance (stall, climb, cruise, ceiling) on the model and compare",
-        description="Trim the model at the conditions of the 208B's published performance (cargo version with "
-        "pod, 8750 lb, ISA) and print each figure beside the published one with the difference: stall speeds "
-        "flaps up and full at idle, maximum rate of climb at sea level, maximum cruise speed at 10,000 and "
-        "20,000 ft, service ceiling (about 2 s). The published figures and their sources: "
-        "pyicing/data/poh_reference.toml.",
-    )
-    p.add_argument(
-        "--json",
-        action="store_true",
-        help="print one JSON document instead of the table: each figure, published and model, with its "
-        "condition and source, and provenance",
-    )
-    p.set_defaults(func=_cmd_performance)
