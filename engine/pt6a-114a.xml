@@ -19,8 +19,10 @@
   (propulsion/engine[0]/n1, itt-c, propeller-rpm, ...) are published for instruments.
 
   Model, equations, sources and limits: docs/powerplant.md.
-  Every table and constant below is computed and printed by tools/propeller_tables.py;
-  tests/test_powerplant.py checks that they agree.
+  Every table and constant below is computed and printed by
+  pyicing/performance/propeller_tables.py (python -m pyicing.performance.propeller_tables),
+  from the numbers of pyicing/performance/powerplant_data.py; tests/test_powerplant.py
+  checks that they agree.
 
   Included from aircraft/c208b/ as <system file="../../engine/pt6a-114a"/>.
 -->
@@ -50,7 +52,7 @@
   <property value="675.0">powerplant/param/shp-flat-rating-hp</property>
   <!-- Fitted: sea-level-static ISA thermodynamic (ITT-limited) power, shp, with the
        installed efficiency below, to the 208B's published climb, cruise and ceiling
-       (tools/performance_fit.py; 577 shp at 15,000 ft ISA, 142 KTAS) -->
+       (pyicing/performance/fit.py; 577 shp at 15,000 ft ISA, 142 KTAS) -->
   <property value="939.0">powerplant/param/thermo-power-ref-hp</property>
   <!-- Estimate: flight-idle power as a fraction of the thermodynamic power
        (50 shp at sea-level-static ISA), = 50 / thermo-power-ref-hp -->
@@ -60,7 +62,7 @@
   <property value="300.0">powerplant/param/prop-rpm-range</property>
   <!-- McCauley three-blade propeller, 106 in diameter (208B), ft = 106/12 -->
   <property value="8.833333333333">powerplant/param/prop-diameter-ft</property>
-  <!-- Fitted (tools/performance_fit.py): installed propulsive efficiency, the governed
+  <!-- Fitted (pyicing/performance/fit.py): installed propulsive efficiency, the governed
        thrust over the isolated propeller table's (slipstream scrubbing of the cowl, pod,
        nose gear and fuselage; docs/powerplant.md) -->
   <property value="0.913">powerplant/param/installed-efficiency</property>
@@ -117,9 +119,9 @@
   <!-- BETA range: blade travel (estimate: flight-idle stop to full reverse in 2 s); the
        lever position of zero thrust (the POH's detent); reverse power as a fraction of
        idle-to-available (JSBSim's shipped PT6A files: reversemaxpower 60 %); the reverse
-       thrust factor k = FM_rev^(2/3), calibrated by tools/propeller_tables.py to zero
-       thrust at the detent, static, sea-level ISA, idle, 1900 rpm (208B POH: "near zero
-       thrust in a static, 52 % idle condition") -->
+       thrust factor k = FM_rev^(2/3), calibrated by pyicing/performance/propeller_tables.py
+       to zero thrust at the detent, static, sea-level ISA, idle, 1900 rpm (208B POH:
+       "near zero thrust in a static, 52 % idle condition") -->
   <property value="0.5">powerplant/param/beta-rate-per-s</property>
   <property value="0.5">powerplant/param/beta-zero-thrust-norm</property>
   <property value="0.6">powerplant/param/reverse-power-fraction</property>
@@ -625,7 +627,7 @@
       <description>Thrust coefficient CT = T/(rho n^2 D^4) versus J (rows) and Cp
         (columns): actuator-disk momentum theory with induced-power factor 1.08 and
         blade profile drag, the windmill state at the smallest Cp
-        (tools/propeller_tables.py); clamped at the table edges</description>
+        (pyicing/performance/propeller_model.py); clamped at the table edges</description>
       <function>
         <table>
           <independentVar lookup="row">powerplant/advance-ratio</independentVar>

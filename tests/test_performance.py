@@ -65,7 +65,7 @@ MISSES = {
     "30 deg) gives CLmax 2.32 with full flap; 61 KCAS needs 2.47 (+0.15)",
 }
 # The climb, the two cruise speeds and the ceiling are met by a fit of two powerplant constants
-# (tools/performance_fit.py: the installed efficiency and the ITT-limited power) with the drag
+# (pyicing/performance/fit.py: the installed efficiency and the ITT-limited power) with the drag
 # fixed beforehand (the Appendix's polar and the pod's buildup): four figures, two parameters,
 # so these tests can fail; the stall speeds and the Appendix comparison are not fitted at all.
 

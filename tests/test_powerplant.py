@@ -16,7 +16,6 @@ Run:  /work/venv/bin/python -m pytest tests/test_powerplant.py -q -W error
 
 from __future__ import annotations
 
-import importlib.util
 import itertools
 import math
 import pathlib
@@ -26,11 +25,12 @@ import numpy as np
 import pytest
 from lxml import etree
 
+from pyicing.performance import propeller_tables as pt
+
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parent
 RIG_ROOT = HERE / "rig"
 SYSTEM_XML = REPO / "engine" / "pt6a-114a.xml"
-TABLES_PY = REPO / "tools" / "propeller_tables.py"
 XSD_DIR = REPO.parent / "shared" / "jsbsim-xsd"  # outside the project tree
 
 # Public data, independent of the XML -------------------------------------------
@@ -209,13 +209,6 @@ def froude_efficiency(thrust, rho, v, area):
     """Ideal actuator-disk (Rankine-Froude) efficiency for thrust T > 0 at speed V:
     eta_F = 2 / (1 + sqrt(1 + T / (q A))),  q = rho V^2 / 2."""
     return 2.0 / (1.0 + math.sqrt(1.0 + thrust / (0.5 * rho * v * v * area)))
-
-
-def load_tables_module():
-    spec = importlib.util.spec_from_file_location("propeller_tables", TABLES_PY)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def parse_table(fcs_name):
@@ -799,14 +792,13 @@ def test_c208b_dynamics_run_at_any_time_step():
     assert abs(times[0] - times[1]) <= 0.1 + 1e-9 and 2.0 <= times[0] <= 5.0
 
 
-# (g) XML tables versus tools/propeller_tables.py ------------------------------
+# (g) XML tables versus pyicing.performance.propeller_tables ------------------
 
 
 def test_xml_tables_match_generator():
-    """(g) The XML holds exactly what tools/propeller_tables.py computes: the CT and
+    """(g) The XML holds exactly what pyicing.performance.propeller_tables computes: the CT and
     torque tables equal the script's arrays to the printed rounding, the printed
     <tableData> blocks appear verbatim in the XML, and so do the constants."""
-    pt = load_tables_module()
     tables = pt.compute_tables()
     xml_text = SYSTEM_XML.read_text()
 

@@ -1,6 +1,6 @@
 """Fit the powerplant's two uncertain constants to the 208B's published climb and cruise.
 
-    python tools/performance_fit.py            # about 1-2 min; prints the fit and its residuals
+    python -m pyicing.performance.fit            # about 30 s; prints the fit and its residuals
 
 The published figures (pyicing/data/poh_reference.toml): maximum rate of climb at sea
 level, maximum cruise at 10,000 and 20,000 ft, service ceiling. The model's drag is fixed
@@ -11,31 +11,25 @@ pyicing/paper/pod.py); the fit varies only
   propeller table's (the sea-level climb is at the flat rating, so only thrust sets it);
 * ``powerplant/param/thermo-power-ref-hp``: the ITT-limited power at sea-level static,
   which with the lapse law sets the power at altitude (the ceiling, the 20,000 ft cruise);
-  ``idle-power-fraction`` follows it (50 shp idle at sea-level static, tools/propeller_tables.py).
+  ``idle-power-fraction`` follows it (50 shp idle at sea-level static, powerplant_data.py).
 
 Two parameters, four figures: the residuals printed are a test of the model, not zero by
 construction. Each figure is weighted by what it can be trusted to (25 ft/min, 2 kn, 300 ft;
 a few of the POH's rounding steps). The model is measured through pyicing.performance.measure and the
 parameters are written through the model's checked writes: nothing is recomputed here.
-The printed values go into tools/propeller_tables.py (INSTALLED_EFFICIENCY,
-THERMO_POWER_REF_HP), which prints the XML's constants.
+The printed values go into pyicing/performance/powerplant_data.py (INSTALLED_EFFICIENCY,
+THERMO_POWER_REF_HP), from which pyicing.performance.propeller_tables prints the XML's constants.
 """
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 from scipy.optimize import least_squares
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import propeller_tables as pt
-
-from pyicing.jsbsim.model import C208B
-from pyicing.performance.measure import measure_figure
-from pyicing.performance.published import poh
+from ..jsbsim.model import C208B
+from .measure import measure_figure
+from .powerplant_data import IDLE_SL_HP, INSTALLED_EFFICIENCY, THERMO_POWER_REF_HP
+from .published import poh
 
 FIGURES = ("max_rate_of_climb_sea_level", "max_cruise_10000_ft", "max_cruise_20000_ft", "service_ceiling")
 WEIGHTS = {  # what each figure is trusted to (a few POH rounding steps)
@@ -44,7 +38,7 @@ WEIGHTS = {  # what each figure is trusted to (a few POH rounding steps)
     "max_cruise_20000_ft": 2.0,
     "service_ceiling": 300.0,
 }
-START = (pt.INSTALLED_EFFICIENCY, pt.THERMO_POWER_REF_HP)
+START = (INSTALLED_EFFICIENCY, THERMO_POWER_REF_HP)
 
 
 def measured(efficiency: float, p_ref_hp: float) -> dict[str, float]:
@@ -52,7 +46,7 @@ def measured(efficiency: float, p_ref_hp: float) -> dict[str, float]:
     model = C208B()
     model.set("powerplant/param/installed-efficiency", efficiency)
     model.set("powerplant/param/thermo-power-ref-hp", p_ref_hp)
-    model.set("powerplant/param/idle-power-fraction", pt.IDLE_SL_HP / p_ref_hp)
+    model.set("powerplant/param/idle-power-fraction", IDLE_SL_HP / p_ref_hp)
     return {key: measure_figure(key, model).model for key in FIGURES}
 
 
@@ -66,7 +60,8 @@ def main() -> None:
     # finite differences well above that.
     fit = least_squares(residuals, START, diff_step=3e-3, x_scale=(0.05, 50.0), bounds=((0.7, 700.0), (1.0, 1200.0)))
     efficiency, p_ref = fit.x
-    print(f"installed-efficiency  {efficiency:.4f}  (tools/propeller_tables.py rounds to {round(efficiency, 3)})")
+    where = "pyicing/performance/powerplant_data.py"
+    print(f"installed-efficiency  {efficiency:.4f}  ({where} rounds to {round(efficiency, 3)})")
     print(f"thermo-power-ref-hp   {p_ref:.1f}  (rounds to {round(p_ref)})")
     rounded = measured(round(efficiency, 3), float(round(p_ref)))
     print(f"\n{'figure':<30}{'published':>10}{'model':>10}{'diff':>9}{'weight':>8}")
