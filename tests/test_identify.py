@@ -30,9 +30,10 @@ from pyicing.identify import (
     locate,
     simulate_experiment,
 )
+from pyicing.identify import equations as equations_module
 from pyicing.identify import experiment as experiment_module
 from pyicing.identify import flight as flight_module
-from pyicing.identify import maneuver as maneuver_module
+from pyicing.identify import output_error as output_error_module
 from pyicing.identify.flight import SENSED_COLUMNS, check_rate
 from pyicing.identify.result import IdentificationResult
 from pyicing.identify.sensors import RESEARCH
@@ -160,8 +161,8 @@ def calm_both():
 
 
 def test_bad_input_is_refused_before_any_work(monkeypatch, calm_both):
-    monkeypatch.setattr(maneuver_module, "trim", _no_work)
-    monkeypatch.setattr(maneuver_module, "fly", _no_work)
+    monkeypatch.setattr(output_error_module, "trim", _no_work)
+    monkeypatch.setattr(output_error_module, "fly", _no_work)
     monkeypatch.setattr(experiment_module, "trim", _no_work)
     measurements = calm_both.measurements
     longer = pd.concat([measurements, measurements.set_axis(measurements.index + 10.025)])
@@ -189,8 +190,8 @@ def test_bad_input_is_refused_before_any_work(monkeypatch, calm_both):
 
 
 def test_a_bad_evaluation_rate_is_refused_before_any_work(monkeypatch, calm_both):
-    monkeypatch.setattr(maneuver_module, "trim", _no_work)
-    monkeypatch.setattr(maneuver_module.equations, "evaluate_states", _no_work)
+    monkeypatch.setattr(output_error_module, "trim", _no_work)
+    monkeypatch.setattr(equations_module, "evaluate_states", _no_work)
     measurements = calm_both.measurements  # the research gyro: 40 Hz
     for rate, match in (
         (15.0, "must divide the pitch-rate gyro's 40 Hz"),
@@ -246,7 +247,7 @@ def test_identification_flights_sample_an_attitude_consistent_with_the_rates():
     # integrators (flight.INTEGRATORS) the sampled pitch attitude's derivative is the sampled
     # rates' to 0.04 % (RMS over a 3-2-1-1); with JSBSim's rotational default, rectangular
     # Euler, it lags them half a step, 1.6 %, which the equation error read as a pitch gust.
-    start = maneuver_module._trimmed(maneuver_module.IDENTIFICATION_CONDITION, (0.5, 0.5))[0]
+    start = output_error_module.trimmed(experiment_module.IDENTIFICATION_CONDITION, (0.5, 0.5))[0]
     mismatch = {}
     for label, integrators in (("ours", dict(flight_module.INTEGRATORS)), ("euler", None)):
         if integrators is None:

@@ -26,8 +26,8 @@ short stretch of flight data (docs/identify.md).
 
 from __future__ import annotations
 
-from .experiment import Experiment, simulate_experiment
-from .maneuver import IDENTIFICATION_CONDITION, MAX_RECORD_SEC, METHODS, Maneuver, identify_maneuver
+from .experiment import IDENTIFICATION_CONDITION, Experiment, simulate_experiment
+from .maneuver import MAX_RECORD_SEC, METHODS, Maneuver, identify_maneuver
 from .recursive import RecursiveIdentification, Tuning, identify_recursive, simulate_encounter
 from .result import LOCATION_THRESHOLD, IdentificationResult, SurfaceEstimate, locate
 from .sensors import GRADES, SensorSuite, grade

@@ -10,6 +10,7 @@ import math
 
 from ..core.errors import EXIT_OK
 from ..flight.icing import Icing, Ramp
+from .equation_error import check_evaluation_rate
 from .experiment import simulate_experiment
 from .maneuver import (
     DEFAULT_INPUT_SEC,
@@ -17,7 +18,6 @@ from .maneuver import (
     METHODS,
     SHAPES,
     Maneuver,
-    check_evaluation_rate,
     identify_maneuver,
 )
 from .recursive import (

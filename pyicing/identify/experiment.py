@@ -16,10 +16,25 @@ import pandas as pd
 from ..flight.icing import Icing
 from ..flight.trim import TrimRequest, TrimResult, trim
 from ..jsbsim.model import C208B
+from ..paper import conditions
 from .flight import fly
-from .maneuver import IDENTIFICATION_CONDITION, Maneuver
+from .maneuver import Maneuver
 from .sensors import SensorSuite, grade
 from .turbulence import MAX_SEED, Turbulence
+
+# Table 3's altitude and loading (the paper's icing cases) in level flight at 125 KCAS
+# (157 kn true): a cruise of the 208B at 15,000 ft, with more stall margin than the
+# 113 KCAS climb for the input (full ice: 2.3 deg of wing angle of attack left at the
+# peak of the default doublet).
+_TABLE3 = conditions.condition("table3")
+IDENTIFICATION_CONDITION = TrimRequest(
+    altitude_ft=_TABLE3["altitude_ft"],
+    airspeed_kts=125.0,
+    airspeed_type="calibrated",
+    weight_lbs=_TABLE3["weight_lbs"],
+    cg_fraction=_TABLE3["cg_fraction"],
+    gamma_deg=0.0,
+)
 
 
 @dataclass(frozen=True)

@@ -5,11 +5,11 @@ ordinary flight, turbulence the only excitation, while the ice accretes (docs/id
 **Method.** A Kalman filter on five states: the two severities, each a random walk (the
 ice may grow or shed at any time), and a bias per compared channel (nz, nx, pitch
 acceleration: the sensors' biases and the slow offsets of the model's mismatch; random
-walks too). The measurement is the equation error of :mod:`pyicing.identify.maneuver`,
+walks too). The measurement is the equation error of :mod:`pyicing.identify.equation_error`,
 *through the model*: at each update the JSBSim model is evaluated (dt = 0,
 :func:`pyicing.identify.equations.evaluate_state`) at the measured state (vane alpha and
 beta, gyro rates, airspeed, altitude, elevator; the maneuver estimator's Savitzky-Golay
-filter of :data:`~pyicing.identify.maneuver.SMOOTHING_SEC`, centred half a window back, so
+filter of :data:`~pyicing.identify.smoothing.SMOOTHING_SEC`, centred half a window back, so
 an estimate lags its data by 0.15 s: half the window and the derivative's two samples),
 and its specific forces and pitch acceleration are compared with the accelerometers' and
 the smoothed pitch rate's derivative (:func:`pyicing.identify.equations.rate_of`). The
@@ -70,17 +70,18 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.signal import savgol_filter
 
 from ..core.provenance import provenance
 from ..flight.icing import Icing, Ramp
 from ..flight.inputs import ElevatorTable
 from ..flight.trim import TrimRequest
 from ..jsbsim.columns import TIME_INDEX
-from . import equations, solver
-from .experiment import SimulatedFlight, setup_flight
+from . import equations, smoothing, solver
+from .equation_error import EE_MEASURED
+from .experiment import IDENTIFICATION_CONDITION, SimulatedFlight, setup_flight
 from .flight import SIM_RATE_HZ, check_rate, fly
-from .maneuver import EE_MEASURED, IDENTIFICATION_CONDITION, SMOOTHING_SEC, as_request, lag_step
+from .gust import lag_step, lag_time_constant
+from .maneuver import as_request
 from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
 from .sensors import SensorSuite, checked_times
 
@@ -375,14 +376,13 @@ class _Smoothed:
         # The gyro's period from its whole number of simulation steps (a median of the float
         # times' differences would depend on the record's length in its last bits).
         dt = int(np.min(np.diff(np.round(grid * SIM_RATE_HZ)))) / SIM_RATE_HZ
-        window = max(5, round(SMOOTHING_SEC / dt) // 2 * 2 + 1)
-        order = 3 if window >= 7 else 2
+        window = smoothing.window_samples(dt)
         self.window, self.dt = window, dt
+        smoother = smoothing.smoother(window)
 
         def smooth(name: str, derivative: int = 0) -> np.ndarray:
             at, values = channels[name]
-            smoothed = savgol_filter(np.interp(grid, at, values), window, order)
-            return equations.rate_of(smoothed, dt) if derivative else smoothed
+            return smoother(np.interp(grid, at, values), dt, derivative)
 
         self.alpha_rad = np.radians(smooth("alpha_deg"))
         self.alphadot_vane = np.radians(smooth("alpha_deg", 1))
@@ -509,10 +509,10 @@ def identify_recursive(
             y0 = state(models[0], k, 0.0)
         if tuning.pitch_gust:
             # The pitch gust, reconstructed as the maneuver estimator does it
-            # (pyicing.identify.maneuver._EquationError.update_gust): a first-order lag of
+            # (pyicing.identify.equation_error.EquationError.update_gust): a first-order lag of
             # time constant 4 b / (pi V) of the model's inertial alpha-dot less the vane's, at
             # gust_rate_hz (at the update rate the lag's input aliases).
-            tau = 4.0 * span_ft / (math.pi * y0[4])
+            tau = lag_time_constant(span_ft, y0[4])
             drive = y0[3] - data.alphadot_vane[k]
             # The pitch gust has no mean; the drive's slow part is the evaluation's (bank and
             # pitch attitude set to zero move the model's inertial alpha-dot): taken out.

@@ -1,0 +1,264 @@
+"""The equation error of the maneuver estimator: the JSBSim model evaluated (dt = 0,
+:mod:`pyicing.identify.equations`) at every measured state, its specific forces and pitch
+acceleration compared with the accelerometers' and the differentiated pitch rate.
+
+The states (vane alpha, pitch rate, airspeed, altitude, elevator, power lever; with
+``kinematics`` the pitch attitude, bank, sideslip, roll and yaw rates, which move the
+inertial alpha-dot) are smoothed by one Savitzky-Golay filter (:mod:`pyicing.identify.smoothing`)
+on the pitch-rate gyro's samples. The measured air-relative state carries the gust, so
+turbulence does not accumulate; the pitch gust the vane cannot see is reconstructed
+(:mod:`pyicing.identify.gust`) and scaled by its least-squares gain. The air-data
+calibration biases are considered, not estimated.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from ..flight.trim import TrimRequest
+from ..jsbsim.model import C208B
+from . import equations, smoothing, solver
+from .checks import number
+from .gust import lag_step, lag_time_constant
+
+EQUATION_ERROR_CHANNELS = ("nz_g", "nx_g", "qdot_rad_sec2")
+# What the equation error reads: the states it evaluates the model at, and what it compares.
+EE_MEASURED = (
+    "q_rad_sec",
+    "nz_g",
+    "nx_g",
+    "alpha_deg",
+    "calibrated_airspeed_kts",
+    "altitude_ft",
+    "elevator_deg",
+    "power_lever_norm",
+)
+# And, with ``kinematics=True`` (the default), the attitude and the lateral state the
+# evaluations are set to: they move the model's inertial alpha-dot (gravity and the
+# p-beta, r-beta terms) through which the pitch gust is reconstructed.
+EE_KINEMATICS = ("theta_deg", "phi_deg", "beta_deg", "p_rad_sec", "r_rad_sec")
+# The air-data calibration biases the equation error considers (their RMS from the sensors'
+# description in the measurements' attrs): airspeed scales the dynamic pressure, alpha
+# moves the state along the lift curve.
+CONSIDERED_BIASES = ("calibrated_airspeed_kts", "alpha_deg")
+# Evaluations per state after the initial condition's own: alpha-dot and the accelerations
+# agree after two to 1e-8 of themselves (measured against eight on 200 random states:
+# 1e-8 rad/s^2 of pitch acceleration, 2e-8 rad/s of alpha-dot, 1e-9 g), four orders below
+# the research sensors' noise; each more costs a fifth of a state's evaluation.
+EE_ALPHADOT_ITERATIONS = 2
+# The equation error reconstructs the pitch gust at an estimate this close to its end (a
+# fifth of the light-turbulence error), then solves with it.
+GUST_TOLERANCE = 0.01
+# The pitch gust's fitted scale at most this, either sign (a bound where the gust changes
+# the predictions too little to fit it; the benchmark's gains lie well inside it).
+MAX_GUST_GAIN = 2.0
+
+
+def evaluation_every(evaluation_rate_hz: float | None, gyro_rate_hz: float, name: str = "evaluation_rate_hz") -> int:
+    """Every how many gyro samples the equation error evaluates: ``evaluation_rate_hz``
+    must divide the gyro's rate (None: every sample)."""
+    if evaluation_rate_hz is None:
+        return 1
+    rate = number(name, evaluation_rate_hz, positive=True)
+    every = gyro_rate_hz / rate
+    if every < 1.0 - 1e-3 or abs(every - round(every)) > 1e-3:  # 13.33 Hz is 40 Hz / 3
+        divisors = ", ".join(f"{gyro_rate_hz / k:.4g}" for k in range(1, 9) if gyro_rate_hz / k >= 2.0)
+        raise ValueError(f"{name} {rate:g} must divide the pitch-rate gyro's {gyro_rate_hz:g} Hz (e.g. {divisors})")
+    return round(every)
+
+
+def check_evaluation_rate(
+    evaluation_rate_hz: float | None, method: str, gyro_rate_hz: float | None = None, name: str = "evaluation_rate_hz"
+) -> None:
+    """Refuse an evaluation rate the method would ignore, or (the gyro's rate given) one
+    that does not divide it."""
+    if evaluation_rate_hz is None:
+        return
+    number(name, evaluation_rate_hz, positive=True)
+    if method == "output-error":
+        raise ValueError(f"{name} is the equation error's: the output error flies at the model's rate")
+    if gyro_rate_hz is not None:
+        evaluation_every(evaluation_rate_hz, gyro_rate_hz, name)
+
+
+def bias_rms(attrs: dict) -> dict[str, float]:
+    """Each channel's calibration-bias RMS from the sensors' description, if the
+    measurements carry one (:meth:`pyicing.identify.sensors.SensorSuite.as_dict`)."""
+    sensors = (attrs.get("sensors") or {}).get("sensors") or ()
+    return {s["channel"]: float(s["bias_rms"]) for s in sensors if "channel" in s and "bias_rms" in s}
+
+
+class EquationError:
+    """The model evaluated at each measured state for candidate severities.
+
+    States and compared quantities are on the pitch-rate gyro's samples (other channels
+    interpolated onto them), smoothed by one Savitzky-Golay filter; the measured pitch
+    acceleration is the same filter's derivative of the pitch rate."""
+
+    def __init__(
+        self,
+        measurements: pd.DataFrame,
+        condition: TrimRequest,
+        pitch_gust: bool,
+        kinematics: bool = True,
+        evaluation_rate_hz: float | None = None,
+    ):
+        times = measurements.index.to_numpy(dtype=float)
+        q = measurements["q_rad_sec"].to_numpy(dtype=float)
+        grid = times[np.isfinite(q)]
+        dt = float(np.median(np.diff(grid)))
+        window = smoothing.window_samples(dt)
+        smooth = smoothing.smoother(window)
+
+        def channel(name: str) -> np.ndarray:
+            values = measurements[name].to_numpy(dtype=float)
+            valid = np.isfinite(values)
+            return np.interp(grid, times[valid], values[valid])
+
+        raw = {name: channel(name) for name in EE_MEASURED + (EE_KINEMATICS if kinematics else ())}
+        # Airspeed and altitude as the air-data system measures them: the airmass-relative
+        # speed, gusts included. (Its calibration bias scales the dynamic pressure, which a
+        # lift slope cannot be told from: 1 kt at 125 kt is about 0.17 of wing severity.)
+        cas, altitude = raw["calibrated_airspeed_kts"], raw["altitude_ft"]
+        # The filter's edges cut; the states evaluated at ``evaluation_rate_hz`` (every
+        # ``every``-th smoothed sample), by default at every sample.
+        every = evaluation_every(evaluation_rate_hz, 1.0 / dt)
+        keep = slice(window, len(grid) - window, every)
+        self.states = {
+            "alpha_rad": np.radians(smooth(raw["alpha_deg"], dt))[keep],
+            "q_rad_sec": smooth(raw["q_rad_sec"], dt)[keep],
+            "calibrated_airspeed_kts": smooth(cas, dt)[keep],
+            "altitude_ft": smooth(altitude, dt)[keep],
+            "elevator_deg": smooth(raw["elevator_deg"], dt)[keep],
+        }
+        n = len(self.states["alpha_rad"])
+        for name, key, scale in (
+            ("theta_deg", "theta_rad", math.pi / 180.0),
+            ("phi_deg", "phi_rad", math.pi / 180.0),
+            ("beta_deg", "beta_rad", math.pi / 180.0),
+            ("p_rad_sec", "p_rad_sec", 1.0),
+            ("r_rad_sec", "r_rad_sec", 1.0),
+        ):
+            self.states[key] = scale * smooth(raw[name], dt)[keep] if kinematics else np.zeros(n)
+        if kinematics:
+            # The flight-path angle that gives the measured pitch attitude with the vane's
+            # alpha and beta and the measured bank (JSBSim's initial-condition relation).
+            a, b, f, t = (self.states[k] for k in ("alpha_rad", "beta_rad", "phi_rad", "theta_rad"))
+            self.states["gamma_rad"] = equations.flight_path_angle(a, b, f, t)
+        else:
+            self.states["gamma_rad"] = np.zeros(n)
+        self.power_lever = float(np.mean(raw["power_lever_norm"]))
+        self.alphadot_vane = smooth(np.radians(raw["alpha_deg"]), dt, 1)[keep]
+        self.measured = np.column_stack(
+            [smooth(raw["nz_g"], dt)[keep], smooth(raw["nx_g"], dt)[keep], smooth(raw["q_rad_sec"], dt, 1)[keep]]
+        )
+        self.dt = dt * every  # between two evaluated states
+        self.weight_lbs, self.cg_fraction = condition.weight_lbs, condition.cg_fraction
+        self.pitch_gust = pitch_gust
+        self.q_gust = np.zeros(len(self.alphadot_vane))
+        self.gust_gain = 0.0  # the reconstruction's scale once reconstructed (update_gust), 0 without
+        self.window = window
+        self.model: C208B | None = None  # one model for every candidate (set_severities moves its ice)
+        self._last: tuple | None = None
+
+    def _evaluate(self, theta, q_gust: np.ndarray) -> np.ndarray:
+        # The last evaluation is kept: the gust's reconstruction ends with the one the
+        # solver asks for first.
+        key = (float(theta[0]), float(theta[1]), q_gust.tobytes())
+        if self._last is not None and self._last[0] == key:
+            return self._last[1]
+        if self.model is None:
+            self.model = equations.prepared_model(theta, self.weight_lbs, self.cg_fraction, self.power_lever)
+        equations.set_severities(self.model, theta)
+        s = self.states
+        # The aerodynamics see the airmass-relative pitch rate: the gyro's less the gust's.
+        evaluated = equations.evaluate_states(
+            self.model,
+            s["alpha_rad"],
+            s["q_rad_sec"] - q_gust,
+            s["calibrated_airspeed_kts"],
+            s["altitude_ft"],
+            s["elevator_deg"],
+            p_rad_sec=s["p_rad_sec"],
+            r_rad_sec=s["r_rad_sec"],
+            beta_rad=s["beta_rad"],
+            phi_rad=s["phi_rad"],
+            gamma_rad=s["gamma_rad"],
+            alphadot_iterations=EE_ALPHADOT_ITERATIONS,
+        )
+        self._last = (key, evaluated)
+        return evaluated
+
+    def update_gust(self, theta) -> None:
+        """Reconstruct the pitch gust at ``theta``.
+
+        The lag of :mod:`pyicing.identify.gust` driven by the model's inertial alpha-dot at
+        the measured state less the vane's. Its scale is taken from the data: the least-squares gain of the
+        predictions' change with the reconstructed gust on the residuals without it
+        (within +/- MAX_GUST_GAIN). Its sign is the data's to give: JSBSim 1.3 rotates the
+        rotary gusts by the steady wind's direction, which in still air is that of the
+        round-off left in a zero wind (+/- 6e-14 ft/s after the initial condition), so
+        either sign occurs. Its size is less than the reconstruction's (measured: a median
+        gain of 0.7 in light turbulence), because the reconstruction carries the vane's
+        noise and the frozen-turbulence hypothesis's error, which the gain shrinks as a
+        least-squares fit does; in calm air it tends to zero (docs/identify.md, "Method").
+        """
+        if not self.pitch_gust:
+            return
+        evaluated = self._evaluate(theta, np.zeros(len(self.q_gust)))
+        span_ft = self.model.get("metrics/bw-ft")  # loaded by the evaluation above
+        tau = lag_time_constant(span_ft, evaluated[:, 4])
+        drive = evaluated[:, 3] - self.alphadot_vane
+        gust = np.zeros(len(drive))
+        for k in range(1, len(drive)):
+            gust[k] = lag_step(gust[k - 1], drive[k - 1], drive[k], self.dt, tau[k])
+        without = self.measured - evaluated[:, :3]
+        with_gust = self._evaluate(theta, gust)
+        change = with_gust[:, :3] - evaluated[:, :3]
+        without = without - without.mean(axis=0)
+        change = change - change.mean(axis=0)
+        weights = 1.0 / np.maximum(without.var(axis=0), 1e-30)
+        gain = float(((change * without) * weights).sum() / max(((change * change) * weights).sum(), 1e-300))
+        self.gust_gain = float(np.clip(gain, -MAX_GUST_GAIN, MAX_GUST_GAIN))
+        self.q_gust = self.gust_gain * gust
+        if self.gust_gain != 1.0:  # the gust kept is not the one evaluated last
+            self._last = None
+
+    def predict(self, theta) -> np.ndarray:
+        return self._evaluate(theta, self.q_gust)[:, :3]
+
+    def considered(self, bias_rms: dict[str, float]) -> list:
+        """For each air-data channel with a calibration bias (RMS, from the sensors'
+        description), the prediction with one RMS of it removed from the measured state."""
+        shifted = []
+        for channel in CONSIDERED_BIASES:
+            rms = bias_rms.get(channel, 0.0)
+            if not rms:
+                continue
+            key = "alpha_rad" if channel == "alpha_deg" else channel
+            delta = math.radians(rms) if channel == "alpha_deg" else rms
+
+            def prediction(theta, key=key, delta=delta) -> np.ndarray:
+                saved = self.states[key]
+                self.states[key] = saved - delta
+                try:
+                    return self.predict(theta)
+                finally:
+                    self.states[key] = saved
+
+            shifted.append(prediction)
+        return shifted
+
+    def solve(self, first, consider) -> solver.Solution:
+        """The solver's estimate from ``first`` with the ``consider`` predictions
+        (:meth:`considered`); with the pitch gust, solved to :data:`GUST_TOLERANCE`, the
+        gust reconstructed there, then to the end."""
+        self.update_gust(first)
+        if self.pitch_gust:
+            near, sensitivities = solver.refine(self.predict, self.measured, first, GUST_TOLERANCE)
+            self.update_gust(near)
+            return solver.solve(self.predict, self.measured, near, consider=consider, sensitivities=sensitivities)
+        return solver.solve(self.predict, self.measured, first, consider=consider)

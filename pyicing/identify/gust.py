@@ -1,0 +1,30 @@
+"""The pitch gust the vane cannot see, as both equation errors reconstruct it.
+
+MIL-F-8785C's pitch gust is the gradient of the vertical gust along the airplane,
+Dryden-filtered (JSBSim's Milspec form, Yeager eq. 34: a first-order lag of time constant
+4 b / (pi V)); under the frozen-turbulence hypothesis the gradient is w_g-dot / V, the
+model's inertial alpha-dot at the measured state less the vane's. The estimators drive the
+lag with that difference; its sign and scale they take from the data
+(:meth:`pyicing.identify.equation_error.EquationError.update_gust`, the recursive
+estimator's running gain).
+"""
+
+from __future__ import annotations
+
+import math
+
+
+def lag_time_constant(span_ft, true_airspeed_fps):
+    """The pitch gust's lag, 4 b / (pi V), s (numbers or arrays)."""
+    return 4.0 * span_ft / (math.pi * true_airspeed_fps)
+
+
+def lag_step(previous: float, drive_before: float, drive_now: float, dt: float, tau: float) -> float:
+    """One step of the first-order lag y' = (u - y) / tau, exact for an input ``u`` linear
+    between its samples (a first-order hold). Holding the input at a sample instead shifts
+    the output by half a sample: at a 10 Hz evaluation rate, 0.05 s of a 0.25 s lag
+    (docs/identify.md, "Method")."""
+    decay = math.exp(-dt / tau)
+    return (
+        decay * previous + (1.0 - decay) * drive_before + (drive_now - drive_before) * (1.0 - tau / dt * (1.0 - decay))
+    )

@@ -1,0 +1,73 @@
+"""The output error of the maneuver estimator: for candidate severities the model is
+trimmed at the flight condition with that ice and flown (:func:`pyicing.identify.flight.fly`)
+with the measured elevator (its departure from the steady value before the input, added
+to the candidate's trim elevator); the pitch rate, the specific forces, alpha, pitch
+attitude and airspeed it flies are compared with the measured ones.
+
+Exact in calm air and unbiased by sensor noise; turbulence, which the model does not fly,
+accumulates in its response and dominates the residuals (docs/identify.md, "Method").
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..flight.icing import Icing
+from ..flight.inputs import ElevatorTable
+from ..flight.trim import TrimRequest, trim
+from ..jsbsim.model import C208B
+from .flight import SIM_RATE_HZ, check_rate, fly
+
+OUTPUT_ERROR_CHANNELS = (
+    "q_rad_sec",
+    "nz_g",
+    "nx_g",
+    "alpha_deg",
+    "theta_deg",
+    "calibrated_airspeed_kts",
+)
+
+
+def _steady(times: np.ndarray, values: np.ndarray, until_sec: float) -> float:
+    """The mean of a channel's samples before ``until_sec`` (steady flight)."""
+    valid = np.isfinite(values) & (times < until_sec - 1e-9)
+    if not valid.any():
+        raise ValueError(f"no sample before the input starts at {until_sec:g} s")
+    return float(values[valid].mean())
+
+
+def trimmed(condition: TrimRequest, theta) -> tuple:
+    """The airplane with the ice ``theta`` = (wing, tail) trimmed at ``condition``, and that ice."""
+    model = C208B()
+    icing = Icing(wing=float(theta[0]), tail=float(theta[1]))
+    icing.apply(model)
+    return trim(model, condition), icing
+
+
+class OutputError:
+    """The model flown for candidate severities, at the measurements' samples; the elevator's
+    steady value is taken before ``input_start_sec``."""
+
+    def __init__(self, measurements: pd.DataFrame, condition: TrimRequest, input_start_sec: float):
+        self.condition = condition
+        times = measurements.index.to_numpy(dtype=float)
+        self.steps = np.round(times * SIM_RATE_HZ).astype(int)
+        rate = SIM_RATE_HZ / int(np.gcd.reduce(np.diff(self.steps)))
+        check_rate(rate)
+        self.rate_hz = rate
+        self.duration_sec = float(times[-1])
+        elevator = measurements["elevator_deg"].to_numpy(dtype=float)
+        valid = np.isfinite(elevator)
+        reference = _steady(times, elevator, input_start_sec)
+        self.elevator = ElevatorTable(tuple(times[valid]), tuple(elevator[valid] - reference))
+        self.measured = measurements[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)
+
+    def predict(self, theta) -> np.ndarray:
+        start, icing = trimmed(self.condition, theta)
+        flown = fly(start, self.elevator, self.duration_sec, icing, rate_hz=self.rate_hz)
+        at = np.round(flown.index.to_numpy() * SIM_RATE_HZ).astype(int)
+        rows = np.minimum(np.searchsorted(at, self.steps), len(at) - 1)
+        if not np.array_equal(at[rows], self.steps):
+            raise ValueError("the flight's samples do not include every measured time")
+        return flown[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)[rows]
