@@ -4,7 +4,7 @@
                                        [--sensor-grade research] [--out out/bench-identify-recursive]
 
 Three measurements, on one process (one core), each flight flown with
-``pyicing.identify.recursive.simulate_encounter`` (15,000 ft, 125 KCAS, Table 3's loading,
+``pyicing.identify.simulate_encounter`` (15,000 ft, 125 KCAS, Table 3's loading,
 controls held, research sensors) and estimated with ``identify_recursive`` (default tuning):
 
 * **detection**: ``--seeds`` encounters of the model's ramp to full ice on both surfaces
@@ -40,16 +40,9 @@ import pandas as pd
 from pyicing.core.outputs import check_output_dir, write_csv
 from pyicing.core.provenance import provenance
 from pyicing.flight.icing import Icing
-from pyicing.identify.recursive import (
-    ALARM_HOLD_SEC,
-    ALARM_SEVERITY,
-    DEFAULT_RAMP,
-    Tuning,
-    alarm_time,
-    crossing_time,
-    identify_recursive,
-    simulate_encounter,
-)
+from pyicing.identify import Tuning, identify_recursive, simulate_encounter
+from pyicing.identify.alarms import ALARM_HOLD_SEC, ALARM_SEVERITY, alarm_time, crossing_time
+from pyicing.identify.encounter import DEFAULT_RAMP
 from pyicing.identify.turbulence import LEVELS
 
 DETECTION_TARGET_SEC = 60.0

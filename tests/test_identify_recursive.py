@@ -16,8 +16,10 @@ import pytest
 from pyicing.cli.main import main
 from pyicing.flight.icing import Icing, Ramp
 from pyicing.flight.inputs import ElevatorTable
-from pyicing.identify import identify_recursive, simulate_encounter
-from pyicing.identify.recursive import MAX_IDENTIFIABLE_SIGMA, MIN_RECORD_SEC, Tuning, alarm_time, crossing_time
+from pyicing.identify import Tuning, identify_recursive, simulate_encounter
+from pyicing.identify.alarms import alarm_time, crossing_time
+from pyicing.identify.kalman import MAX_IDENTIFIABLE_SIGMA
+from pyicing.identify.tuning import MIN_RECORD_SEC
 
 # The noise-free target: the true severities within 0.02.
 NOISE_FREE_TOLERANCE = 0.02

@@ -7,16 +7,23 @@ short stretch of flight data (docs/identify.md).
 * :mod:`~pyicing.identify.flight`: a trim flown with an elevator history, the sensed
   quantities recorded during the run;
 * :mod:`~pyicing.identify.maneuver`: the maneuver-based estimator (a doublet or a 3-2-1-1 of
-  at most 10 s; output error and equation error against the JSBSim model);
+  at most 10 s), comparing by :mod:`~pyicing.identify.output_error` (the model flown) or
+  :mod:`~pyicing.identify.equation_error` (the model evaluated at the measured states);
+* :mod:`~pyicing.identify.smoothing`, :mod:`~pyicing.identify.gust`: the Savitzky-Golay
+  filter and the pitch gust's reconstruction both equation errors share;
 * :mod:`~pyicing.identify.solver`: bounded Gauss-Newton on the two severities, Cramér-Rao
   bounds corrected for colored residuals;
 * :mod:`~pyicing.identify.result`: the frozen result every estimator returns;
 * :mod:`~pyicing.identify.experiment`: a simulated identification flight (truth kept apart);
 * :mod:`~pyicing.identify.equations`: the JSBSim model evaluated at a measured state (the
   equation error's model);
-* :mod:`~pyicing.identify.recursive`: the recursive estimator (a Kalman filter on the two
-  severities during ordinary flight, turbulence the only excitation, while ice accretes),
-  and a simulated encounter to run it on;
+* :mod:`~pyicing.identify.recursive`: the recursive estimator (during ordinary flight,
+  turbulence the only excitation, while ice accretes): its record
+  (:mod:`~pyicing.identify.recursive_record`), its Kalman filter on the two severities
+  (:mod:`~pyicing.identify.kalman`), its settings (:mod:`~pyicing.identify.tuning`);
+* :mod:`~pyicing.identify.encounter`: a simulated encounter to run it on, and
+  :mod:`~pyicing.identify.alarms`: its detection times;
+* :mod:`~pyicing.identify.checks`: the number checks of the estimators' arguments;
 * :mod:`~pyicing.identify.stall`: the pilot-facing predictions from an estimate: the iced
   wing and tail stall angles and the stall speed, with intervals, as display properties;
 * :mod:`~pyicing.identify.study`: the identification study on the studies' runner and store
@@ -26,13 +33,15 @@ short stretch of flight data (docs/identify.md).
 
 from __future__ import annotations
 
+from .encounter import simulate_encounter
 from .experiment import IDENTIFICATION_CONDITION, Experiment, simulate_experiment
 from .maneuver import MAX_RECORD_SEC, METHODS, Maneuver, identify_maneuver
-from .recursive import RecursiveIdentification, Tuning, identify_recursive, simulate_encounter
+from .recursive import RecursiveIdentification, identify_recursive
 from .result import LOCATION_THRESHOLD, IdentificationResult, SurfaceEstimate, locate
 from .sensors import GRADES, SensorSuite, grade
 from .stall import StallPrediction, predict_stall
 from .study import IDENTIFY_STUDY, IdentifyPoint, run_identify_study, study_grid
+from .tuning import Tuning
 from .turbulence import LEVELS, Turbulence
 
 __all__ = [

@@ -10,6 +10,8 @@ import math
 
 from ..core.errors import EXIT_OK
 from ..flight.icing import Icing, Ramp
+from .alarms import ALARM_HOLD_SEC, ALARM_SEVERITY, alarm_time, crossing_time
+from .encounter import DEFAULT_RAMP, simulate_encounter
 from .equation_error import check_evaluation_rate
 from .experiment import simulate_experiment
 from .maneuver import (
@@ -20,20 +22,11 @@ from .maneuver import (
     Maneuver,
     identify_maneuver,
 )
-from .recursive import (
-    ALARM_HOLD_SEC,
-    ALARM_SEVERITY,
-    DEFAULT_RAMP,
-    MIN_RECORD_SEC,
-    RecursiveIdentification,
-    alarm_time,
-    crossing_time,
-    identify_recursive,
-    simulate_encounter,
-)
+from .recursive import RecursiveIdentification, identify_recursive
 from .result import IdentificationResult, locate, plain
 from .sensors import GRADES
 from .stall import StallPrediction, predict_stall
+from .tuning import MIN_RECORD_SEC
 from .turbulence import LEVELS
 
 RECURSIVE_DURATION_SEC = 180.0  # the default encounter: the ramp and 90 s of full ice after it

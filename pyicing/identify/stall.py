@@ -21,7 +21,7 @@ of the three.
 the tail, ``identify/wing-alpha-stall-est-deg`` (``-lo-deg``, ``-hi-deg``), the tail's,
 ``identify/stall-speed-est-kcas`` (``-lo-kcas``, ``-hi-kcas``) and
 ``identify/wing-identifiable``, ``identify/tail-identifiable`` (1 or 0: the surface's sigma
-at most :data:`~pyicing.identify.recursive.MAX_IDENTIFIABLE_SIGMA`; a display shows no
+at most :data:`~pyicing.identify.kalman.MAX_IDENTIFIABLE_SIGMA`; a display shows no
 number for a 0). :func:`publish` writes them through the model's one write check, which
 needs them declared by the model (docs/identify.md, "Stall predictions").
 """
@@ -36,7 +36,7 @@ from ..flight.icing import Icing
 from ..flight.trim import TrimRequest
 from ..jsbsim.model import C208B
 from ..performance.measure import stall_speed
-from .recursive import MAX_IDENTIFIABLE_SIGMA
+from .kalman import MAX_IDENTIFIABLE_SIGMA
 from .result import IdentificationResult
 
 WING_ALPHA_STALL = "aero/wf/alpha-stall-rad"  # the XML's iced wing stall angle of attack (a function)
@@ -75,7 +75,7 @@ class StallPrediction:
     ``tail_alpha_stall_deg``: the iced tail's stall angle of its own angle of attack, deg
     (either sign); ``stall_speed_kcas``: the 1 g stall speed at flight idle, flaps as
     given, KCAS; ``wing_identifiable``, ``tail_identifiable``: the surface's sigma at most
-    :data:`~pyicing.identify.recursive.MAX_IDENTIFIABLE_SIGMA`; the loading, altitude and
+    :data:`~pyicing.identify.kalman.MAX_IDENTIFIABLE_SIGMA`; the loading, altitude and
     flaps the stall speed is for."""
 
     wing_severity: Interval

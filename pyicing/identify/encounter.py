@@ -1,0 +1,74 @@
+"""A simulated ice encounter for the recursive estimator: the clean airplane trimmed, flown
+with the controls held in turbulence while the ice builds along its ramp, the sensors read
+(the truth kept apart, as in :mod:`pyicing.identify.experiment`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+from ..flight.icing import Icing, Ramp
+from ..flight.inputs import ElevatorTable
+from ..flight.trim import TrimRequest
+from .checks import positive
+from .experiment import IDENTIFICATION_CONDITION, SimulatedFlight, setup_flight
+from .flight import fly
+from .sensors import SensorSuite
+
+DEFAULT_RAMP = Ramp(onset_time_sec=30.0, transient_time_sec=60.0)  # the model's encounter: full ice over 60 s
+
+
+@dataclass(frozen=True)
+class Encounter(SimulatedFlight):
+    """A flight with ice accreting in turbulence: ``measurements`` (for the estimator) and
+    ``truth`` (the flight's true signals, with the severities the aerodynamics saw)."""
+
+    def truth_dict(self) -> dict:
+        return {"icing": self.icing.as_dict(), **self._flown()}
+
+
+def simulate_encounter(
+    duration_sec: float,
+    *,
+    icing: Icing | None = None,
+    turbulence: str = "moderate",
+    sensor_grade: str | SensorSuite = "research",
+    seed: int = 0,
+    condition: TrimRequest = IDENTIFICATION_CONDITION,
+    noise: bool = True,
+    elevator: ElevatorTable | None = None,
+) -> Encounter:
+    """Trim the clean airplane (the ice's severity at t = 0, none before a ramp's onset),
+    fly ``duration_sec`` with the controls held in ``turbulence`` while ``icing`` builds
+    along its ramp, and measure the flight (:func:`pyicing.identify.flight.fly`, the same
+    flight machinery as the maneuver experiment's).
+
+    Parameters
+    ----------
+    duration_sec : float
+        Seconds flown.
+    icing : Icing, optional
+        Default: full ice on both surfaces along :data:`DEFAULT_RAMP` (onset 30 s, 60 s to
+        full ice, as the model's encounter script).
+    turbulence, sensor_grade, seed, condition, noise
+        As :func:`pyicing.identify.experiment.simulate_experiment`.
+    elevator : ElevatorTable, optional
+        Elevator (deg, added to the trim's) flown as well; default none: the controls held,
+        the turbulence the only excitation.
+    """
+    duration = positive("duration_sec", duration_sec)
+    ice = Icing(wing=1.0, tail=1.0, ramp=DEFAULT_RAMP) if icing is None else icing
+    if not isinstance(ice, Icing):
+        raise ValueError(f"icing must be an Icing, got {ice!r}")
+    if elevator is not None and not isinstance(elevator, ElevatorTable):
+        raise ValueError(f"elevator must be an ElevatorTable or None, got {elevator!r}")
+    setup = setup_flight(ice, sensor_grade, turbulence, seed, condition, noise)
+    suite, air = setup.suite, setup.air
+    truth = fly(setup.start, elevator, duration, ice, rate_hz=suite.max_rate_hz, properties=air.properties() or None)
+    measurements = suite.measure(truth, setup.sensor_seed)
+    measurements.attrs = {
+        "condition": asdict(condition),
+        "sensors": suite.as_dict(),
+        "provenance": truth.attrs["provenance"]["parameters"].get("run"),
+    }
+    return Encounter(measurements, truth, ice, air, suite, int(seed))

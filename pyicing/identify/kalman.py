@@ -1,0 +1,172 @@
+"""The recursive estimator's Kalman filter: five states, the wing and tail severities and a
+bias per compared channel, tiny dense algebra.
+
+The severities are random walks (the ice may grow or shed at any time); so are the
+biases (nz, nx, pitch acceleration: the sensors' biases and the slow offsets of the
+model's mismatch). The filter starts from a batch fit of the burn-in (:meth:`Filter.burn_in`).
+
+**R** (diagonal) is not the sensors': the residuals are the model's mismatch in
+turbulence, colored. Each channel's R is the innovations' mean square over
+:attr:`~pyicing.identify.tuning.Tuning.noise_time_sec` times (1 + rho) / (1 - rho), rho
+their lag-one autocorrelation, floored relative to the channel's scale.
+
+**Identifiable or not.** The information of the last :data:`IDENTIFIABLE_WINDOW_SEC`
+alone (of the sensitivities' variation: their mean is the biases') gives each severity a
+sigma; a surface above :data:`MAX_IDENTIFIABLE_SIGMA` is not identifiable and held: a
+Schmidt consider state, its covariance kept, its estimate not moved, so a weakly seen
+surface cannot run off with the model's mismatch and pull the other.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .equation_error import EQUATION_ERROR_CHANNELS
+from .tuning import Tuning
+
+CHANNELS = EQUATION_ERROR_CHANNELS  # what the filter compares: nz, nx, pitch acceleration
+MAX_IDENTIFIABLE_SIGMA = 0.1  # above it a surface is flagged not identifiable (its 95 % interval wider than +/- 0.2)
+IDENTIFIABLE_WINDOW_SEC = 20.0  # the window of the information the flag is judged on
+
+
+def informed(info: np.ndarray) -> tuple[list[int], tuple[float, float]]:
+    """The severities the information ``info`` (2 x 2) determines to a sigma of at most
+    MAX_IDENTIFIABLE_SIGMA, and each one's sigma: jointly if both are, else each alone
+    (the other held: a consider state), the better-informed one first."""
+    diagonal = np.diag(info)
+    alone = tuple(1.0 / math.sqrt(v) if v > 0 else math.inf for v in diagonal)
+    try:
+        joint = tuple(math.sqrt(v) if v > 0 else math.inf for v in np.diag(np.linalg.inv(info)))
+    except np.linalg.LinAlgError:
+        joint = (math.inf, math.inf)
+    if max(joint) <= MAX_IDENTIFIABLE_SIGMA:
+        return [0, 1], joint
+    best = int(np.argmax(diagonal))
+    if alone[best] <= MAX_IDENTIFIABLE_SIGMA:
+        sigmas = list(alone)
+        return [best], (sigmas[0], sigmas[1])
+    return [], alone
+
+
+class Filter:
+    """The Kalman filter: the two severities and a bias per channel; tiny dense algebra."""
+
+    def __init__(self, tuning: Tuning, dt: float):
+        self.t = tuning
+        self.dt = dt
+        n = 2 + len(CHANNELS)
+        self.x = np.zeros(n)
+        self.x[:2] = tuning.prior
+        self.p = np.zeros((n, n))
+        self.p[0, 0] = self.p[1, 1] = tuning.prior_sigma**2
+        self.msq = np.zeros(3)  # innovations' mean square
+        self.lag = np.zeros(3)  # and lag-one product
+        self.previous = np.zeros(3)
+        self.count = 0
+        self.floor = np.full(3, 1e-30)  # R's floor (set from the measurements' scale)
+        self.info = np.zeros((2, 2))  # the severities' information over IDENTIFIABLE_WINDOW_SEC
+        # Its exponentially weighted sums: weight, per channel sum of j / sqrt(r), sum of j j' / r.
+        self.sums = (0.0, np.zeros((3, 2)), np.zeros((2, 2)))
+
+    def accumulate(self, sens: np.ndarray, r: np.ndarray) -> None:
+        """Add an update's information to the window's: only the sensitivities' variation
+        informs (their mean is the biases'), so the information is that of the demeaned
+        sensitivities, sum (j - mean j)' R^-1 (j - mean j), exponentially weighted."""
+        decay = math.exp(-self.dt / IDENTIFIABLE_WINDOW_SEC)
+        n, first, second = self.sums
+        scaled = sens / np.sqrt(r)[:, None]
+        n = decay * n + 1.0
+        first = decay * first + scaled
+        second = decay * second + scaled.T @ scaled
+        self.sums = (n, first, second)
+        self.info = second - first.T @ first / n
+
+    def noise(self) -> np.ndarray:
+        rho = np.clip(self.lag / np.maximum(self.msq, 1e-300), 0.0, 0.95)
+        return np.maximum(self.msq, self.floor) * (1.0 + rho) / (1.0 - rho)
+
+    def burn_in(self, innovations: np.ndarray, sens: np.ndarray) -> None:
+        """Start the filter from a batch fit of the burn-in (the severities held at the prior
+        meanwhile): one Gauss-Newton step of the equation error on it, the biases projected
+        out as the maneuver estimator's solver does (the airplane need not be clean at the
+        start: the ice is found from the fluctuations, not from the mean), the severities
+        the data do not inform left at the prior. ``innovations`` (n, 3): measured less
+        model at the prior; ``sens`` (n, 3, 2) the sensitivities there."""
+        n = len(innovations)
+        j = sens - sens.mean(axis=0)
+        prior = np.eye(2) / self.t.prior_sigma**2
+        delta = np.zeros(2)
+        # Three relaxation steps (as the maneuver estimator's solver re-estimates R): R from
+        # the residuals at the current step (at the prior they hold the ice's own signal).
+        for _ in range(3):
+            residual = innovations - np.einsum("nki,i->nk", sens, delta)
+            e = residual - residual.mean(axis=0)
+            self.msq = (e * e).mean(axis=0)
+            self.lag = (e[1:] * e[:-1]).mean(axis=0)
+            r = self.noise()
+            info = np.einsum("nki,nkj->ij", j, j / r[None, :, None])
+            grad = np.einsum("nki,nk->i", j, (innovations - innovations.mean(axis=0)) / r[None, :])
+            delta = np.linalg.solve(info + prior, grad)
+        free = informed(info)[0]
+        for row in sens:  # the window's information starts with the burn-in's
+            self.accumulate(row, r)
+        if free:
+            sub = np.ix_(free, free)
+            kept = np.zeros(2)
+            kept[free] = np.linalg.solve(info[sub] + prior[sub], grad[free])
+            self.p[sub] = np.linalg.inv(info[sub] + prior[sub])
+            delta = kept
+        else:
+            delta = np.zeros(2)
+        theta = np.clip(self.x[:2] + delta, 0.0, 1.0)
+        delta = theta - self.x[:2]
+        self.x[:2] = theta
+        residual = innovations - np.einsum("nki,i->nk", sens, delta)
+        self.x[2:] = residual.mean(axis=0)
+        e = residual - self.x[2:]
+        self.msq = (e * e).mean(axis=0)
+        self.lag = (e[1:] * e[:-1]).mean(axis=0)
+        self.previous = e[-1]
+        # The biases as well known as a mean of the burn-in's (correlated) samples.
+        self.p[2:, 2:] = np.diag(self.noise() / n)
+
+    def step(self, z: np.ndarray, h: np.ndarray, sens: np.ndarray) -> np.ndarray:
+        """One update with measurement ``z``, the model's ``h`` at the estimate and its
+        sensitivities ``sens`` (3 channels x 2 severities); returns the innovation."""
+        t = self.t
+        r = self.noise()
+        q = np.empty(len(self.x))
+        q[:2] = t.severity_rate**2 * self.dt
+        # A random walk tracked with time constant T by information 1/(R dt) per second: q = R dt / T^2.
+        q[2:] = r * self.dt / t.bias_time_sec**2
+        self.p += np.diag(q)
+        for i in range(2):  # no more unsure than the prior
+            if self.p[i, i] > t.prior_sigma**2:
+                scale = t.prior_sigma / math.sqrt(self.p[i, i])
+                self.p[i, :] *= scale
+                self.p[:, i] *= scale
+        hm = np.hstack([sens, np.eye(3)])
+        nu = z - h - self.x[2:]
+        s = hm @ self.p @ hm.T + np.diag(r)
+        k = self.p @ hm.T @ np.linalg.inv(s)
+        # A surface the data do not inform (its information sigma above the flag's level) is
+        # a consider state (Schmidt): its covariance is kept, its estimate not moved, so a
+        # weakly seen severity cannot run off with the model's mismatch and pull the other.
+        free = informed(self.info)[0]
+        for i in range(2):
+            if i not in free:
+                k[i, :] = 0.0
+        self.x = self.x + k @ nu
+        a = np.eye(len(self.x)) - k @ hm
+        self.p = a @ self.p @ a.T + k @ np.diag(r) @ k.T
+        self.x[:2] = np.clip(self.x[:2], 0.0, 1.0)
+        self.accumulate(sens, r)
+        # R from the innovations, exponentially weighted over noise_time_sec.
+        w = min(1.0, self.dt / t.noise_time_sec)
+        self.msq = (1 - w) * self.msq + w * nu * nu
+        self.lag = (1 - w) * self.lag + w * nu * self.previous
+        self.previous = nu
+        self.count += 1
+        return nu

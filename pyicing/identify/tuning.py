@@ -1,0 +1,72 @@
+"""The recursive estimator's settings (:class:`Tuning`), and why the defaults.
+
+**The process noise** (:attr:`Tuning.severity_rate`). A random walk of intensity q
+(severity^2 per second) seen with information I (per second) is tracked with a time
+constant tau = 1 / sqrt(q I), with an error variance sqrt(q / I) = 1 / (I tau). The two
+targets pull q apart: a ramp is followed tau late (the 60 s detection target needs tau
+well below 60 s), and the estimate's noise must stay far from 0.3 over an hour (the
+no-false-alarm target, over some 3600 / tau independent stretches). In moderate
+turbulence the wing's information puts tau at 7-12 s at the default: detection is limited
+by the estimate's noise, not its lag (the development runs the default was chosen on:
+docs/identify.md, "The process noise, and why"). The biases' process noise follows their
+own time constant, :attr:`Tuning.bias_time_sec`, relative to each channel's R.
+
+**The rates.** The filter updates at :attr:`Tuning.update_rate_hz` (5 Hz: the residuals'
+correlation makes faster updates nearly as informative as fewer); the pitch gust is
+reconstructed at :attr:`Tuning.gust_rate_hz` (at the update rate its input aliases).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+from .checks import positive
+from .flight import check_rate
+
+MIN_RECORD_SEC = 30.0  # the shortest record taken: the burn-in and some filtering after it
+
+
+@dataclass(frozen=True)
+class Tuning:
+    """The recursive estimator's settings (module docstring: why these values).
+
+    ``update_rate_hz`` (Hz, a divisor of the pitch-rate gyro's rate), ``severity_rate``
+    (sqrt of the severities' random-walk intensity, severity per sqrt(s)),
+    ``bias_time_sec`` (the biases' tracking time constant, s), ``noise_time_sec`` (the
+    window of R's estimate, s), ``burn_in_sec`` (the batch fit the filter starts from, s),
+    ``prior`` (wing, tail) and ``prior_sigma`` (clean until the data say otherwise, and how
+    unsure), ``pitch_gust`` (reconstruct the pitch gust) and ``gust_rate_hz`` (the rate it
+    is reconstructed at, a multiple of the update rate)."""
+
+    update_rate_hz: float = 5.0
+    severity_rate: float = 0.012
+    bias_time_sec: float = 30.0
+    noise_time_sec: float = 20.0
+    burn_in_sec: float = 20.0
+    prior: tuple[float, float] = (0.0, 0.0)
+    prior_sigma: float = 0.5
+    pitch_gust: bool = True
+    gust_rate_hz: float = 10.0
+
+    def __post_init__(self) -> None:
+        names = ("update_rate_hz", "gust_rate_hz", "severity_rate", "bias_time_sec", "noise_time_sec", "burn_in_sec")
+        for name in names:
+            object.__setattr__(self, name, positive(name, getattr(self, name)))
+        check_rate(self.update_rate_hz)
+        check_rate(self.gust_rate_hz)
+        if not isinstance(self.pitch_gust, bool):
+            raise ValueError(f"pitch_gust must be True or False, got {self.pitch_gust!r}")
+        prior = tuple(self.prior)
+        if len(prior) != 2 or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) and 0.0 <= v <= 1.0 for v in prior
+        ):
+            raise ValueError(f"prior must be two severities in [0, 1], got {self.prior!r}")
+        object.__setattr__(self, "prior", (float(prior[0]), float(prior[1])))
+        sigma = positive("prior_sigma", self.prior_sigma)
+        if sigma > 1.0:
+            raise ValueError(f"prior_sigma must be at most 1 (the severities' range), got {sigma!r}")
+        if self.burn_in_sec >= MIN_RECORD_SEC:
+            raise ValueError(f"burn_in_sec must be below the shortest record, {MIN_RECORD_SEC:g} s")
+
+    def as_dict(self) -> dict:
+        return asdict(self)
