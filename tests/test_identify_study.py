@@ -27,9 +27,9 @@ from pyicing.identify.study import (
     parameters,
     run_identify_study,
     study_grid,
-    summary,
     true_distributions,
 )
+from pyicing.identify.study_summary import summary
 
 
 def test_the_grid_is_turbulence_by_grade_by_maneuver_by_case():
@@ -90,12 +90,12 @@ def test_a_bad_figure_option_is_refused_before_any_work(tmp_path, monkeypatch, c
     failed on the dpi; every command writing figures now refuses it when parsing (exit 2,
     one line naming the option), before a point is run or a folder made."""
     from pyicing.cli.main import main
-    from pyicing.identify import study as study_module
+    from pyicing.identify import study_commands
 
     def no_study(*args, **kwargs):
         raise AssertionError("the study was run")
 
-    monkeypatch.setattr(study_module, "run_identify_study", no_study)
+    monkeypatch.setattr(study_commands, "run_identify_study", no_study)
     out = tmp_path / "D"
     with pytest.raises(SystemExit) as stop:
         main([*args, "--out", str(out)])

@@ -17,7 +17,7 @@ from .. import flightgear
 from ..core.errors import COMPUTATION_ERRORS, EXIT_COMPUTATION, EXIT_USAGE, EnvelopeWarning, PyicingError
 from ..core.provenance import package_version
 from ..identify import commands as identify_commands
-from ..identify import study as identify_study
+from ..identify import study_commands as identify_study
 from ..jsbsim import lint
 from ..paper import generate
 from ..paper.report import commands as report_commands

@@ -1,0 +1,64 @@
+"""The identification study's statistics: per turbulence level, sensor grade and maneuver,
+the error RMS, the location's and the intervals' hit rates (:func:`summary`), and a summary
+as a Markdown table (:func:`markdown_table`)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from .study import MANEUVERS, SENSOR_GRADES, TURBULENCE_LEVELS
+
+GROUPS = ("turbulence", "sensor_grade", "maneuver")
+
+
+def summary(table: pd.DataFrame) -> pd.DataFrame:
+    """Per turbulence level, sensor grade and maneuver (in the grid's order): cases, error RMS
+    per surface, location right, interval coverage and within 2 sigma per surface (in %),
+    failed points (left out of the statistics)."""
+    rows = []
+    order = {name: {v: i for i, v in enumerate(values)} for name, values in _ORDERS.items()}
+    for keys, group in table.groupby(list(GROUPS), sort=False):
+        flown = group[group["status"] != "failed"]
+        row = dict(zip(GROUPS, keys, strict=True))
+        row["cases"] = len(flown)
+        for surface in ("wing", "tail"):
+            row[f"{surface}_rms"] = float(np.sqrt(np.mean(flown[f"{surface}_error"] ** 2))) if len(flown) else math.nan
+        row["location_right_pct"] = _pct(flown["location_right"])
+        for surface in ("wing", "tail"):
+            row[f"{surface}_interval_pct"] = _pct(flown[f"{surface}_in_interval"])
+        for surface in ("wing", "tail"):
+            row[f"{surface}_2sigma_pct"] = _pct(flown[f"{surface}_within_2sigma"])
+        row["output_error_pct"] = _pct(flown["method"] == "output-error")
+        row["failed"] = int((group["status"] == "failed").sum())
+        row["not_ok"] = int((~group["status"].isin(("ok", "failed"))).sum())
+        rows.append(row)
+    out = pd.DataFrame(rows)
+    if len(out):
+        out = out.sort_values(list(GROUPS), key=lambda c: c.map(order[c.name]), kind="stable").reset_index(drop=True)
+    return out
+
+
+_ORDERS = {"turbulence": TURBULENCE_LEVELS, "sensor_grade": SENSOR_GRADES, "maneuver": MANEUVERS}
+
+
+def _pct(flags: pd.Series) -> float:
+    return 100.0 * float(flags.astype(bool).mean()) if len(flags) else math.nan
+
+
+def markdown_table(frame: pd.DataFrame) -> str:
+    """A summary as a Markdown table (numbers to 3 decimals, percentages to 1)."""
+    names = list(frame.columns)
+    lines = ["| " + " | ".join(n.replace("_", " ") for n in names) + " |", "|" + "---|" * len(names)]
+    for _, row in frame.iterrows():
+        cells = []
+        for n in names:
+            v = row[n]
+            if isinstance(v, float):
+                cells.append("" if math.isnan(v) else f"{v:.1f}" if n.endswith("_pct") else f"{v:.3f}")
+            else:
+                cells.append(str(v))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
