@@ -26,8 +26,9 @@ short stretch of flight data (docs/identify.md).
 * :mod:`~pyicing.identify.checks`: the number checks of the estimators' arguments;
 * :mod:`~pyicing.identify.stall`: the pilot-facing predictions from an estimate: the iced
   wing and tail stall angles and the stall speed, with intervals, as display properties;
-* :mod:`~pyicing.identify.study`: the identification study on the studies' runner and store
-  (``pyicing identify-study``);
+* :mod:`~pyicing.identify.study`: the identification study on the studies' runner and store,
+  its :mod:`~pyicing.identify.study_summary`, :mod:`~pyicing.identify.study_figures` and
+  :mod:`~pyicing.identify.study_commands` (``pyicing identify-study``);
 * :mod:`~pyicing.identify.commands`: ``pyicing identify`` (``--recursive`` for an encounter).
 """
 

@@ -253,6 +253,7 @@ def identify_recursive(
             continue
         if tuning.pitch_gust:
             with_gust = evaluations.state(evaluations.models[0], k, gust.q)
+            # The pitch acceleration's residual without the gust, less its bias.
             h = gust.signed(y0, with_gust, measured[k, 2] - y0[2] - kf.x[4], dt)
         else:
             h = y0[:3]

@@ -24,7 +24,7 @@ FGWinds rotates the rotary (and horizontal) gusts by the steady wind's direction
 ``psiw``, recomputed whenever the north wind is not exactly zero; in still air the initial
 condition leaves a round-off of about 6e-14 ft/s, whose sign makes ``psiw`` 0 or pi, so the
 pitch gust's sign relative to the vertical gust differs between runs (measured). The
-equation error of :mod:`pyicing.identify.maneuver` takes that sign from the data.
+equation error of :mod:`pyicing.identify.equation_error` takes that sign from the data.
 
 The properties are JSBSim's own inputs, in the catalog (:mod:`pyicing.jsbsim.properties`:
 ``TURB_TYPE``, ``TURB_MILSPEC_SEVERITY``, ``TURB_MILSPEC_WINDSPEED_20FT``,
