@@ -184,7 +184,7 @@ class _Problem:
     def iterate(self, start, sensitivities: np.ndarray | None, tolerance: float, max_iterations: int, confirm: bool):
         """Gauss-Newton from ``start``; the sensitivities are computed once and kept while
         the steps succeed (the model is nearly affine in the severities: they change by
-        about 1 % across [0, 1]^2, docs/identify.md), or taken from ``sensitivities``.
+        about 1 % across [0, 1]^2, docs/identify-method.md), or taken from ``sensitivities``.
         ``confirm``: on converging, recompute them at the solution and step once more with
         them, so that the solution is the stationary point of the cost, not of the chord's.
 
