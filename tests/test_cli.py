@@ -195,8 +195,16 @@ def test_linear_with_icing_prints_derivative_ratios_and_mode_shifts(capsys):
     "args", [["--wing-severity", "1.2"], ["--tail-severity", "nan"], ["--icing", "full", "--wing-severity", "0.5"]]
 )
 def test_bad_icing_on_the_command_line_is_reported(args, capsys):
-    assert main(["trim", "--condition", "table3", *args]) == 2
-    assert capsys.readouterr().err
+    """One line naming the option, exit 2: a severity out of [0, 1] is refused by the one
+    severity parser when the line is parsed (argparse exits), a preset with a severity by
+    the command."""
+    try:
+        code = main(["trim", "--condition", "table3", *args])
+    except SystemExit as exit_:
+        code = exit_.code
+    assert code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and ("--wing-severity" in err or "--tail-severity" in err), err
 
 
 def test_run_writes_a_case_csv_and_refuses_misspelt_properties(tmp_path, capsys):

@@ -196,8 +196,8 @@ def test_a_bad_evaluation_rate_is_refused_before_any_work(monkeypatch, calm_both
     for rate, match in (
         (15.0, "must divide the pitch-rate gyro's 40 Hz"),
         (80.0, "must divide"),
-        (0.0, "must be positive"),
-        (math.nan, "finite number"),
+        (0.0, "must be > 0"),
+        (math.nan, "must be finite"),
     ):
         with pytest.raises(ValueError, match=match):
             identify_maneuver(measurements, evaluation_rate_hz=rate)
@@ -401,7 +401,7 @@ def test_both_json_documents_go_through_one_strict_dump():
 @pytest.mark.slow
 def test_the_command_prints_the_truth_and_the_estimate_as_json(capsys):
     args = _parser().parse_args(
-        ["identify", "--true-wing-severity", "0.7", "--true-tail-severity", "0.4", "--noise-free", "--json"]
+        ["identify", "--wing-severity", "0.7", "--tail-severity", "0.4", "--noise-free", "--json"]
     )
     assert args.func(args) == 0
     document = json.loads(capsys.readouterr().out)

@@ -198,15 +198,15 @@ def test_the_command_refuses_a_short_encounter_in_one_line(capsys):
 @pytest.mark.parametrize("value", ["1.5", "-0.1", "nan", "heavy"])
 def test_the_command_refuses_a_bad_severity_naming_the_option(capsys, value):
     with pytest.raises(SystemExit) as stopped:
-        main(["identify", "--recursive", "--true-tail-severity", value])
+        main(["identify", "--recursive", "--tail-severity", value])
     assert stopped.value.code == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "--true-tail-severity" in err and "0 to 1" in err
+    assert err.count("\n") == 1 and "--tail-severity" in err and "0 to 1" in err
 
 
 def test_the_command_reports_the_detection(capsys):
     argv = ["identify", "--recursive", "--duration-sec", "40", "--ramp-onset-sec", "0", "--ramp-transient-sec", "0"]
-    assert main([*argv, "--true-tail-severity", "0", "--turbulence", "light", "--json"]) == 0
+    assert main([*argv, "--tail-severity", "0", "--turbulence", "light", "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
     # A step to full wing ice at t = 0: the truth crossed 0.3 at the first sample.
     assert document["detection"]["wing"]["true_crossing_sec"] == 0.0

@@ -8,6 +8,7 @@ import re
 from collections.abc import Sequence
 from pathlib import Path
 
+from ..core.checks import severity_option
 from ..core.outputs import check_output_file, write_text
 from ..flight.icing import PAPER_CASE_OF_PRESET, PRESETS, Icing
 from ..flight.linearize import linearize
@@ -268,12 +269,12 @@ def _add_icing_options(parser: argparse.ArgumentParser) -> None:
     )
     group.add_argument(
         "--wing-severity",
-        type=float,
+        type=severity_option,
         metavar="ETA",
         help="wing-fuselage ice severity, 0 (clean) .. 1 (the paper's fully iced wing) (default: 0)",
     )
     group.add_argument(
-        "--tail-severity", type=float, metavar="ETA", help="horizontal-tail ice severity, 0 .. 1 (default: 0)"
+        "--tail-severity", type=severity_option, metavar="ETA", help="horizontal-tail ice severity, 0 .. 1 (default: 0)"
     )
 
 

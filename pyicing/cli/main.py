@@ -42,6 +42,7 @@ OLD_SPELLINGS: dict[str, dict[str, str]] = {
         "--tail": "--tail-severity",
     },
     "linear": {"--wing": "--wing-severity", "--tail": "--tail-severity"},
+    "identify": {"--true-wing-severity": "--wing-severity", "--true-tail-severity": "--tail-severity"},
     "sweep": {"--duration": "--duration-sec"},
     "overshoot": {
         "--sizes": "--sizes-deg",

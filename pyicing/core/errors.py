@@ -3,9 +3,6 @@ codes of the command line, and :func:`finite`, the one check of a number argumen
 
 from __future__ import annotations
 
-import math
-import numbers
-
 
 class PyicingError(Exception):
     """Base class of every pyicing error."""
@@ -97,19 +94,3 @@ COMPUTATION_ERRORS = (TrimError, DivergenceError, EnvelopeError)
 
 class EnvelopeWarning(UserWarning):
     """A run left the model's envelope (flagged, not raised: pass ``strict=True`` to raise)."""
-
-
-def finite(name: str, value, positive: bool = False, bounds: tuple[float, float] | None = None) -> float:
-    """``value`` as a float, or ``ValueError`` naming ``name`` (the argument, or the option
-    as typed) and what is allowed. The one check of a number argument: use it rather than
-    another."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):  # numpy's numbers are Real
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    if positive and value <= 0.0:
-        raise ValueError(f"{name} must be > 0, got {value!r}")
-    if bounds is not None and not bounds[0] <= value <= bounds[1]:
-        raise ValueError(f"{name} must lie in [{bounds[0]:g}, {bounds[1]:g}], got {value!r}")
-    return value

@@ -7,11 +7,11 @@ written, so a bad request leaves the model untouched.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, fields
 from types import MappingProxyType
 
+from ..core.checks import finite
 from ..core.errors import UnknownPropertyError
 from ..jsbsim.model import C208B
 from ..paper.numbers import paper
@@ -29,7 +29,7 @@ class Ramp:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            _check_time(f"ramp.{f.name}", getattr(self, f.name))
+            finite(f"ramp.{f.name}", getattr(self, f.name), minimum=0.0)
 
 
 @dataclass(frozen=True)
@@ -44,30 +44,12 @@ class Boots:
     reaccretion_time_sec: float = 60.0
 
     def __post_init__(self) -> None:
-        _check_time("boots.first_cycle_time_sec", self.first_cycle_time_sec)
-        _check_time("boots.period_sec", self.period_sec)
-        _check_time("boots.reaccretion_time_sec", self.reaccretion_time_sec)
-        _check_fraction("boots.residual", self.residual)
+        finite("boots.first_cycle_time_sec", self.first_cycle_time_sec, minimum=0.0)
+        finite("boots.period_sec", self.period_sec, minimum=0.0)
+        finite("boots.reaccretion_time_sec", self.reaccretion_time_sec, minimum=0.0)
+        finite("boots.residual", self.residual, bounds=(0.0, 1.0))
         if self.reaccretion_time_sec == 0.0:
             raise ValueError("boots.reaccretion_time_sec must be positive")
-
-
-def _check_fraction(name: str, value: float) -> None:
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    if not 0.0 <= value <= 1.0:
-        raise ValueError(f"{name} must lie in [0, 1], got {value!r}")
-
-
-def _check_time(name: str, value: float) -> None:
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    if value < 0.0:
-        raise ValueError(f"{name} must not be negative, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -82,8 +64,8 @@ class Icing:
     tail_boots: Boots | None = None
 
     def __post_init__(self) -> None:
-        _check_fraction("wing", self.wing)
-        _check_fraction("tail", self.tail)
+        finite("wing", self.wing, bounds=(0.0, 1.0))
+        finite("tail", self.tail, bounds=(0.0, 1.0))
         if not isinstance(self.ramp, Ramp):
             raise ValueError(f"ramp must be a Ramp, got {self.ramp!r}")
         for name in ("wing_boots", "tail_boots"):

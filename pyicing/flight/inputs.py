@@ -14,7 +14,7 @@ import jsbsim
 import numpy as np
 import pandas as pd
 
-from ..core.errors import finite
+from ..core.checks import finite, finite_values
 from ..core.paths import jsbsim_root
 from ..jsbsim import properties as P
 from ..jsbsim.columns import TIME_INDEX
@@ -83,16 +83,6 @@ def input_history_table() -> tuple[np.ndarray, np.ndarray]:
     return rows[:, 0], rows[:, 1]
 
 
-def _finite_floats(name: str, values) -> tuple[float, ...]:
-    try:
-        array = np.asarray(values, dtype=float).ravel()
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be numbers, got {values!r}") from None
-    if not np.isfinite(array).all():
-        raise ValueError(f"{name} must be finite (row {int(np.argmin(np.isfinite(array)))} is not)")
-    return tuple(float(v) for v in array)
-
-
 @dataclass(frozen=True)
 class ElevatorTable:
     """An elevator time history for the pilot to fly: ``pilot_elevator_deg`` (degrees
@@ -111,8 +101,8 @@ class ElevatorTable:
     pilot_elevator_deg: tuple[float, ...]
 
     def __post_init__(self) -> None:
-        times = _finite_floats("time_sec", self.time_sec)
-        values = _finite_floats("pilot_elevator_deg", self.pilot_elevator_deg)
+        times = finite_values("time_sec", self.time_sec)
+        values = finite_values("pilot_elevator_deg", self.pilot_elevator_deg)
         if len(times) != len(values):
             raise ValueError(f"time_sec has {len(times)} rows but pilot_elevator_deg {len(values)}")
         if len(times) < 2:

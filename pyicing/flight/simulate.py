@@ -18,12 +18,12 @@ JSBSim back; it computes no force.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
 
+from ..core.checks import finite
 from ..core.paths import jsbsim_root
 from ..core.provenance import file_sha256, provenance
 from ..jsbsim import properties as P
@@ -66,12 +66,6 @@ _SET_BY_ARGUMENTS = frozenset(
 # The columns a table may carry besides its two: those of a run's output (a run flown
 # again), which are read, not flown.
 _OUTPUT_COLUMNS = frozenset({caption for caption, _ in COLUMNS} | {"in_envelope"})
-
-
-def _positive_seconds(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value) or value <= 0.0:
-        raise ValueError(f"{name} must be a positive, finite number of seconds, got {value!r}")
-    return float(value)
 
 
 def _table_from_frame(frame: pd.DataFrame) -> ElevatorTable:
@@ -272,14 +266,16 @@ def simulate(
     if fuel_burn is not None and not isinstance(fuel_burn, bool):
         raise ValueError(f"fuel_burn must be True, False or None, got {fuel_burn!r}")
     if the_case is not None:
-        duration = the_case.duration_sec if duration_sec is None else _positive_seconds("duration_sec", duration_sec)
+        duration = (
+            the_case.duration_sec if duration_sec is None else finite("duration_sec", duration_sec, positive=True)
+        )
         if duration > the_case.duration_sec:
             raise ValueError(
                 f"duration_sec={duration!r}: the script of case {the_case.name} ends at {the_case.duration_sec!r} s; "
                 f"fly its trim for longer with simulate(trim_case(CASES[{the_case.name!r}]), ...)"
             )
     else:
-        duration = DEFAULT_DURATION_SEC if duration_sec is None else _positive_seconds("duration_sec", duration_sec)
+        duration = DEFAULT_DURATION_SEC if duration_sec is None else finite("duration_sec", duration_sec, positive=True)
     extra = _checked_properties(properties)
 
     if the_case is not None:

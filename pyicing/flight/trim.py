@@ -16,6 +16,7 @@ from typing import Literal
 import numpy as np
 from scipy.optimize import brentq, least_squares
 
+from ..core.checks import finite
 from ..core.errors import TrimError
 from ..core.units import G_FTPS2, KTS_TO_FPS
 from ..jsbsim import properties as P
@@ -101,10 +102,7 @@ class TrimRequest:
             value = getattr(self, name)
             if name in TARGETS and value is None:
                 continue
-            if isinstance(value, bool) or not isinstance(value, int | float):
-                raise ValueError(f"{name} must be a number, got {value!r}")
-            _validated(name, value)
-            object.__setattr__(self, name, float(value))
+            object.__setattr__(self, name, finite(name, value))
         given = [name for name in TARGETS if getattr(self, name) is not None]
         if len(given) != 1:
             raise ValueError(
@@ -183,15 +181,6 @@ class TrimResult:
     def as_dict(self) -> dict[str, float]:
         """The trimmed quantities (the request and the ice are attributes)."""
         return {k: v for k, v in asdict(self).items() if k not in ("request", "icing", "case")}
-
-
-def _validated(name: str, value: float | None) -> float | None:
-    if value is None:
-        return None
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return value
 
 
 def _set_state(model: C208B, vt_fps: float, altitude_ft: float, alpha: float, gamma: float) -> None:

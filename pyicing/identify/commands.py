@@ -4,10 +4,10 @@ it (the detection time beside the truth); ``--stall`` adds the stall predictions
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 
+from ..core.checks import seed_option, severity_option
 from ..core.errors import EXIT_OK
 from ..flight.icing import Icing, Ramp
 from .alarms import ALARM_HOLD_SEC, ALARM_SEVERITY, alarm_time, crossing_time
@@ -32,29 +32,6 @@ from .turbulence import LEVELS
 RECURSIVE_DURATION_SEC = 180.0  # the default encounter: the ramp and 90 s of full ice after it
 
 
-def seed_text(text: str, maximum: int | None = None) -> str:
-    """A seed option's value as typed (a whole number >= 0, at most ``maximum``); kept as
-    text: a seed is no quantity. The one parser of ``--seed`` (``pyicing identify``,
-    ``pyicing identify-study``); argparse names the option on a bad one. ASCII digits only:
-    ``str.isdigit`` also takes '²', which ``int`` refuses."""
-    whole = text.isascii() and text.isdigit()
-    if not whole or (maximum is not None and int(text) > maximum):
-        allowed = ">= 0" if maximum is None else f"in [0, {maximum}]"
-        raise argparse.ArgumentTypeError(f"a seed is a whole number {allowed}, got {text!r}")
-    return text
-
-
-def _severity(text: str) -> float:
-    """A severity option's value, 0 .. 1 (argparse names the option on a bad one)."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"a severity is a number from 0 to 1, got {text!r}") from None
-    if not 0.0 <= value <= 1.0:  # also refuses NaN
-        raise argparse.ArgumentTypeError(f"a severity is a number from 0 to 1, got {text!r}")
-    return value
-
-
 def register(sub) -> None:
     """Add ``identify`` to the command line."""
     p = sub.add_parser(
@@ -70,13 +47,13 @@ def register(sub) -> None:
         "estimate.",
     )
     p.add_argument(
-        "--true-wing-severity",
-        type=_severity,
+        "--wing-severity",
+        type=severity_option,
         help="wing ice flown, 0 .. 1 (default: 0 for a maneuver; 1, reached along the ramp, for --recursive)",
     )
     p.add_argument(
-        "--true-tail-severity",
-        type=_severity,
+        "--tail-severity",
+        type=severity_option,
         help="tail ice flown, 0 .. 1 (default: 0 for a maneuver; 1, reached along the ramp, for --recursive)",
     )
     p.add_argument(
@@ -137,7 +114,7 @@ def register(sub) -> None:
     p.add_argument("--sensor-grade", choices=tuple(GRADES), default="research", help="sensors measuring the flight")
     p.add_argument("--noise-free", action="store_true", help="the grade's sample rates without noise or bias")
     p.add_argument(
-        "--seed", type=seed_text, default="0", help="seed of the sensors' noise and biases and of the turbulence"
+        "--seed", type=seed_option, default="0", help="seed of the sensors' noise and biases and of the turbulence"
     )
     p.add_argument("--method", choices=METHODS, default="auto", help="estimator (docs/identify.md)")
     p.add_argument(
@@ -176,8 +153,8 @@ def _identify(args) -> int:
         record_sec=args.record_sec,
     )
     experiment = simulate_experiment(
-        0.0 if args.true_wing_severity is None else args.true_wing_severity,
-        0.0 if args.true_tail_severity is None else args.true_tail_severity,
+        0.0 if args.wing_severity is None else args.wing_severity,
+        0.0 if args.tail_severity is None else args.tail_severity,
         maneuver=maneuver,
         turbulence=args.turbulence or "none",
         sensor_grade=args.sensor_grade,
@@ -215,8 +192,8 @@ def _recursive(args) -> int:
         raise ValueError(f"--duration-sec must be at least {MIN_RECORD_SEC:g} s (the estimator's shortest record)")
     ramp = Ramp(args.ramp_onset_sec, args.ramp_transient_sec)
     icing = Icing(
-        wing=1.0 if args.true_wing_severity is None else args.true_wing_severity,
-        tail=1.0 if args.true_tail_severity is None else args.true_tail_severity,
+        wing=1.0 if args.wing_severity is None else args.wing_severity,
+        tail=1.0 if args.tail_severity is None else args.tail_severity,
         ramp=ramp,
     )
     flown = simulate_encounter(

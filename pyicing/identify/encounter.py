@@ -7,10 +7,10 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
+from ..core.checks import finite
 from ..flight.icing import Icing, Ramp
 from ..flight.inputs import ElevatorTable
 from ..flight.trim import TrimRequest
-from .checks import positive
 from .experiment import IDENTIFICATION_CONDITION, SimulatedFlight, setup_flight
 from .flight import fly
 from .sensors import SensorSuite
@@ -56,7 +56,7 @@ def simulate_encounter(
         Elevator (deg, added to the trim's) flown as well; default none: the controls held,
         the turbulence the only excitation.
     """
-    duration = positive("duration_sec", duration_sec)
+    duration = finite("duration_sec", duration_sec, positive=True)
     ice = Icing(wing=1.0, tail=1.0, ramp=DEFAULT_RAMP) if icing is None else icing
     if not isinstance(ice, Icing):
         raise ValueError(f"icing must be an Icing, got {ice!r}")

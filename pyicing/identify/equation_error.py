@@ -18,10 +18,10 @@ import math
 import numpy as np
 import pandas as pd
 
+from ..core.checks import finite
 from ..flight.trim import TrimRequest
 from ..jsbsim.model import C208B
 from . import equations, smoothing, solver
-from .checks import number
 from .gust import lag_step, lag_time_constant
 
 EQUATION_ERROR_CHANNELS = ("nz_g", "nx_g", "qdot_rad_sec2")
@@ -62,7 +62,7 @@ def evaluation_every(evaluation_rate_hz: float | None, gyro_rate_hz: float, name
     must divide the gyro's rate (None: every sample)."""
     if evaluation_rate_hz is None:
         return 1
-    rate = number(name, evaluation_rate_hz, positive=True)
+    rate = finite(name, evaluation_rate_hz, positive=True)
     every = gyro_rate_hz / rate
     if every < 1.0 - 1e-3 or abs(every - round(every)) > 1e-3:  # 13.33 Hz is 40 Hz / 3
         divisors = ", ".join(f"{gyro_rate_hz / k:.4g}" for k in range(1, 9) if gyro_rate_hz / k >= 2.0)
@@ -77,7 +77,7 @@ def check_evaluation_rate(
     that does not divide it."""
     if evaluation_rate_hz is None:
         return
-    number(name, evaluation_rate_hz, positive=True)
+    finite(name, evaluation_rate_hz, positive=True)
     if method == "output-error":
         raise ValueError(f"{name} is the equation error's: the output error flies at the model's rate")
     if gyro_rate_hz is not None:

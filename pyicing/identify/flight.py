@@ -30,6 +30,7 @@ import jsbsim
 import numpy as np
 import pandas as pd
 
+from ..core.checks import finite
 from ..core.provenance import provenance
 from ..flight.icing import Icing
 from ..flight.inputs import ElevatorTable, PilotInput
@@ -149,8 +150,7 @@ def fly(
     every = check_rate(rate_hz)
     if not isinstance(start, TrimResult) or start.request is None:
         raise ValueError(f"start must be a TrimResult of pyicing.flight.trim.trim (with its request), got {start!r}")
-    if isinstance(duration_sec, bool) or not math.isfinite(duration_sec) or duration_sec <= 0:
-        raise ValueError(f"duration_sec must be a positive number of seconds, got {duration_sec!r}")
+    finite("duration_sec", duration_sec, positive=True)
     flown_icing = icing if icing is not None else (start.icing if start.icing is not None else Icing())
     rows: list[list[float]] = []
     record = _recorder(every, rows)

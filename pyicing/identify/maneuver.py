@@ -26,11 +26,11 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
+from ..core.checks import finite
 from ..core.provenance import provenance
 from ..flight.inputs import ElevatorTable
 from ..flight.trim import TrimRequest
 from . import solver
-from .checks import number
 from .equation_error import (
     EE_KINEMATICS,
     EE_MEASURED,
@@ -80,20 +80,20 @@ class Maneuver:
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
             raise ValueError(f"maneuver shape must be one of {', '.join(SHAPES)}, got {self.shape!r}")
-        amplitude = number("amplitude_deg", self.amplitude_deg)
+        amplitude = finite("amplitude_deg", self.amplitude_deg)
         if not 0.0 < abs(amplitude) <= 10.0:
             raise ValueError(f"amplitude_deg must be non-zero and within +/- 10 deg, got {amplitude!r}")
-        record = number("record_sec", self.record_sec, positive=True)
+        record = finite("record_sec", self.record_sec, positive=True)
         if record > MAX_RECORD_SEC:
             raise ValueError(
                 f"record_sec={record!r}: the maneuver-based estimator takes at most {MAX_RECORD_SEC:g} s of flight"
             )
-        start = number("start_time_sec", self.start_time_sec)
+        start = finite("start_time_sec", self.start_time_sec)
         if start < MIN_STEADY_SEC:
             raise ValueError(f"start_time_sec must leave at least {MIN_STEADY_SEC:g} s of steady flight, got {start!r}")
         duration = DEFAULT_INPUT_SEC[self.shape] if self.input_duration_sec is None else self.input_duration_sec
-        duration = number("input_duration_sec", duration, positive=True)
-        rise = number("rise_time_sec", self.rise_time_sec, positive=True)
+        duration = finite("input_duration_sec", duration, positive=True)
+        rise = finite("rise_time_sec", self.rise_time_sec, positive=True)
         shortest = duration * min(SHAPES[self.shape][1])
         if rise >= shortest / 2:
             raise ValueError(f"rise_time_sec={rise!r} must be below half the shortest pulse ({shortest:g} s)")
@@ -280,10 +280,10 @@ def identify_maneuver(
         if not isinstance(flag, bool):
             raise ValueError(f"{name} must be True or False, got {flag!r}")
     check_evaluation_rate(evaluation_rate_hz, method)
-    threshold = number("threshold", threshold)
+    threshold = finite("threshold", threshold)
     if not 0.0 < threshold < 1.0:
         raise ValueError(f"threshold must lie in (0, 1), got {threshold!r}")
-    first = tuple(number("start", v) for v in start)
+    first = tuple(finite("start", v) for v in start)
     if len(first) != 2 or not all(0.0 <= v <= 1.0 for v in first):
         raise ValueError(f"start must be two severities in [0, 1], got {start!r}")
     attrs = getattr(measurements, "attrs", {}) or {}

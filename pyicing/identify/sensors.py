@@ -30,6 +30,7 @@ from types import MappingProxyType
 import numpy as np
 import pandas as pd
 
+from ..core.checks import finite
 from ..jsbsim.columns import TIME_INDEX
 from .flight import SENSED_COLUMNS, SIM_RATE_HZ, check_rate
 
@@ -49,9 +50,7 @@ class Sensor:
         if self.channel not in SENSED_COLUMNS:
             raise ValueError(f"unknown channel {self.channel!r}; the channels are {', '.join(SENSED_COLUMNS)}")
         for name in ("noise_rms", "bias_rms"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value) or value < 0:
-                raise ValueError(f"{self.channel}: {name} must be a finite number >= 0, got {value!r}")
+            finite(f"{self.channel}: {name}", getattr(self, name), minimum=0.0)
         check_rate(self.rate_hz)
 
 

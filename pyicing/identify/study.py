@@ -33,7 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.errors import TrimError, finite
+from ..core.checks import finite
+from ..core.errors import TrimError
 from ..studies.runner import Study, StudyRun, run_study
 from ..studies.store import Column
 from .experiment import simulate_experiment

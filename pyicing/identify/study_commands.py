@@ -8,10 +8,10 @@ import functools
 import sys
 from pathlib import Path
 
+from ..core.checks import seed_option
 from ..core.outputs import write_csv
 from ..studies.commands import EXIT_INTERRUPTED, add_figure_options
 from . import study
-from .commands import seed_text
 from .maneuver import METHODS
 from .study import (
     DEFAULT_AMPLITUDE_DEG,
@@ -50,7 +50,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--method", choices=METHODS, default="auto", help="estimator (docs/identify.md)")
     parser.add_argument(
         "--seed",
-        type=functools.partial(seed_text, maximum=MAX_SEED),
+        type=functools.partial(seed_option, maximum=MAX_SEED),
         default=str(DEFAULT_SEED),
         help="seed of the true distributions and the flights",
     )

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
-from .checks import positive
+from ..core.checks import finite
 from .flight import check_rate
 
 MIN_RECORD_SEC = 30.0  # the shortest record taken: the burn-in and some filtering after it
@@ -51,7 +51,7 @@ class Tuning:
     def __post_init__(self) -> None:
         names = ("update_rate_hz", "gust_rate_hz", "severity_rate", "bias_time_sec", "noise_time_sec", "burn_in_sec")
         for name in names:
-            object.__setattr__(self, name, positive(name, getattr(self, name)))
+            object.__setattr__(self, name, finite(name, getattr(self, name), positive=True))
         check_rate(self.update_rate_hz)
         check_rate(self.gust_rate_hz)
         if not isinstance(self.pitch_gust, bool):
@@ -62,7 +62,7 @@ class Tuning:
         ):
             raise ValueError(f"prior must be two severities in [0, 1], got {self.prior!r}")
         object.__setattr__(self, "prior", (float(prior[0]), float(prior[1])))
-        sigma = positive("prior_sigma", self.prior_sigma)
+        sigma = finite("prior_sigma", self.prior_sigma, positive=True)
         if sigma > 1.0:
             raise ValueError(f"prior_sigma must be at most 1 (the severities' range), got {sigma!r}")
         if self.burn_in_sec >= MIN_RECORD_SEC:

@@ -8,7 +8,6 @@ with its provenance, into place (docs/errors.md).
 
 from __future__ import annotations
 
-import math
 import tempfile
 import warnings
 import xml.etree.ElementTree as ElementTree
@@ -19,6 +18,7 @@ import jsbsim
 import numpy as np
 import pandas as pd
 
+from ..core.checks import finite
 from ..core.errors import DivergenceError, EnvelopeWarning, OutputError, UnknownPropertyError
 from ..core.outputs import check_output_dir, write_csv
 from ..core.paths import jsbsim_root, resolve_script
@@ -70,8 +70,8 @@ def run_script(
     root = Path(root).absolute() if root is not None else jsbsim_root()
     path = resolve_script(script, root).absolute()
     directory = check_output_dir(out_dir) if out_dir is not None else None
-    if end_time_sec is not None and not (math.isfinite(end_time_sec) and end_time_sec > 0):
-        raise ValueError(f"end_time_sec must be a positive number of seconds, got {end_time_sec!r}")
+    if end_time_sec is not None:
+        finite("end_time_sec", end_time_sec, positive=True)
     if lint:
         from .lint import require_clean
 

@@ -37,7 +37,8 @@ from dataclasses import dataclass
 
 from scipy.optimize import brentq, minimize_scalar
 
-from ..core.errors import TrimError, finite
+from ..core.checks import finite
+from ..core.errors import TrimError
 from ..flight.trim import ALTITUDE_BOUNDS_FT, TrimRequest, TrimResult, trim
 from ..jsbsim import properties as P
 from ..jsbsim.model import C208B, check_loading

@@ -27,6 +27,7 @@ import math
 
 import numpy as np
 
+from ..paper.numbers import paper
 from .powerplant_data import (
     BETA_RATE_PER_S,
     BETA_ZERO_THRUST_NORM,
@@ -246,7 +247,7 @@ def summary(tables: dict) -> str:
     """Human-readable checks of the model (not part of the XML)."""
     out = []
     p_ref = tables["params"]["thermo-power-ref-hp"]
-    for alt in (0.0, 10000.0, 15000.0, 20000.0, 25000.0):
+    for alt in (0.0, 10000.0, paper().table3.altitude_ft, 20000.0, 25000.0):  # Table 3's among them
         atm = isa(alt)
         out.append(
             f"ISA {alt:7.0f} ft static: thermodynamic power "

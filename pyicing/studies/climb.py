@@ -14,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.errors import TrimError, finite
+from ..core.checks import finite
+from ..core.errors import TrimError
 from ..core.units import COUNTS_PER_UNIT_CD
 from ..flight.icing import Icing
 from ..paper import metrics

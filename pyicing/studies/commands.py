@@ -12,6 +12,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from ..core.checks import positive_int_option
 from ..core.errors import EXIT_INTERRUPTED
 from ..core.outputs import DEFAULT_DPI, FIGURE_FORMATS, check_output_dir, write_csv
 from .climb import DEFAULT_DURATION_SEC, grid, run_climb_map
@@ -22,17 +23,6 @@ _STORE_HELP = (
     "output directory (study.json, points/, the table and figures); a store of other parameters "
     "or another model is refused"
 )
-
-
-def positive_int(text: str) -> int:
-    """An argparse type: a whole number above zero (one line naming the value otherwise)."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"must be above 0, got {value}")
-    return value
 
 
 def add_figure_options(parser: argparse.ArgumentParser, dpi: int = DEFAULT_DPI) -> None:
@@ -49,7 +39,7 @@ def add_figure_options(parser: argparse.ArgumentParser, dpi: int = DEFAULT_DPI) 
     )
     group.add_argument(
         "--dpi",
-        type=positive_int,
+        type=positive_int_option,
         default=dpi,
         help="resolution in dots per inch: a PNG's pixels, the raster parts of an SVG or PDF"
         + ("; the default is print quality" if dpi == DEFAULT_DPI else ""),

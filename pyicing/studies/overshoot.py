@@ -17,7 +17,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..core.errors import TrimError, finite
+from ..core.checks import finite
+from ..core.errors import TrimError
 from ..flight.icing import Icing
 from ..flight.inputs import SHAPES
 from ..jsbsim import properties as P

@@ -1,0 +1,104 @@
+"""The one check of a scalar argument, and the command line's option types built on it.
+
+Every function, class and command of pyicing checks its numbers here, before any work, so
+that a bad one gets the same one-line message everywhere: ``NAME must be a number``,
+``must be finite``, ``must be > 0``, ``must be >= LOW``, ``must lie in [LOW, HIGH]``,
+each with the value given (``ValueError``). The option types give argparse the same
+(``argparse.ArgumentTypeError``; argparse names the option).
+"""
+
+from __future__ import annotations
+
+import argparse
+import numbers
+from collections.abc import Iterable
+
+import numpy as np
+
+
+def finite(
+    name: str,
+    value,
+    *,
+    positive: bool = False,
+    minimum: float | None = None,
+    bounds: tuple[float, float] | None = None,
+) -> float:
+    """``value`` as a float, or ``ValueError`` naming ``name`` and what is allowed.
+
+    Parameters
+    ----------
+    name : str
+        The argument as the caller typed it (a Python argument, or an option such as
+        ``--duration-sec``).
+    value : object
+        What was given: a real number (Python's or numpy's; not a bool, not a string).
+    positive : bool, optional
+        Above zero.
+    minimum : float, optional
+        At least this.
+    bounds : tuple of float, optional
+        Within ``[low, high]``.
+
+    Returns
+    -------
+    float
+        ``value`` as a float, finite and within what was asked.
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):  # numpy's numbers are Real
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if positive and value <= 0.0:
+        raise ValueError(f"{name} must be > 0, got {value!r}")
+    if minimum is not None and value < minimum:
+        raise ValueError(f"{name} must be >= {minimum:g}, got {value!r}")
+    if bounds is not None and not bounds[0] <= value <= bounds[1]:
+        raise ValueError(f"{name} must lie in [{bounds[0]:g}, {bounds[1]:g}], got {value!r}")
+    return value
+
+
+def finite_values(name: str, values: Iterable) -> tuple[float, ...]:
+    """Every value of a sequence (a table's column) as a float, or ``ValueError`` naming
+    ``name`` and the first row that is not a finite number."""
+    try:
+        array = np.asarray(values, dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be numbers, got {values!r}") from None
+    if not np.isfinite(array).all():
+        raise ValueError(f"{name} must be finite (row {int(np.argmin(np.isfinite(array)))} is not)")
+    return tuple(float(v) for v in array)
+
+
+def severity_option(text: str) -> float:
+    """An option's ice severity, 0 (clean) .. 1 (the paper's full ice)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"a severity is a number from 0 to 1, got {text!r}") from None
+    if not 0.0 <= value <= 1.0:  # also refuses NaN
+        raise argparse.ArgumentTypeError(f"a severity is a number from 0 to 1, got {text!r}")
+    return value
+
+
+def seed_option(text: str, maximum: int | None = None) -> str:
+    """An option's seed as typed (a whole number >= 0, at most ``maximum``); kept as text:
+    a seed is no quantity. ASCII digits only: ``str.isdigit`` also takes '²', which ``int``
+    refuses."""
+    whole = text.isascii() and text.isdigit()
+    if not whole or (maximum is not None and int(text) > maximum):
+        allowed = ">= 0" if maximum is None else f"in [0, {maximum}]"
+        raise argparse.ArgumentTypeError(f"a seed is a whole number {allowed}, got {text!r}")
+    return text
+
+
+def positive_int_option(text: str) -> int:
+    """An option's whole number above zero (a count of workers, of cases)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be above 0, got {value}")
+    return value
