@@ -28,6 +28,23 @@ class C208B:
     Reading or writing goes through :meth:`get` and :meth:`set` (or ``model[name]``),
     which refuse names the loaded model does not define: JSBSim would otherwise
     create a new property silently and the write would do nothing.
+
+    Parameters
+    ----------
+    root : Path or str, optional
+        The JSBSim root directory holding ``aircraft/c208b/c208b.xml`` (and the
+        ``engine``, ``systems`` and ``scripts`` directories). Default: the model shipped
+        with pyicing (:func:`pyicing.core.paths.jsbsim_root`: the installed wheel's copy,
+        or the checkout's).
+    dt_s : float, optional
+        JSBSim's time step, seconds; default :data:`DEFAULT_DT_S` (1/120 s, JSBSim's
+        default rate). It is set before the model is loaded, since each flight-control
+        component takes its channel's time step when it is read.
+
+    Raises
+    ------
+    ModelLoadError
+        JSBSim could not load the aircraft from ``root``.
     """
 
     def __init__(self, root: Path | str | None = None, dt_s: float = DEFAULT_DT_S):
@@ -52,9 +69,23 @@ class C208B:
     # --- properties ----------------------------------------------------------
     @property
     def aircraft_xml(self) -> Path:
+        """The aircraft file loaded, ``<root>/aircraft/c208b/c208b.xml``."""
         return self.root / "aircraft" / AIRCRAFT_NAME / f"{AIRCRAFT_NAME}.xml"
 
     def has(self, name: str | P.Prop) -> bool:
+        """Whether the loaded model defines the property ``name``.
+
+        Parameters
+        ----------
+        name : str or Prop
+            A JSBSim property name (``"velocities/vt-fps"``), or its catalog entry
+            (:mod:`pyicing.jsbsim.properties`).
+
+        Returns
+        -------
+        bool
+            True if the property exists in the model (nothing is created by asking).
+        """
         return bool(self._pm.hasNode(str(name)))
 
     def _check(self, name: str | P.Prop) -> str:
@@ -75,12 +106,60 @@ class C208B:
         return node
 
     def get(self, name: str | P.Prop) -> float:
+        """The current value of a property the model defines (also ``model[name]``).
+
+        Parameters
+        ----------
+        name : str or Prop
+            A JSBSim property name, or its catalog entry (:mod:`pyicing.jsbsim.properties`).
+
+        Returns
+        -------
+        float
+            The value, in the unit the property's name gives (JSBSim's own).
+
+        Raises
+        ------
+        UnknownPropertyError
+            The model does not define ``name`` (JSBSim would create it silently).
+        """
         return float(self.fdm[self._check(name)])
 
     def check_write(self, name: str | P.Prop, value: float) -> float:
-        """The value a write of ``value`` to ``name`` would store, or an error: an unknown
-        name, a computed output or directory (the model would overwrite or ignore it), a
-        non-finite value, or one outside the input's bounds or the loading limits."""
+        """The value a write of ``value`` to ``name`` would store, or an error.
+
+        Nothing is written. :meth:`set` and :meth:`evaluate_states` check with it, and
+        the scripts' runs with the same check (:func:`check_write`): the name must be an
+        input of the loaded model, the value a finite number within the input's bounds
+        (:mod:`pyicing.jsbsim.properties`) and, for the gross weight and the CG, within the
+        loading limits (:func:`check_loading`).
+
+        Parameters
+        ----------
+        name : str or Prop
+            A property name, or its catalog entry.
+        value : float
+            The value to write, in the property's unit (a number; a string that
+            parses as one is accepted, a bool is not).
+
+        Returns
+        -------
+        float
+            ``value`` as the float that would be stored.
+
+        Raises
+        ------
+        UnknownPropertyError
+            The model does not define ``name``.
+        ReadOnlyPropertyError
+            ``name`` is computed by the model or JSBSim, or is a directory of properties
+            (a write would be overwritten or ignored).
+        OutOfBoundsError
+            ``value`` is not a number, not finite, outside the input's bounds, or not
+            whole for a switch or enumeration.
+        LoadingError
+            A gross weight or CG the airplane cannot be loaded to.
+        """
         key = str(name)
         try:
             prop = self._inputs[key]
@@ -89,6 +168,20 @@ class C208B:
         return check_value(self.fdm, key, prop, value)
 
     def set(self, name: str | P.Prop, value: float) -> None:
+        """Write ``value`` to the input ``name``, checked first (also ``model[name] = value``).
+
+        Parameters
+        ----------
+        name : str or Prop
+            A property name, or its catalog entry.
+        value : float
+            The value, in the property's unit.
+
+        Raises
+        ------
+        UnknownPropertyError, ReadOnlyPropertyError, OutOfBoundsError, LoadingError
+            As :meth:`check_write`; nothing is written.
+        """
         key = str(name)
         self.fdm[key] = self.check_write(key, value)
 
@@ -101,6 +194,20 @@ class C208B:
 
         The payload point mass absorbs the difference from the empty airplane and fuel
         (systems/c208b-loading.xml); the check below refuses what it cannot do.
+
+        Parameters
+        ----------
+        weight_lbs : float
+            Gross weight, pounds: from the empty airplane plus its fuel (plus 1 lb) up
+            to the maximum ramp weight, :data:`MAX_WEIGHT_LBS` (8,785 lb).
+        cg_fraction : float
+            CG position, a fraction of the mean aerodynamic chord, within
+            :data:`CG_RANGE` (0.10 .. 0.50).
+
+        Raises
+        ------
+        LoadingError
+            A weight or CG outside those limits, or not finite; nothing is written.
         """
         check_loading(self.fdm, weight_lbs=weight_lbs, cg_fraction=cg_fraction)
         self.set(P.GROSS_WEIGHT, weight_lbs)
@@ -110,9 +217,16 @@ class C208B:
     def evaluate(self, alphadot_iterations: int = 8) -> None:
         """Evaluate every model once at the current state with dt = 0 (no time step).
 
-        The alpha-dot terms use JSBSim's previous accelerations, so the evaluation is
-        repeated until alpha-dot and the accelerations agree (a contraction: the
-        alpha-dot lift changes w-dot by only Z_alphadot/U ~ 1 % of itself).
+        The state is the initial condition (``ic/...``) and the inputs as set; JSBSim
+        computes the accelerations, which are then read with :meth:`get`. The alpha-dot
+        terms use JSBSim's previous accelerations, so the evaluation is repeated until
+        alpha-dot and the accelerations agree (a contraction: the alpha-dot lift changes
+        w-dot by only Z_alphadot/U ~ 1 % of itself).
+
+        Parameters
+        ----------
+        alphadot_iterations : int, optional
+            How many times the dt = 0 step is run (default 8).
         """
         # Trim status makes JSBSim run every flight-control channel at this evaluation,
         # whatever its execrate, and keeps output files quiet.
@@ -134,14 +248,37 @@ class C208B:
         outputs: Sequence[str | P.Prop],
         alphadot_iterations: int = 8,
     ) -> np.ndarray:
-        """:meth:`evaluate` at each of N states: ``outputs`` read after each, (N, len(outputs)).
+        """:meth:`evaluate` at each of N states, reading ``outputs`` after each.
 
-        ``states`` maps an input to its N values, written in the mapping's order before
-        each evaluation. Every write is checked as :meth:`set` checks it, once per column
-        before any work (the checks are intervals: the column's extremes and its finiteness
-        decide; an integer input's every value is checked whole); the loop then writes the
-        property nodes directly. The same states give the same outputs as :meth:`set` and
-        :meth:`evaluate` state by state, bit for bit (a test holds it).
+        Every write is checked as :meth:`set` checks it, once per column before any work
+        (the checks are intervals: the column's extremes and its finiteness decide; an
+        integer input's every value is checked whole); the loop then writes the property
+        nodes directly. The same states give the same outputs as :meth:`set` and
+        :meth:`evaluate` state by state, bit for bit (a test holds it). The model is left
+        at the last state.
+
+        Parameters
+        ----------
+        states : mapping of str or Prop to sequence of float
+            Each input and its N values (all columns of one length N >= 1), written in
+            the mapping's order before each evaluation.
+        outputs : sequence of str or Prop
+            The properties read after each evaluation.
+        alphadot_iterations : int, optional
+            As :meth:`evaluate` (default 8).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (N, len(outputs)): row k holds ``outputs`` at state k.
+
+        Raises
+        ------
+        ValueError
+            No column, a column that is not a non-empty one-dimensional sequence, or
+            columns of different lengths.
+        UnknownPropertyError, ReadOnlyPropertyError, OutOfBoundsError, LoadingError
+            A write :meth:`check_write` refuses (nothing is evaluated).
         """
         columns = []
         length = None
@@ -188,6 +325,14 @@ class C208B:
         return result
 
     def run(self) -> bool:
+        """Advance JSBSim by one time step (``FGFDMExec.run``).
+
+        Returns
+        -------
+        bool
+            JSBSim's answer: False once the run should stop (a script's end, or a
+            termination).
+        """
         return bool(self.fdm.run())
 
 
