@@ -22,7 +22,24 @@ SURFACES = ("wing", "tail")
 @dataclass(frozen=True)
 class Ramp:
     """An encounter that starts at ``onset_time_sec`` and builds the ice linearly over
-    ``transient_time_sec`` (the UIUC Twin Otter model's iceTime and transientTime)."""
+    ``transient_time_sec`` (the UIUC Twin Otter model's iceTime and transientTime).
+
+    One ramp times both surfaces (:class:`Icing` writes it to each). The default,
+    ``Ramp()``, is the ice at its final severity from t = 0.
+
+    Parameters
+    ----------
+    onset_time_sec : float, optional
+        Simulation time the encounter starts, seconds (>= 0, default 0): no ice before.
+    transient_time_sec : float, optional
+        Time the ice takes to build from none to its final severity, seconds (>= 0,
+        default 0: a step at the onset).
+
+    Raises
+    ------
+    ValueError
+        A time that is not a finite number >= 0.
+    """
 
     onset_time_sec: float = 0.0
     transient_time_sec: float = 0.0
@@ -36,7 +53,30 @@ class Ramp:
 class Boots:
     """De-icing boot cycles on a surface: the first at ``first_cycle_time_sec``, then one
     every ``period_sec`` (0: a single cycle). After a cycle ``residual`` of the ice stays,
-    and the ice rebuilds in ``reaccretion_time_sec``."""
+    and the ice rebuilds in ``reaccretion_time_sec``.
+
+    The ice after a cycle never exceeds the ice the surface would have with no boots
+    (systems/c208b-icing.xml).
+
+    Parameters
+    ----------
+    first_cycle_time_sec : float
+        Simulation time of the first cycle, seconds (>= 0).
+    period_sec : float, optional
+        Time between cycles, seconds (>= 0; default 0: the first cycle is the only one).
+    residual : float, optional
+        Fraction of the ice that stays after a cycle, 0 .. 1 (residual and intercycle
+        ice; default 0.2, an engineering assumption).
+    reaccretion_time_sec : float, optional
+        Time to rebuild the full final severity after a cycle, seconds (> 0; default
+        60, an engineering assumption): the ice grows back at the final severity per
+        this time.
+
+    Raises
+    ------
+    ValueError
+        A value that is not a finite number in its range, or a re-accretion time of 0.
+    """
 
     first_cycle_time_sec: float
     period_sec: float = 0.0
@@ -55,7 +95,32 @@ class Boots:
 @dataclass(frozen=True)
 class Icing:
     """Severity of the ice on each surface, 0 (clean) .. 1 (the paper's fully iced
-    airplane), reached at once or along a ramp, optionally with boot cycles per surface."""
+    airplane), reached at once or along a ramp, optionally with boot cycles per surface.
+
+    A severity scales the paper's Table 1 increments of the surface's derivatives
+    (each factor is 1 + severity * f_ice, systems/c208b-icing.xml). Frozen and validated
+    when made; :meth:`apply` writes it to a model, :meth:`preset` gives the named ones.
+
+    Parameters
+    ----------
+    wing : float, optional
+        Final severity of the wing-fuselage ice, 0 .. 1 (default 0: clean).
+    tail : float, optional
+        Final severity of the horizontal tail's ice, 0 .. 1 (default 0: clean).
+    ramp : Ramp, optional
+        When the encounter starts and how long the ice takes to build, both surfaces
+        (default ``Ramp()``: all of it from t = 0).
+    wing_boots : Boots, optional
+        The wing's de-icing boot cycles (default None: no boots).
+    tail_boots : Boots, optional
+        The tail's de-icing boot cycles (default None: no boots).
+
+    Raises
+    ------
+    ValueError
+        A severity that is not a finite number in [0, 1], a ``ramp`` that is not a
+        :class:`Ramp`, or boots that are not :class:`Boots` or None.
+    """
 
     wing: float = 0.0
     tail: float = 0.0
@@ -75,7 +140,26 @@ class Icing:
 
     @classmethod
     def from_surfaces(cls, severities: Mapping[str, float], **options) -> Icing:
-        """``Icing.from_surfaces({"wing": 0.7, "tail": 0.4})``; unknown surfaces raise."""
+        """An icing from a mapping of surface to severity: ``Icing.from_surfaces({"wing": 0.7, "tail": 0.4})``.
+
+        Parameters
+        ----------
+        severities : mapping of str to float
+            Severity (0 .. 1) by surface, ``"wing"`` and/or ``"tail"``; a surface not
+            given is clean.
+        **options
+            The other fields of :class:`Icing`: ``ramp``, ``wing_boots``, ``tail_boots``.
+
+        Returns
+        -------
+        Icing
+            The validated icing.
+
+        Raises
+        ------
+        ValueError
+            A surface other than ``"wing"`` and ``"tail"``, or a value :class:`Icing` refuses.
+        """
         unknown = sorted(set(severities) - set(SURFACES))
         if unknown:
             raise ValueError(f"unknown surface(s) {unknown}; the surfaces are {list(SURFACES)}")
@@ -83,6 +167,27 @@ class Icing:
 
     @classmethod
     def preset(cls, name: str) -> Icing:
+        """A named icing: ``"clean"``, ``"full"`` (the paper's case 1) or ``"distributed"`` (case 2).
+
+        The severities of ``"full"`` and ``"distributed"`` are the paper's
+        (:data:`PAPER_CASE_OF_PRESET`, ``pyicing/data/paper_reference.toml``); each
+        reaches its ice at once, with no boots.
+
+        Parameters
+        ----------
+        name : str
+            A key of :data:`PRESETS`.
+
+        Returns
+        -------
+        Icing
+            The preset (a frozen value, shared).
+
+        Raises
+        ------
+        ValueError
+            An unknown name (the message lists the presets).
+        """
         try:
             return PRESETS[name]
         except KeyError:
@@ -90,10 +195,20 @@ class Icing:
 
     @property
     def is_clean(self) -> bool:
+        """True if both final severities are 0 (ramp and boots aside)."""
         return self.wing == 0.0 and self.tail == 0.0
 
     def properties(self) -> dict[str, float]:
-        """The JSBSim properties (systems/c208b-icing.xml) this icing sets."""
+        """The JSBSim properties (systems/c208b-icing.xml) this icing sets.
+
+        Returns
+        -------
+        dict of str to float
+            Property name to value, per surface: ``severity-final``, the ramp's
+            ``onset-time-sec`` and ``transient-time-sec``, ``boot-time-sec`` (-1: no
+            boots) and ``boot-period-sec``, and with boots ``boot-residual`` and
+            ``reaccretion-time-sec``.
+        """
         out: dict[str, float] = {}
         for surface, severity, boots in (("wing", self.wing, self.wing_boots), ("tail", self.tail, self.tail_boots)):
             out[f"icing/{surface}/severity-final"] = float(severity)
@@ -107,7 +222,20 @@ class Icing:
         return out
 
     def apply(self, model: C208B) -> None:
-        """Write this icing into ``model``. Every write is checked before any is made."""
+        """Write this icing into ``model``. Every write is checked before any is made.
+
+        Parameters
+        ----------
+        model : C208B
+            The model to ice; it must load systems/c208b-icing.xml.
+
+        Raises
+        ------
+        UnknownPropertyError
+            The model has no icing properties (nothing is written).
+        OutOfBoundsError
+            A value outside an icing input's bounds (nothing is written).
+        """
         props = self.properties()
         missing = [name for name in props if not model.has(name)]
         if missing:
@@ -120,7 +248,20 @@ class Icing:
 
     @classmethod
     def from_model(cls, model: C208B) -> Icing:
-        """The icing a model has been given (its severity, ramp and boot inputs)."""
+        """The icing a model has been given (its severity, ramp and boot inputs).
+
+        Parameters
+        ----------
+        model : C208B
+            A model carrying systems/c208b-icing.xml.
+
+        Returns
+        -------
+        Icing
+            Its final severities, its ramp (the wing's timing, which :meth:`apply`
+            writes to both surfaces) and each surface's boots (None where
+            ``boot-time-sec`` is negative).
+        """
 
         def surface_boots(surface: str) -> Boots | None:
             first = model.get(f"icing/{surface}/boot-time-sec")
@@ -143,6 +284,14 @@ class Icing:
         )
 
     def as_dict(self) -> dict:
+        """This icing as plain dicts (``dataclasses.asdict``, for ``attrs`` and provenance).
+
+        Returns
+        -------
+        dict
+            ``wing``, ``tail``, ``ramp`` (a dict), ``wing_boots`` and ``tail_boots`` (a
+            dict each, or None).
+        """
         return asdict(self)
 
 
