@@ -86,6 +86,41 @@ class TrimRequest:
 
     Validated when made, so a bad request fails before anything is written to a model.
     The terrain clearance is checked by :func:`trim` (it depends on the model's terrain).
+    The paper's conditions are :func:`pyicing.paper.conditions.condition`.
+
+    Parameters
+    ----------
+    altitude_ft : float
+        Altitude above sea level, feet, within the initial condition's range
+        (:data:`ALTITUDE_BOUNDS_FT`, -1,000 .. 30,000 ft).
+    airspeed_kts : float
+        Airspeed, knots, of the type ``airspeed_type``; at least
+        :data:`MIN_AIRSPEED_KTS` (1 kn).
+    weight_lbs : float
+        Gross weight, pounds (the loading limits are checked by the model,
+        :meth:`pyicing.jsbsim.model.C208B.set_loading`).
+    cg_fraction : float
+        CG position, a fraction of the mean aerodynamic chord (likewise checked by the
+        model: 0.10 .. 0.50).
+    airspeed_type : {"true", "calibrated", "equivalent"}, optional
+        What ``airspeed_kts`` is (default ``"true"``); converted to true airspeed with
+        JSBSim's atmosphere.
+    gamma_deg : float, optional
+        Target flight-path angle, degrees, climb positive, within +/- 20 deg; the power
+        lever is solved for.
+    rate_of_climb_fpm : float, optional
+        Target rate of climb, feet per minute; converted to the flight-path angle at
+        the trim's true airspeed (within +/- 20 deg, checked by :func:`trim`); the power
+        lever is solved for.
+    throttle : float, optional
+        Target power lever, 0 (flight idle) .. 1 (maximum power); the flight-path angle
+        is solved for.
+
+    Raises
+    ------
+    ValueError
+        A number that is not finite, not exactly one target given, an unknown
+        ``airspeed_type``, or a value outside the ranges above.
     """
 
     altitude_ft: float
@@ -129,21 +164,65 @@ class TrimRequest:
 
     @property
     def target(self) -> str:
-        """Which of :data:`TARGETS` is given."""
+        """Which of :data:`TARGETS` is given: ``"gamma_deg"``, ``"rate_of_climb_fpm"`` or ``"throttle"``."""
         return next(name for name in TARGETS if getattr(self, name) is not None)
 
     def with_target(self, **target: float) -> TrimRequest:
-        """The same request with another target, e.g. ``with_target(throttle=0.7)``."""
+        """The same request with another target, e.g. ``with_target(throttle=0.7)``.
+
+        Parameters
+        ----------
+        **target : float
+            Exactly one of ``gamma_deg``, ``rate_of_climb_fpm`` or ``throttle`` (units as
+            in :class:`TrimRequest`); the other two are cleared.
+
+        Returns
+        -------
+        TrimRequest
+            The new request (validated); this one is unchanged.
+
+        Raises
+        ------
+        ValueError
+            Not exactly one target, or a value the request refuses.
+        """
         if len(target) != 1 or next(iter(target)) not in TARGETS:
             raise ValueError(f"with_target takes exactly one of {', '.join(TARGETS)}, got {sorted(target)}")
         return replace(self, **{**dict.fromkeys(TARGETS), **target})
 
     def with_(self, **changes) -> TrimRequest:
-        """The same request with other fields (validated again)."""
+        """The same request with other fields (validated again).
+
+        Parameters
+        ----------
+        **changes
+            Fields of :class:`TrimRequest` and their new values
+            (``dataclasses.replace``). Changing the target this way must leave exactly
+            one target: :meth:`with_target` clears the others.
+
+        Returns
+        -------
+        TrimRequest
+            The new request; this one is unchanged.
+
+        Raises
+        ------
+        ValueError
+            A value the request refuses.
+        TypeError
+            A name that is not a field.
+        """
         return replace(self, **changes)
 
     def as_kwargs(self) -> dict:
-        """Keyword arguments of :func:`trim` (the target alone among the three)."""
+        """The request's fields as keyword arguments, the target alone among the three.
+
+        Returns
+        -------
+        dict
+            ``altitude_ft``, ``airspeed_kts``, ``weight_lbs``, ``cg_fraction``,
+            ``airspeed_type`` and the one target given (:attr:`target`) with its value.
+        """
         out = {k: v for k, v in asdict(self).items() if k not in TARGETS}
         out[self.target] = getattr(self, self.target)
         return out
@@ -262,9 +341,44 @@ def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400) -
     paper's conditions are :func:`pyicing.paper.conditions.condition`; any other is a
     :class:`TrimRequest` made by hand.
 
-    Leaves ``model`` at the trimmed state (as its initial condition) and returns the
-    trimmed quantities. Raises :class:`TrimError` if no steady state exists within
-    the search box, naming the condition and the residuals.
+    Loads the model to the request's weight and CG, then solves for alpha, the elevator
+    command and the power lever (or flight-path angle) by bounded least squares on
+    JSBSim's own accelerations (V-dot / g, alpha-dot, q-dot), within the search box
+    (alpha -5 .. 16 deg, the controls' full travel, gamma +/- 20 deg). The ice is the
+    model's as it stands (:meth:`pyicing.flight.icing.Icing.apply` it first); the pitch
+    trim command is set to 0. Leaves ``model`` at the trimmed state (as its initial
+    condition) and returns the trimmed quantities.
+
+    Parameters
+    ----------
+    model : C208B
+        The model to trim, with its ice already set; its loading, controls and
+        initial conditions are written.
+    request : TrimRequest
+        What to trim at (positional only).
+    max_evaluations : int, optional
+        Most residual evaluations the solver may make (keyword only, default 400).
+
+    Returns
+    -------
+    TrimResult
+        The trimmed state (angles in degrees, the speeds, the controls, CL, CD, thrust,
+        shaft power, rate of climb, qbar and the largest scaled residual), with
+        ``request`` and the model's ``icing`` (None for a model without the icing
+        system).
+
+    Raises
+    ------
+    ValueError
+        ``request`` is not a :class:`TrimRequest`, its altitude is less than
+        :data:`MIN_HEIGHT_ABOVE_TERRAIN_FT` (10 ft) above the model's terrain, or its
+        rate of climb needs a flight path beyond +/- 20 deg.
+    LoadingError
+        A weight or CG the airplane cannot be loaded to.
+    TrimError
+        No steady state within the search box: a scaled residual at or above
+        :data:`TOLERANCE` (the message names the condition, the residuals, the unknowns
+        at their limits and a stalled surface).
     """
     if not isinstance(request, TrimRequest):
         raise ValueError(

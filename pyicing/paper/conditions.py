@@ -74,7 +74,31 @@ NAMES = tuple(_CONDITIONS)
 
 
 def condition(name: str) -> TrimRequest:
-    """The trim request of a named condition (:data:`NAMES`; a frozen value, shared)."""
+    """The trim request of one of the paper's flight conditions, by name.
+
+    ``"FC1"`` and ``"FC2"`` are the Appendix's conditions, trimmed level at true
+    airspeed (``"table2"`` is FC1); ``"table3"`` is Table 3's climb at calibrated
+    airspeed and the paper's initial rate of climb (:data:`PAPER_CLIMB_RATE_FPM`, the
+    power lever solved for), ``"table3-max-power"`` the same climb at full power
+    (the flight-path angle solved for). The module's docstring gives the choices made
+    where the paper is silent.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`NAMES`: ``"FC1"``, ``"FC2"``, ``"table3-max-power"``,
+        ``"table3"``, ``"table2"``.
+
+    Returns
+    -------
+    TrimRequest
+        The request (a frozen value, shared), for :func:`pyicing.flight.trim.trim`.
+
+    Raises
+    ------
+    ValueError
+        An unknown name (the message lists the known ones).
+    """
     try:
         return _CONDITIONS[name]
     except KeyError:
