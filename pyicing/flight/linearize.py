@@ -134,7 +134,29 @@ def linearize(model: C208B, trim: TrimResult) -> control.StateSpace:
     """Longitudinal small-perturbation model at ``trim`` in the paper's variables.
 
     The flight state and controls come from ``trim``; the loading and the ice are the
-    model's as they stand (so one trim point can be linearized clean and iced)."""
+    model's as they stand (so one trim point can be linearized clean and iced). Each
+    column of A and B is a central difference of the derivatives JSBSim computes at
+    dt = 0 (a control at the end of its travel is differenced one-sided); the elevator
+    column is per radian of the elevator deflection the command produced. ``model``
+    is left at the trim state.
+
+    Parameters
+    ----------
+    model : C208B
+        The model, loaded (weight and CG) and iced as the linear model should be:
+        normally the one :func:`pyicing.flight.trim.trim` just left at ``trim``.
+    trim : TrimResult
+        The trim point: its true airspeed, altitude, alpha, theta, elevator command
+        and power lever (wings level, no rates, no sideslip).
+
+    Returns
+    -------
+    control.StateSpace
+        ``c208b_longitudinal``: x = [u ft/s, alpha rad, q rad/s, theta rad] (named
+        :data:`LONGITUDINAL_STATES`, stability axes), inputs [delta_e rad, delta_T]
+        (:data:`LONGITUDINAL_INPUTS`; delta_T is the power lever, 0 flight idle .. 1
+        maximum power), outputs the states (C the identity, D zero).
+    """
     base = _trim_state(model, trim)
     a_keys = ("vt", "alpha", "q", "theta")
     A = _jacobian(model, base, a_keys, _STATE_STEPS, _longitudinal_derivatives)

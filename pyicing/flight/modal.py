@@ -35,8 +35,27 @@ def _distinct_roots(a: np.ndarray) -> list[complex]:
 
 def longitudinal_modes(a: np.ndarray) -> dict[str, Mode]:
     """Phugoid (the slower pair) and short period (the faster pair) of a 4x4
-    longitudinal A. Where a pair has split into real roots, the roots are named
-    ``real_1``, ``real_2``, ... from slowest to fastest and no pair name is claimed."""
+    longitudinal A.
+
+    Each root (one per real eigenvalue or complex pair) is sorted by magnitude. Where a
+    pair has split into real roots, no pair name is claimed: every root is keyed by its
+    place from slowest to fastest, ``real_<i>`` for a real root and ``pair_<i>`` for a
+    pair (``i`` from 1), and the mode is named ``mode_<i>``.
+
+    Parameters
+    ----------
+    a : numpy.ndarray
+        The state matrix, 4x4 (e.g. ``linearize(model, trim).A``: x = [u, alpha, q,
+        theta], time in seconds).
+
+    Returns
+    -------
+    dict of str to Mode
+        ``{"phugoid": ..., "short_period": ...}`` when there are two complex pairs,
+        else the roots keyed as above. Each :class:`Mode` holds the eigenvalue with the
+        non-negative imaginary part (1/s), the natural frequency ``|lambda|`` (rad/s)
+        and the damping ratio ``-Re(lambda) / |lambda|`` (1 for a zero root).
+    """
     roots = _distinct_roots(a)
     pairs = [r for r in roots if r.imag > 0]
     if len(pairs) == 2:
