@@ -37,7 +37,36 @@ class PilotInput:
     """An input of the pilot system's generator: the elevator (degrees, trailing edge
     down positive) and, with the same shape and timing, the power lever (power lever
     units, added to the commanded lever). ``shape="table"`` flies the time history
-    ``pilot/input/history`` of systems/c208b-pilot.xml, scaled to the duration."""
+    ``pilot/input/history`` of systems/c208b-pilot.xml, scaled to the duration.
+
+    Every number is checked when made against the bounds of the pilot system's input it
+    is written to (the catalog's, :mod:`pyicing.jsbsim.properties`). :meth:`unit_shape`
+    gives the shape as it is flown.
+
+    Parameters
+    ----------
+    shape : {"none", "step", "singlet", "doublet", "ramp", "table"}, optional
+        The generator's shape (default ``"none"``: no input). ``step``: the amplitude
+        from the start on; ``singlet``: the amplitude for the duration; ``doublet``:
+        the amplitude for the first half of the duration, its opposite for the second;
+        ``ramp``: a linear rise to the amplitude over the duration, then held;
+        ``table``: the shipped history (a 3-2-1-1) stretched over the duration.
+    amplitude_deg : float, optional
+        Elevator amplitude, degrees added to the trim elevator, trailing edge down
+        positive (a nose-up input is negative); -30 .. 30, default 0.
+    start_time_sec : float, optional
+        Simulation time the input starts, seconds (>= 0, default 0).
+    duration_sec : float, optional
+        The input's duration, seconds (>= 0.001, default 1; a step ignores it).
+    power_amplitude_norm : float, optional
+        Power lever amplitude, in power lever units (0 flight idle .. 1 maximum power),
+        flown with the same shape and timing; -1 .. 1, default 0.
+
+    Raises
+    ------
+    ValueError
+        An unknown shape, or a number that is not finite or outside its bounds.
+    """
 
     shape: str = "none"
     amplitude_deg: float = 0.0
@@ -56,7 +85,21 @@ class PilotInput:
 
     def unit_shape(self, time_sec: np.ndarray) -> np.ndarray:
         """The shape of unit amplitude at ``time_sec``, as the pilot system flies it (the
-        table shape read from the system's XML, so the two cannot differ)."""
+        table shape read from the system's XML, so the two cannot differ).
+
+        Parameters
+        ----------
+        time_sec : numpy.ndarray
+            Simulation times, seconds (any array shape; a scalar or a sequence is
+            accepted).
+
+        Returns
+        -------
+        numpy.ndarray
+            The shape at each time, of the same array shape: 0 before the start, the
+            shape's value for an amplitude of 1 after it (multiply by ``amplitude_deg``
+            or ``power_amplitude_norm`` for the input).
+        """
         t = np.asarray(time_sec, dtype=float) - self.start_time_sec
         fraction = t / max(self.duration_sec, 1e-6)
         started = t >= 0.0
@@ -95,6 +138,23 @@ class ElevatorTable:
     increasing, every value finite and within the replay input's bounds (the catalog's,
     which the one write check applies), so that every value written during a run, an
     interpolation between two checked rows, lies within them too.
+
+    Parameters
+    ----------
+    time_sec : tuple of float
+        Simulation times of the rows, seconds (any sequence of numbers; stored as a
+        tuple of floats).
+    pilot_elevator_deg : tuple of float
+        Elevator at each time, degrees added to the trim elevator, trailing edge down
+        positive, within the replay input's bounds (-30 .. 30 deg); one per time.
+
+    Raises
+    ------
+    ValueError
+        Fewer than two rows, columns of different lengths, a value that is not finite,
+        or times that are negative or not strictly increasing.
+    OutOfBoundsError
+        An elevator value outside the replay input's bounds.
     """
 
     time_sec: tuple[float, ...]
@@ -117,7 +177,26 @@ class ElevatorTable:
     @classmethod
     def from_frame(cls, frame: pd.DataFrame, column: str = "pilot_elevator_deg") -> ElevatorTable:
         """The table of ``frame``'s ``column`` against its time: a ``time_sec`` index (a
-        run's output, :func:`run_case` or :func:`pyicing.flight.simulate.simulate`) or column."""
+        run's output, :func:`run_case` or :func:`pyicing.flight.simulate.simulate`) or column.
+
+        Parameters
+        ----------
+        frame : pandas.DataFrame
+            The history, with its time (seconds) as a ``time_sec`` index or column.
+        column : str, optional
+            The column flown as the elevator, degrees added to the trim elevator
+            (default ``"pilot_elevator_deg"``, a run's output column of that name).
+
+        Returns
+        -------
+        ElevatorTable
+            The table, validated as the constructor validates it.
+
+        Raises
+        ------
+        ValueError
+            No ``time_sec`` index or column, no ``column``, or rows the table refuses.
+        """
         if frame.index.name == TIME_INDEX:
             times = frame.index.to_numpy()
         elif TIME_INDEX in frame.columns:
@@ -132,7 +211,15 @@ class ElevatorTable:
         """The function :func:`pyicing.jsbsim.runs.run_script` calls before each step: it writes
         to the replay input the table's value at the time the step's models see, the
         simulation time plus one time step (JSBSim advances its clock before it runs its
-        models), so the table is flown on time, as the pilot system's own shapes are."""
+        models), so the table is flown on time, as the pilot system's own shapes are.
+
+        Returns
+        -------
+        callable
+            ``replay(fdm)``, taking the ``jsbsim.FGFDMExec`` of the run; it writes
+            ``pilot/replay/elevator-deg``, interpolated linearly in time and held
+            beyond the table's ends.
+        """
         times, history = np.asarray(self.time_sec), np.asarray(self.pilot_elevator_deg)
 
         def replay(fdm: jsbsim.FGFDMExec) -> None:
@@ -142,7 +229,15 @@ class ElevatorTable:
         return replay
 
     def summary(self) -> dict:
-        """A plain, short description (for ``attrs`` and provenance): size, span, range and hash."""
+        """A plain, short description (for ``attrs`` and provenance): size, span, range and hash.
+
+        Returns
+        -------
+        dict
+            ``kind`` (``"table"``), ``rows``, ``time_sec`` (first and last time),
+            ``pilot_elevator_deg`` (least and greatest value) and ``sha256`` (of the
+            two columns' float64 bytes).
+        """
         digest = hashlib.sha256(np.asarray([self.time_sec, self.pilot_elevator_deg]).tobytes()).hexdigest()
         return {
             "kind": "table",
