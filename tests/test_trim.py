@@ -129,3 +129,17 @@ def test_airspeed_types_are_converted_by_jsbsim_atmosphere(model):
     # At 15,000 ft, TAS = EAS / sqrt(sigma), sigma = 0.6295 (ISA tables).
     r = trim(model, TrimRequest(**(base | {"altitude_ft": 15000.0}), airspeed_type="equivalent"))
     assert r.true_airspeed_kts == pytest.approx(120.0 / math.sqrt(0.6295), rel=1e-3)
+
+
+def test_a_recorded_condition_reads_back_as_the_request_it_was():
+    """The one reader of a request's recorded form (the measurements' attrs, a result's
+    provenance): asdict and back is the same request; a name that is no field, or a
+    record that is no mapping, is one clear error."""
+    from dataclasses import asdict
+
+    request = conditions.condition("table3")
+    assert TrimRequest.from_fields(asdict(request)) == request
+    with pytest.raises(ValueError, match="not fields of a TrimRequest: altitude_m"):
+        TrimRequest.from_fields({**asdict(request), "altitude_m": 4572.0})
+    with pytest.raises(ValueError, match="mapping of a TrimRequest's fields"):
+        TrimRequest.from_fields([("altitude_ft", 15000.0)])

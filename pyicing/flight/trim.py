@@ -9,7 +9,9 @@ the accelerations with dt = 0 (:meth:`C208B.evaluate`). Python computes no force
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass, replace
 from typing import Literal
 
@@ -213,6 +215,33 @@ class TrimRequest:
             A name that is not a field.
         """
         return replace(self, **changes)
+
+    @classmethod
+    def from_fields(cls, fields: Mapping) -> TrimRequest:
+        """The request a record carries as its fields (``dataclasses.asdict`` of it, as the
+        measurements' ``attrs`` and the results' provenance hold it): the one reader of
+        that form.
+
+        Parameters
+        ----------
+        fields : Mapping
+            Field names and values, as ``dataclasses.asdict`` wrote them.
+
+        Returns
+        -------
+        TrimRequest
+
+        Raises
+        ------
+        ValueError
+            A name that is not a field, or a value the request refuses.
+        """
+        if not isinstance(fields, Mapping):
+            raise ValueError(f"a recorded condition is a mapping of a TrimRequest's fields, got {fields!r}")
+        unknown = sorted(set(fields) - {f.name for f in dataclasses.fields(cls)})
+        if unknown:
+            raise ValueError(f"not fields of a TrimRequest: {', '.join(map(str, unknown))}")
+        return cls(**fields)
 
     def as_kwargs(self) -> dict:
         """The request's fields as keyword arguments, the target alone among the three.

@@ -41,7 +41,15 @@ from .equation_error import (
 )
 from .flight import SIM_RATE_HZ
 from .output_error import OUTPUT_ERROR_CHANNELS, OutputError
-from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
+from .result import (
+    LOCATION_THRESHOLD,
+    Z_95,
+    ChannelFit,
+    IdentificationResult,
+    SurfaceEstimate,
+    flown_condition,
+    locate,
+)
 from .sensors import checked_times
 
 MAX_RECORD_SEC = 10.0  # the maneuver-based estimator takes at most this much flight
@@ -138,19 +146,6 @@ class Maneuver:
             raise ValueError(f"maneuver: {exc}") from None
 
 
-def as_request(condition) -> TrimRequest:
-    """The flight condition an estimator is given (a TrimRequest, or its fields as a dict,
-    as the measurements' attrs carry it); ValueError for anything else."""
-    if isinstance(condition, TrimRequest):
-        return condition
-    if isinstance(condition, dict):
-        try:
-            return TrimRequest(**condition)
-        except TypeError as exc:
-            raise ValueError(f"condition: {exc}") from None
-    raise ValueError(f"condition must be a TrimRequest (the flight condition and loading flown), got {condition!r}")
-
-
 def _checked_measurements(measurements: pd.DataFrame, maneuver: Maneuver, channels: tuple[str, ...]) -> pd.DataFrame:
     times, steps = checked_times(measurements, channels)
     if steps[0] != 0:
@@ -218,7 +213,7 @@ def _larger_sigma(s: solver.Solution) -> float:
 def identify_maneuver(
     measurements: pd.DataFrame,
     *,
-    condition: TrimRequest | dict | None = None,
+    condition: TrimRequest | None = None,
     maneuver: Maneuver | dict | None = None,
     method: str = "auto",
     pitch_gust: bool = True,
@@ -235,7 +230,7 @@ def identify_maneuver(
         Indexed by ``time_sec`` from 0, at most 10 s, the channels of
         :data:`pyicing.identify.flight.SENSED_COLUMNS` (NaN between a slower sensor's
         samples), as :meth:`pyicing.identify.sensors.SensorSuite.measure` makes them.
-    condition : TrimRequest or dict, optional
+    condition : TrimRequest, optional
         The flight condition the airplane was trimmed at before the input (altitude,
         airspeed, loading, flight path): what the crew set and knows. Default:
         ``measurements.attrs["condition"]``.
@@ -287,9 +282,7 @@ def identify_maneuver(
     if len(first) != 2 or not all(0.0 <= v <= 1.0 for v in first):
         raise ValueError(f"start must be two severities in [0, 1], got {start!r}")
     attrs = getattr(measurements, "attrs", {}) or {}
-    if condition is None and "condition" not in attrs:
-        raise ValueError("give the flight condition (condition=TrimRequest(...)): the measurements do not carry it")
-    request = as_request(condition if condition is not None else attrs["condition"])
+    request = flown_condition(condition, attrs)
     if maneuver is None and "maneuver" not in attrs:
         raise ValueError("give the maneuver (maneuver=Maneuver(...)): the measurements do not carry it")
     flown = maneuver if isinstance(maneuver, Maneuver) else Maneuver.from_dict(maneuver or attrs["maneuver"])

@@ -44,9 +44,8 @@ from . import equations, solver
 from .flight import SIM_RATE_HZ
 from .gust import lag_step, lag_time_constant
 from .kalman import CHANNELS, IDENTIFIABLE_WINDOW_SEC, MAX_IDENTIFIABLE_SIGMA, Filter, informed
-from .maneuver import as_request
 from .recursive_record import Smoothed, checked
-from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, locate
+from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, flown_condition, locate
 from .tuning import Tuning
 
 METHOD = "recursive"
@@ -178,7 +177,7 @@ class _PitchGust:
 def identify_recursive(
     measurements: pd.DataFrame,
     *,
-    condition: TrimRequest | dict | None = None,
+    condition: TrimRequest | None = None,
     tuning: Tuning | None = None,
     threshold: float = LOCATION_THRESHOLD,
 ) -> RecursiveIdentification:
@@ -194,7 +193,7 @@ def identify_recursive(
         :data:`MEASURED` each at its own uniform rate (NaN between a slower sensor's
         samples, nowhere else), as :meth:`pyicing.identify.sensors.SensorSuite.measure`
         makes them.
-    condition : TrimRequest or dict, optional
+    condition : TrimRequest, optional
         The loading flown (weight, CG: what the crew knows); altitude and airspeed are
         measured. Default ``measurements.attrs["condition"]``.
     tuning : Tuning, optional
@@ -221,9 +220,7 @@ def identify_recursive(
         raise ValueError(f"threshold must lie in (0, 1), got {threshold!r}")
     attrs = getattr(measurements, "attrs", {}) or {}
     grid, channels = checked(measurements, tuning)
-    if condition is None and "condition" not in attrs:
-        raise ValueError("give the loading (condition=TrimRequest(...)): the measurements do not carry it")
-    request = as_request(condition if condition is not None else attrs["condition"])
+    request = flown_condition(condition, attrs, "loading")
     clock, cpu = time.perf_counter(), time.process_time()
     data = Smoothed(grid, channels)
     update_every, gust_every = _samples_between(tuning, data.dt)

@@ -9,9 +9,12 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
 from types import MappingProxyType
 from typing import Any
+
+from ..flight.trim import TrimRequest
 
 LOCATION_THRESHOLD = 0.2  # a surface is iced at or above this severity (per surface)
 LOCATIONS = ("clean", "wing only", "tail only", "both")
@@ -174,3 +177,16 @@ class IdentificationResult:
             "provenance": plain(self.provenance),
         }
         return json.loads(json.dumps(plain(out)))
+
+
+def flown_condition(condition: TrimRequest | None, record: Mapping, what: str = "flight condition") -> TrimRequest:
+    """The condition an estimate is made for: ``condition`` if given (a TrimRequest), else
+    the one the record of the flight carries (its ``"condition"``, read by
+    :meth:`TrimRequest.from_fields`); ValueError naming what is missing otherwise."""
+    if condition is not None:
+        if not isinstance(condition, TrimRequest):
+            raise ValueError(f"condition must be a TrimRequest (the {what} flown), got {condition!r}")
+        return condition
+    if "condition" not in record:
+        raise ValueError(f"give the {what} (condition=TrimRequest(...)): the record does not carry it")
+    return TrimRequest.from_fields(record["condition"])

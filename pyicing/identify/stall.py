@@ -37,7 +37,7 @@ from ..flight.trim import TrimRequest
 from ..jsbsim.model import C208B
 from ..performance.measure import stall_speed
 from .kalman import MAX_IDENTIFIABLE_SIGMA
-from .result import IdentificationResult
+from .result import IdentificationResult, flown_condition
 
 WING_ALPHA_STALL = "aero/wf/alpha-stall-rad"  # the XML's iced wing stall angle of attack (a function)
 TAIL_ALPHA_STALL = "aero/ht/alpha-stall-rad"  # the XML's iced tail stall angle of its own angle of attack
@@ -114,23 +114,10 @@ def stall_angles_deg(wing_severity: float, tail_severity: float) -> tuple[float,
     return math.degrees(model.get(WING_ALPHA_STALL)), math.degrees(model.get(TAIL_ALPHA_STALL))
 
 
-def _loading(result: IdentificationResult, condition) -> TrimRequest:
-    if condition is None:
-        condition = (result.provenance.get("parameters") or {}).get("condition")
-        if condition is None:
-            raise ValueError("give the loading (condition=TrimRequest(...)): the result does not record it")
-    if isinstance(condition, TrimRequest):
-        return condition
-    try:
-        return TrimRequest(**dict(condition))
-    except TypeError as exc:
-        raise ValueError(f"condition: {exc}") from None
-
-
 def predict_stall(
     result: IdentificationResult,
     *,
-    condition: TrimRequest | dict | None = None,
+    condition: TrimRequest | None = None,
     flaps_norm: float = 0.0,
     with_stall_speed: bool = True,
 ) -> StallPrediction:
@@ -140,7 +127,7 @@ def predict_stall(
     ----------
     result : IdentificationResult
         The estimate and its intervals.
-    condition : TrimRequest or dict, optional
+    condition : TrimRequest, optional
         The loading (weight, CG) and altitude flown; default the one the result's
         provenance records.
     flaps_norm : float
@@ -154,7 +141,7 @@ def predict_stall(
     """
     if not isinstance(result, IdentificationResult):
         raise ValueError(f"result must be an IdentificationResult, got {result!r}")
-    request = _loading(result, condition)
+    request = flown_condition(condition, result.provenance.get("parameters") or {}, "loading")
     if isinstance(flaps_norm, bool) or not isinstance(flaps_norm, int | float) or not 0.0 <= flaps_norm <= 1.0:
         raise ValueError(f"flaps_norm must lie in [0, 1], got {flaps_norm!r}")
     w, t = result.wing, result.tail
