@@ -167,3 +167,43 @@ def test_imports_are_read_in_every_form(tmp_path, where, source, expected):
     probe = package / where
     probe.write_text(source, encoding="utf-8")
     assert _imports(probe, package, free={"studies"}) == expected
+
+
+def test_a_trim_request_runs_down_the_layers_and_never_back_up(capsys):
+    """Issue 21: following one TrimRequest from ``pyicing trim`` to JSBSim, every call
+    from one module into another goes down the diagram (or left within a row), none climbs
+    back up: traced with sys.setprofile on the command itself, iced so that the ice is
+    set and trimmed as well."""
+    import sys
+
+    from pyicing.cli.main import main
+
+    layers = _layers_of_the_page()
+    free = _free_packages()
+    position = {name: (row, col) for row, layer in enumerate(layers) for col, name in enumerate(layer)}
+
+    def node(frame) -> str | None:
+        module = (frame.f_globals.get("__name__") if frame is not None else None) or ""
+        return _node(module.split(".")[1:], free) if module.startswith("pyicing.") else None
+
+    calls = set()
+
+    def profile(frame, event, arg):
+        if event == "call":
+            callee, caller = node(frame), node(frame.f_back)
+            if callee and caller and callee != caller:
+                calls.add((caller, callee))
+
+    sys.setprofile(profile)
+    try:
+        assert main(["trim", "--condition", "table3", "--icing", "full"]) == 0
+    finally:
+        sys.setprofile(None)
+    capsys.readouterr()
+    assert {("cli/flight", "flight/trim"), ("flight/trim", "jsbsim/model")} <= calls  # the path was traced
+    upward = sorted(
+        f"{a} -> {b}"
+        for a, b in calls
+        if a in position and b in position and (position[b][0], -position[b][1]) < (position[a][0], -position[a][1])
+    )
+    assert not upward, "calls that climb back up the diagram:\n" + "\n".join(upward)
