@@ -119,7 +119,18 @@ class PilotInput:
 
 def input_history_table() -> tuple[np.ndarray, np.ndarray]:
     """The pilot system's time history ``pilot/input/history`` (fractions of the
-    duration, unit values), read from its XML."""
+    duration, unit values), read from its XML.
+
+    The table of the ``"history"`` shape of :class:`PilotInput`, read from the pilot
+    system file under the JSBSim root each call, so that Python and JSBSim share one.
+
+    Returns
+    -------
+    times : numpy.ndarray
+        The breakpoints, fractions of the input's duration.
+    values : numpy.ndarray
+        The unit input at each breakpoint (scaled by the input's amplitude).
+    """
     tree = ElementTree.parse(jsbsim_root() / PILOT_SYSTEM)
     (data,) = tree.getroot().findall(".//table[@name='pilot/input/history']/tableData")
     rows = np.array([float(v) for v in data.text.split()]).reshape(-1, 2)
@@ -249,7 +260,19 @@ class ElevatorTable:
 
 
 def input_attrs(inputs: PilotInput | ElevatorTable) -> dict:
-    """A pilot input as a plain dict (for ``attrs``): the shape and its timing, or a table's summary."""
+    """A pilot input as a plain dict (for ``attrs``): the shape and its timing, or a table's summary.
+
+    Parameters
+    ----------
+    inputs : PilotInput or ElevatorTable
+        The pilot input of a run.
+
+    Returns
+    -------
+    dict
+        For a :class:`PilotInput`, ``{"kind": "shape"}`` and its fields; for an
+        :class:`ElevatorTable`, its :meth:`ElevatorTable.summary`.
+    """
     if isinstance(inputs, ElevatorTable):
         return inputs.summary()
     return {"kind": "shape", **dataclasses.asdict(inputs)}

@@ -182,7 +182,29 @@ def linearize(model: C208B, trim: TrimResult) -> control.StateSpace:
 
 def linearize_lateral(model: C208B, trim: TrimResult) -> control.StateSpace:
     """Lateral-directional small-perturbation model at ``trim``: x = [beta rad, p rad/s,
-    r rad/s, phi rad], inputs [delta_a rad, delta_r rad] (stability of all axes)."""
+    r rad/s, phi rad], inputs [delta_a rad, delta_r rad] (stability of all axes).
+
+    Made as :func:`linearize` makes the longitudinal one: the flight state and controls
+    from ``trim``, the loading and ice the model's as they stand, each column of A and B
+    a central difference of JSBSim's derivatives at dt = 0 (one-sided at the end of a
+    control's travel). beta-dot is the small-perturbation one at zero sideslip, from the
+    body side acceleration; p and r are body rates. The aileron and rudder columns are
+    per radian of the deflection the command produced.
+
+    Parameters
+    ----------
+    model : C208B
+        The model, loaded and iced as the linear model should be: normally the one
+        :func:`pyicing.flight.trim.trim` just left at ``trim``.
+    trim : TrimResult
+        The trim point (wings level, no rates, no sideslip).
+
+    Returns
+    -------
+    control.StateSpace
+        ``c208b_lateral``: states and outputs :data:`LATERAL_STATES`, inputs
+        :data:`LATERAL_INPUTS` (C the identity, D zero).
+    """
     base = _trim_state(model, trim)
     A = _jacobian(model, base, ("beta", "p", "r", "phi"), (1e-3,) * 4, _lateral_derivatives)
     B = _jacobian(

@@ -10,6 +10,22 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Mode:
+    """One mode of a linear model: a real root or a complex pair of its state matrix.
+
+    Made by :func:`longitudinal_modes` and :func:`lateral_modes`.
+
+    Parameters
+    ----------
+    name : str
+        The mode's name (e.g. ``"phugoid"``, ``"dutch_roll"``, ``"mode_1"``).
+    eigenvalue : complex
+        The eigenvalue, 1/s; of a pair, the one with the non-negative imaginary part.
+    natural_frequency_rad_sec : float
+        The natural frequency ``|lambda|``, rad/s.
+    damping_ratio : float
+        ``-Re(lambda) / |lambda|`` (1 for a zero root).
+    """
+
     name: str
     eigenvalue: complex  # the one with non-negative imaginary part
     natural_frequency_rad_sec: float
@@ -64,7 +80,23 @@ def longitudinal_modes(a: np.ndarray) -> dict[str, Mode]:
 
 
 def lateral_modes(a: np.ndarray) -> dict[str, Mode]:
-    """Spiral (slowest real root), roll (fastest real root) and Dutch roll (the pair)."""
+    """Spiral (slowest real root), roll (fastest real root) and Dutch roll (the pair).
+
+    The roots are one per real eigenvalue or complex pair; a mode not found (no pair, or
+    fewer than two real roots for the roll) is left out of the result.
+
+    Parameters
+    ----------
+    a : numpy.ndarray
+        The state matrix, 4x4 (e.g. ``linearize_lateral(model, trim).A``: x = [beta, p,
+        r, phi], time in seconds).
+
+    Returns
+    -------
+    dict of str to Mode
+        ``"dutch_roll"`` (the slowest complex pair), ``"spiral"`` (the real root of the
+        least magnitude) and ``"roll"`` (of the greatest), each where there is one.
+    """
     roots = _distinct_roots(a)
     reals = sorted((r for r in roots if r.imag == 0), key=abs)
     pairs = [r for r in roots if r.imag > 0]

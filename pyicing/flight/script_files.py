@@ -23,7 +23,18 @@ def trimmed(value: float) -> str:
     :data:`pyicing.flight.trim.WRITTEN_DECIMALS` places (the digits below mean nothing and differ
     between machines), as the shortest text that reads back as that double (a noise-sized
     ``-2.5e-14`` is ``0.0``). Numbers that were asked (altitude, loading, ice, inputs) are
-    written exactly, with ``repr``."""
+    written exactly, with ``repr``.
+
+    Parameters
+    ----------
+    value : float
+        A number the trim computed.
+
+    Returns
+    -------
+    str
+        Its text as a file holds it.
+    """
     return repr(round(float(value), WRITTEN_DECIMALS) + 0.0)  # + 0.0: no "-0.0"
 
 
@@ -44,7 +55,25 @@ def reset_file_text(t: TrimResult, request: TrimRequest | None, name: str, comme
     """A JSBSim initialization (reset) file holding trim point ``t`` (controls go in the
     script). A calibrated-airspeed request is written as such, so JSBSim converts it
     exactly as the trim did; otherwise the true airspeed the trim was solved at. The
-    trimmed angles are :func:`trimmed`. ``comment`` must not hold "--" (XML)."""
+    trimmed angles are :func:`trimmed`. ``comment`` must not hold "--" (XML).
+
+    Parameters
+    ----------
+    t : TrimResult
+        The trim point: its altitude, true airspeed, flight-path angle and alpha.
+    request : TrimRequest or None
+        What was asked; a calibrated airspeed is written as ``<vc>``, knots (None, or
+        any other airspeed type: ``<vt>``, ft/s).
+    name : str
+        The ``<initialize>`` element's name.
+    comment : str
+        The XML comment at the top of the file (not holding "--").
+
+    Returns
+    -------
+    str
+        The reset file's XML text.
+    """
     if request is not None and request.airspeed_type == "calibrated":
         speed = f'<vc unit="KTS"> {request.airspeed_kts!r} </vc>'
     else:
@@ -65,7 +94,20 @@ def reset_file_text(t: TrimResult, request: TrimRequest | None, name: str, comme
 
 def ice_statement(icing: Icing, preset: str | None = None) -> str:
     """Which airplane a trim is of, in words: 'the clean airplane (no ice)' or 'the iced
-    airplane (wing severity 1, tail severity 1, preset full)'."""
+    airplane (wing severity 1, tail severity 1, preset full)'.
+
+    Parameters
+    ----------
+    icing : Icing
+        The ice the trim is of.
+    preset : str or None, optional
+        The name of the ice preset it came from, said when given (default None).
+
+    Returns
+    -------
+    str
+        The phrase.
+    """
     if icing.is_clean:
         return "the clean airplane (no ice)"
     named = f", preset {preset}" if preset else ""
@@ -80,7 +122,25 @@ def trim_reset_text(t: TrimResult, request: TrimRequest, icing: Icing | None = N
     the comment says which airplane the trim is of and, when iced, that a script flying it
     sets the same ice from t = 0; without it (``pyicing generate``'s reset files of the
     clean named conditions) the comment is as it always was, so the model's files and
-    their hash do not change."""
+    their hash do not change.
+
+    Parameters
+    ----------
+    t : TrimResult
+        The trim point.
+    request : TrimRequest
+        What was asked (said in the comment; its airspeed type chooses ``<vc>`` or
+        ``<vt>``, as in :func:`reset_file_text`).
+    icing : Icing or None, optional
+        The ice ``t`` was trimmed with (default None: no word of the airplane's ice).
+    preset : str or None, optional
+        The ice preset's name, said with ``icing`` (default None).
+
+    Returns
+    -------
+    str
+        The reset file's XML text, named ``"c208b trim"``.
+    """
     asked = _asked(request)
     of = "" if icing is None else f"\n  The trim of {ice_statement(icing, preset)}:"
     sets = "those controls and the\n  loading (loading/gross-weight-lbs, loading/cg-fraction-mac)"
@@ -101,7 +161,22 @@ def trim_reset_text(t: TrimResult, request: TrimRequest, icing: Icing | None = N
 
 def trim_properties_text(t: TrimResult, request: TrimRequest, indent: str = "    ") -> str:
     """The ``<run>`` properties a script flying trim point ``t`` sets: the asked loading,
-    exactly (repr), and the trimmed elevator and power lever (:func:`trimmed`)."""
+    exactly (repr), and the trimmed elevator and power lever (:func:`trimmed`).
+
+    Parameters
+    ----------
+    t : TrimResult
+        The trim point: its elevator command and power lever.
+    request : TrimRequest
+        What was asked: its weight and CG.
+    indent : str, optional
+        The text before each line (default four spaces).
+
+    Returns
+    -------
+    str
+        The ``<property value="...">name</property>`` lines, joined by newlines.
+    """
     props = {
         P.GROSS_WEIGHT.name: repr(request.weight_lbs),
         P.CG_FRACTION.name: repr(request.cg_fraction),
@@ -135,6 +210,40 @@ def flight_script_text(
     ``description`` must not hold "--" (XML).
     ``fuel_burn`` False holds the weight (the paper's cases); True burns the fuel flow, as
     the model does in free flight.
+
+    Parameters
+    ----------
+    t : TrimResult
+        The trim point: its weight, CG, elevator command and power lever.
+    name : str
+        The script's name.
+    description : str
+        Its description, also the top comment's first line (not holding "--").
+    reset : str
+        The reset file: a name in the aircraft's folder, or an absolute path.
+    icing : Icing
+        The ice, set from t = 0 (its :meth:`Icing.properties`).
+    pilot_input : PilotInput
+        The pilot input: its shape, amplitude, start, duration and power amplitude.
+    climb_pilot : bool
+        Whether the climb pilot is engaged.
+    climb_pilot_start_sec : float
+        When the climb pilot starts holding airspeed, seconds.
+    duration_sec : float
+        The run's end time, seconds.
+    output : str
+        The CSV file JSBSim writes.
+    written_by : str, optional
+        Who wrote the script, said in its comment (default ``"pyicing generate"``).
+    extra : dict of str to float or None, optional
+        More ``<run>`` properties, set after the rest (default None: none).
+    fuel_burn : bool, optional
+        Burn the fuel flow (default True) or hold the weight (False).
+
+    Returns
+    -------
+    str
+        The script's XML text.
     """
     asked = {
         P.GROSS_WEIGHT.name: t.weight_lbs,
@@ -202,7 +311,50 @@ def fly_trim(
     folder (:func:`reset_file_text`, :func:`flight_script_text`), through
     :func:`pyicing.jsbsim.runs.run_script` (``properties``, ``each_step``, ``strict`` as there):
     the one way a trim is flown, for ``caller`` (``simulate``, ``identify``: it names the
-    files and says who wrote them). The rest is :func:`flight_script_text`'s."""
+    files and says who wrote them). The rest is :func:`flight_script_text`'s.
+
+    Parameters
+    ----------
+    t : TrimResult
+        The trim point; its ``request`` goes to :func:`reset_file_text`.
+    caller : str
+        Who flies it (``"simulate"``, ``"identify"``): names the files and the script.
+    icing : Icing
+        The ice, set from t = 0.
+    pilot_input : PilotInput
+        The pilot input.
+    duration_sec : float
+        The run's end time, seconds.
+    climb_pilot : bool, optional
+        Engage the climb pilot (default False).
+    climb_pilot_start_sec : float, optional
+        When it starts holding airspeed, seconds (default 0).
+    extra : dict of str to float or None, optional
+        More ``<run>`` properties of the script (default None).
+    fuel_burn : bool, optional
+        Burn the fuel flow (default True) or hold the weight (False).
+    properties : mapping of str to float or None, optional
+        Properties :func:`~pyicing.jsbsim.runs.run_script` sets after loading, before
+        the initial condition (default None).
+    each_step : callable or None, optional
+        Called with the ``FGFDMExec`` before every step (default None).
+    strict : bool, optional
+        Raise on leaving the model's envelope rather than warn (default False).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The run's output, as :func:`~pyicing.jsbsim.runs.run_script` returns it.
+
+    Raises
+    ------
+    DivergenceError
+        The output holds NaN or infinite values.
+    EnvelopeError
+        With ``strict``, the airplane left the model's envelope.
+    ValueError
+        The script fails its lint, or a property write fails its check.
+    """
     with tempfile.TemporaryDirectory(prefix=f"pyicing-{caller}-") as tmp:
         reset = Path(tmp) / f"reset-{caller}.xml"
         comment = f" Trim point of a pyicing.{caller} flight, written from the trim. "

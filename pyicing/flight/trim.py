@@ -259,7 +259,53 @@ class TrimRequest:
 
 @dataclass(frozen=True)
 class TrimResult:
-    """A trimmed, wings-level steady state. Angles in degrees, speeds as named."""
+    """A trimmed, wings-level steady state. Angles in degrees, speeds as named.
+
+    Made by :func:`trim`, which reads each quantity back from JSBSim at the solution.
+
+    Parameters
+    ----------
+    altitude_ft : float
+        Altitude above sea level, feet.
+    true_airspeed_fps : float
+        True airspeed, feet per second: exactly the initial-condition speed the trim was
+        solved at.
+    true_airspeed_kts, calibrated_airspeed_kts, equivalent_airspeed_kts : float
+        True, calibrated and equivalent airspeed, knots.
+    weight_lbs : float
+        Gross weight, pounds.
+    cg_fraction : float
+        CG position, a fraction of the mean aerodynamic chord.
+    alpha_deg, theta_deg, gamma_deg : float
+        Angle of attack, pitch attitude and flight-path angle (climb positive), degrees.
+    elevator_deg : float
+        Elevator deflection, degrees.
+    elevator_cmd_norm : float
+        Elevator command, -1 (pull) .. 1 (push).
+    throttle_norm : float
+        Power lever, 0 (flight idle) .. 1 (maximum power).
+    CL, CD : float
+        Airplane lift and drag coefficients.
+    thrust_lbs : float
+        Propeller thrust, pounds.
+    shaft_power_hp : float
+        Engine shaft power, horsepower; NaN if the model has no such property.
+    rate_of_climb_fpm : float
+        Rate of climb, feet per minute.
+    qbar_psf : float
+        Dynamic pressure, pounds per square foot.
+    max_residual : float
+        The largest absolute scaled residual (V-dot / g, alpha-dot, q-dot) at the
+        solution, below the trim's tolerance.
+    request : TrimRequest or None, optional
+        What was asked (default None).
+    icing : Icing or None, optional
+        The ice the model had, read from it (default None: a model without ice
+        properties).
+    case : str or None, optional
+        The maneuver (:mod:`pyicing.paper.cases`) this trim starts, if any (default
+        None).
+    """
 
     altitude_ft: float
     true_airspeed_fps: float  # exactly the initial-condition speed the trim was solved at
@@ -287,7 +333,13 @@ class TrimResult:
     case: str | None = None  # the maneuver (pyicing.paper.cases) this trim starts, if any
 
     def as_dict(self) -> dict[str, float]:
-        """The trimmed quantities (the request and the ice are attributes)."""
+        """The trimmed quantities (the request and the ice are attributes).
+
+        Returns
+        -------
+        dict of str to float
+            Each field's name and value, ``request``, ``icing`` and ``case`` left out.
+        """
         return {k: v for k, v in asdict(self).items() if k not in ("request", "icing", "case")}
 
 
@@ -314,7 +366,34 @@ def _residuals(model: C208B) -> np.ndarray:
 
 
 def true_airspeed_fps(model: C208B, airspeed_kts: float, airspeed_type: AirspeedType, altitude_ft: float) -> float:
-    """Convert an airspeed to true airspeed with JSBSim's own atmosphere."""
+    """Convert an airspeed to true airspeed with JSBSim's own atmosphere.
+
+    A calibrated or equivalent airspeed is written to ``model``'s initial condition (with
+    the altitude) and the true airspeed read back; a true airspeed is only converted to
+    feet per second, the model untouched.
+
+    Parameters
+    ----------
+    model : C208B
+        The model whose atmosphere converts (its initial-condition altitude and airspeed
+        are set).
+    airspeed_kts : float
+        The airspeed, knots, of the type ``airspeed_type``.
+    airspeed_type : {"true", "calibrated", "equivalent"}
+        What ``airspeed_kts`` is.
+    altitude_ft : float
+        Altitude above sea level, feet.
+
+    Returns
+    -------
+    float
+        True airspeed, feet per second.
+
+    Raises
+    ------
+    ValueError
+        An unknown ``airspeed_type``.
+    """
     if airspeed_type == "true":
         return airspeed_kts * KTS_TO_FPS
     model.set(P.IC_ALTITUDE, altitude_ft)
@@ -342,7 +421,33 @@ def max_trimmed_lift_coefficient(
 
     Read from JSBSim (q-dot and CL at each alpha, the elevator that zeroes q-dot found by
     Brent's method), not computed here: it tells a trim that cannot exist, because the
-    weight needs more lift than the iced airplane gives, from a solver failure."""
+    weight needs more lift than the iced airplane gives, from a solver failure.
+
+    Parameters
+    ----------
+    model : C208B
+        The model, its loading and ice set; its initial condition, elevator and pitch
+        trim commands are written (pitch trim to 0) and left at the last alpha tried.
+    altitude_ft : float
+        Altitude above sea level, feet.
+    airspeed_kts : float
+        Airspeed, knots, of the type ``airspeed_type``.
+    airspeed_type : {"true", "calibrated", "equivalent"}, optional
+        What ``airspeed_kts`` is (default ``"true"``).
+    step_deg : float, optional
+        The alpha step of the sweep, degrees (default 0.1), wings level and the flight
+        path level.
+
+    Returns
+    -------
+    float
+        The largest lift coefficient at which q-dot is zeroed, or NaN if at no alpha.
+
+    Raises
+    ------
+    ValueError
+        An unknown ``airspeed_type``.
+    """
     vt = true_airspeed_fps(model, airspeed_kts, airspeed_type, altitude_ft)
     model.set(P.PITCH_TRIM_CMD, 0.0)
 
