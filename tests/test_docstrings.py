@@ -1,10 +1,15 @@
-"""The public namespace's docstrings document every parameter and what is returned
+"""The public API's docstrings document every parameter and what is returned
 (issue 21; after python-control's control/tests/docstrings_test.py).
 
 Scope: each name of ``pyicing._EXPORTS`` that is a function or a class (``CASES``, a
-dict, has no signature). For a function, its signature; for a class, its constructor
-and each public method defined on it (a name not starting with ``_``; properties are
-attributes, read with no argument, and are not checked).
+dict, has no signature), and every public function and class of the modules in
+``MODULES`` (``pyicing.flight.trim``, ``.icing``, ``.inputs``, ``.linearize``,
+``.modal``, ``.simulate``, ``.script_files``, ``pyicing.jsbsim.model``,
+``pyicing.paper.conditions`` and ``.cases``): a name not starting with ``_``, defined in
+the module itself (not imported into it). For a function, its signature; for a class,
+its constructor and each public method defined on it (a name not starting with ``_``;
+properties are attributes, read with no argument, and are not checked). Each object is
+also to have a one-line summary.
 
 The convention is numpydoc's: a class's constructor is documented in the class
 docstring, so its ``Parameters`` section names the constructor's parameters, and for a
@@ -109,10 +114,48 @@ def _public_methods(cls: type) -> Iterator[tuple[str, Callable]]:
             yield name, member
 
 
+# The modules whose every public definition is in scope, beside the namespace.
+MODULES = (
+    "pyicing.flight.trim",
+    "pyicing.flight.icing",
+    "pyicing.flight.inputs",
+    "pyicing.flight.linearize",
+    "pyicing.flight.modal",
+    "pyicing.flight.simulate",
+    "pyicing.flight.script_files",
+    "pyicing.jsbsim.model",
+    "pyicing.paper.conditions",
+    "pyicing.paper.cases",
+)
+
+
+def _module_definitions(module_name: str) -> Iterator[tuple[str, object]]:
+    """The public functions and classes ``module_name`` defines itself (not those it
+    imports), in source order."""
+    module = importlib.import_module(module_name)
+    for name, obj in vars(module).items():
+        if name.startswith("_") or not (inspect.isclass(obj) or inspect.isfunction(obj)):
+            continue
+        if obj.__module__ == module_name:
+            yield name, obj
+
+
+def _in_scope() -> Iterator[tuple[str, object]]:
+    """(name, object) of each namespace export and each public definition of ``MODULES``,
+    once each."""
+    seen = set()
+    named = [(name, getattr(importlib.import_module(module), name)) for name, module in pyicing._EXPORTS.items()]
+    for module_name in MODULES:
+        named += list(_module_definitions(module_name))
+    for name, obj in named:
+        if (inspect.isclass(obj) or inspect.isfunction(obj)) and id(obj) not in seen:
+            seen.add(id(obj))
+            yield name, obj
+
+
 def public_objects() -> Iterator[tuple[str, Callable, bool]]:
     """(qualified name, object, is a constructor) of everything in scope."""
-    for name, module in pyicing._EXPORTS.items():
-        obj = getattr(importlib.import_module(module), name)
+    for name, obj in _in_scope():
         if inspect.isclass(obj):
             yield name, obj, True
             for method_name, method in _public_methods(obj):
@@ -130,13 +173,18 @@ def _table(failures: dict[str, list[str]]) -> str:
     return "\n".join(rows)
 
 
-def test_the_scope_is_the_curated_namespace():
+def test_the_scope_is_the_namespace_and_the_modules():
     # Every export but CASES (a dict) is checked: a new export is covered by adding it.
     checked = {name.split(".")[0] for name, _, _ in public_objects()}
-    assert checked == set(pyicing._EXPORTS) - {"CASES"}
+    assert set(pyicing._EXPORTS) - {"CASES"} <= checked
+    # And every public definition of the listed modules, none they import.
+    defined = {name for module in MODULES for name, _ in _module_definitions(module)}
+    assert checked == (set(pyicing._EXPORTS) - {"CASES"}) | defined
+    assert {"TrimResult", "Mode", "Case", "linearize_lateral", "fly_trim", "check_write"} <= checked
+    assert "C208B" not in {name for name, _ in _module_definitions("pyicing.flight.trim")}  # imported there
     # The methods are in scope too (a class is more than its constructor).
     names = {name for name, _, _ in public_objects()}
-    assert {"C208B.evaluate_states", "Icing.from_surfaces", "TrimRequest.with_target"} <= names
+    assert {"C208B.evaluate_states", "Icing.from_surfaces", "TrimRequest.with_target", "TrimResult.as_dict"} <= names
 
 
 def test_every_public_parameter_and_return_is_documented():
@@ -260,8 +308,8 @@ def test_the_failure_table_names_each_object_and_problem():
     ]
 
 
-@pytest.mark.parametrize("name", sorted(set(pyicing._EXPORTS) - {"CASES"}))
-def test_each_export_has_a_summary_line(name):
-    obj = getattr(pyicing, name)
-    summary = NumpyDocString(inspect.getdoc(obj))["Summary"]
+@pytest.mark.parametrize("name", sorted({name for name, _ in _in_scope()}))
+def test_each_object_has_a_summary_line(name):
+    obj = dict(_in_scope())[name]
+    summary = NumpyDocString(inspect.getdoc(obj) or "")["Summary"]
     assert summary and summary[0].strip(), name

@@ -339,7 +339,25 @@ class C208B:
 def check_loading(fdm: jsbsim.FGFDMExec, weight_lbs: float | None = None, cg_fraction: float | None = None) -> None:
     """Raise :class:`LoadingError` for a weight or CG the airplane cannot be loaded to (the
     payload point mass absorbs the difference from the empty airplane and fuel,
-    systems/c208b-loading.xml; it cannot be negative)."""
+    systems/c208b-loading.xml; it cannot be negative).
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        The loaded model: its empty weight and the fuel in its tanks are read.
+    weight_lbs : float or None, optional
+        Gross weight, pounds, from the empty airplane plus fuel plus 1 lb to
+        :data:`MAX_WEIGHT_LBS` (8,785 lb, the maximum ramp weight); default None: not
+        checked.
+    cg_fraction : float or None, optional
+        CG position, a fraction of the mean aerodynamic chord, within :data:`CG_RANGE`
+        (0.10 .. 0.50); default None: not checked.
+
+    Raises
+    ------
+    LoadingError
+        A value not finite or outside its range.
+    """
     for label, v in (("weight_lbs", weight_lbs), ("cg_fraction", cg_fraction)):
         if v is not None and not math.isfinite(v):
             raise LoadingError(f"{label} must be finite, got {v!r}")
@@ -381,6 +399,30 @@ def writable_input(
 
     ``name`` must exist in ``fdm``. Everything not listed above is computed by the model or
     JSBSim, and a write would be overwritten or ignored.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        The loaded model.
+    name : str
+        The property's name, existing in ``fdm``.
+    aircraft_xml : pathlib.Path
+        The aircraft file, whose declared inputs (the model's parameters) are writable.
+    script_inputs : frozenset of str, optional
+        The variables a loaded script declares (default none).
+
+    Returns
+    -------
+    Prop or None
+        The input's entry in :mod:`pyicing.jsbsim.properties`, or None for a writable
+        input without one.
+
+    Raises
+    ------
+    ReadOnlyPropertyError
+        ``name`` is a directory of properties, a JSBSim command the model does not
+        serve, or computed by the model (the message names the input controlling it,
+        if any).
     """
     if _is_directory(fdm, name):
         raise ReadOnlyPropertyError(f"{name!r} is a directory of properties, not a value")
@@ -403,7 +445,32 @@ def writable_input(
 
 
 def check_value(fdm: jsbsim.FGFDMExec, name: str, prop: P.Prop | None, value) -> float:
-    """``value`` checked against the input's bounds (and the loading limits)."""
+    """``value`` checked against the input's bounds (and the loading limits).
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        The loaded model (read for the loading limits, :func:`check_loading`).
+    name : str
+        The property's name.
+    prop : Prop or None
+        Its catalog entry, whose bounds are checked; None: only a finite number is
+        required.
+    value : float
+        The value to write (anything ``float`` takes; a bool is refused).
+
+    Returns
+    -------
+    float
+        The value to store.
+
+    Raises
+    ------
+    OutOfBoundsError
+        Not a number, not finite, or outside the input's bounds.
+    LoadingError
+        A gross weight or CG the airplane cannot be loaded to.
+    """
     value = _number(name, value)
     if prop is not None:
         value = prop.check(value)
@@ -418,6 +485,36 @@ def check_write(
     fdm: jsbsim.FGFDMExec, name: str, value: float, aircraft_xml: Path, script_inputs: frozenset[str] = frozenset()
 ) -> float:
     """The one check every write goes through (see :meth:`C208B.check_write`): the value to
-    store, or an error saying why the write would do nothing or is out of bounds."""
+    store, or an error saying why the write would do nothing or is out of bounds.
+
+    :func:`writable_input`, then :func:`check_value`.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        The loaded model.
+    name : str
+        The property's name, existing in ``fdm``.
+    value : float
+        The value to write.
+    aircraft_xml : pathlib.Path
+        The aircraft file, whose declared inputs are writable.
+    script_inputs : frozenset of str, optional
+        The variables a loaded script declares, also writable (default none).
+
+    Returns
+    -------
+    float
+        The value to store.
+
+    Raises
+    ------
+    ReadOnlyPropertyError
+        ``name`` is not an input (:func:`writable_input`).
+    OutOfBoundsError
+        Not a finite number, or outside the input's bounds.
+    LoadingError
+        A gross weight or CG the airplane cannot be loaded to.
+    """
     value = _number(name, value)
     return check_value(fdm, name, writable_input(fdm, name, aircraft_xml, script_inputs), value)

@@ -34,7 +34,36 @@ from .numbers import paper
 
 @dataclass(frozen=True)
 class Case:
-    """A maneuver: where it is trimmed, its ice, its pilot, and how long it lasts."""
+    """A maneuver: where it is trimmed, its ice, its pilot, and how long it lasts.
+
+    Its script is ``scripts/<name>.xml`` (:attr:`script`) and its reset file
+    ``aircraft/c208b/reset-<name>.xml`` (:attr:`reset`); the paper's are :data:`CASES`.
+
+    Parameters
+    ----------
+    name : str
+        The case's name, which names its files.
+    description : str
+        What the maneuver is, in words (also the script's description; not holding
+        "--").
+    condition : str
+        A name of :mod:`pyicing.paper.conditions`: the clean trim it starts from.
+    icing : Icing, optional
+        Its ice, set from t = 0 (default clean).
+    duration_sec : float, optional
+        How long it is flown, seconds (default 700).
+    climb_pilot : bool, optional
+        Engage the climb pilot (default True).
+    climb_pilot_start_sec : float, optional
+        When the climb pilot starts holding airspeed, seconds (default 0). Case 3's
+        pilot overcontrols first and holds airspeed only after the overshoot.
+    pilot_input : PilotInput, optional
+        The pilot's elevator (and power) input (default :class:`PilotInput`'s, none).
+    same_power_as_clean : bool, optional
+        An iced case starts from the iced trim at the clean trim's power lever, the
+        paper's clean and iced airplanes flying the same power (default True); False:
+        trimmed to the condition's own target.
+    """
 
     name: str
     description: str
@@ -103,6 +132,23 @@ CASES: dict[str, Case] = {
 
 
 def case(name: str) -> Case:
+    """The case of a name, from :data:`CASES`.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`CASES` (e.g. ``"case1-iced"``).
+
+    Returns
+    -------
+    Case
+        The case.
+
+    Raises
+    ------
+    ValueError
+        An unknown name (the message lists the cases).
+    """
     try:
         return CASES[name]
     except KeyError:
@@ -110,7 +156,27 @@ def case(name: str) -> Case:
 
 
 def trim_case(c: Case) -> TrimResult:
-    """The trim a case starts from (a fresh model each time, so the result is reproducible)."""
+    """The trim a case starts from (a fresh model each time, so the result is reproducible).
+
+    The case's condition is trimmed with its ice; an iced case with
+    ``same_power_as_clean`` is trimmed at the clean trim's power lever (the flight path
+    solved for).
+
+    Parameters
+    ----------
+    c : Case
+        The case.
+
+    Returns
+    -------
+    TrimResult
+        The trim, its ``case`` the case's name.
+
+    Raises
+    ------
+    TrimError
+        The trim did not converge.
+    """
     request = conditions.condition(c.condition)
     if not c.icing.is_clean and c.same_power_as_clean:
         request = request.with_target(throttle=trim(C208B(), request).throttle_norm)
@@ -141,7 +207,25 @@ def _script_text(c: Case, t: TrimResult) -> str:
 
 
 def case_files(c: Case) -> dict[Path, str]:
-    """The reset file and script of a case, as text, keyed by path below the JSBSim root."""
+    """The reset file and script of a case, as text, keyed by path below the JSBSim root.
+
+    The case is trimmed (:func:`trim_case`); the script holds the weight (no fuel burn).
+
+    Parameters
+    ----------
+    c : Case
+        The case.
+
+    Returns
+    -------
+    dict of pathlib.Path to str
+        ``aircraft/c208b/reset-<name>.xml`` and ``scripts/<name>.xml``, each file's text.
+
+    Raises
+    ------
+    TrimError
+        The trim did not converge.
+    """
     t = trim_case(c)
     request = conditions.condition(c.condition)
     return {
@@ -152,7 +236,19 @@ def case_files(c: Case) -> dict[Path, str]:
 
 def trim_attrs(t: TrimResult) -> dict:
     """A trim as plain dicts (for ``attrs``): the request (None if it was not kept), the
-    trimmed values, the ice the model had and the case it starts."""
+    trimmed values, the ice the model had and the case it starts.
+
+    Parameters
+    ----------
+    t : TrimResult
+        The trim.
+
+    Returns
+    -------
+    dict
+        ``request`` (the request's fields, or None), ``values`` (:meth:`TrimResult.as_dict`),
+        ``icing`` (the ice's fields, or None) and ``case`` (its name, or None).
+    """
     return {
         "request": None if t.request is None else dataclasses.asdict(t.request),
         "values": t.as_dict(),
