@@ -462,7 +462,7 @@ def check_value(fdm: jsbsim.FGFDMExec, name: str, prop: P.Prop | None, value) ->
     Returns
     -------
     float
-        The value to store.
+        ``value`` as a float, within the bounds.
 
     Raises
     ------
@@ -492,9 +492,9 @@ def check_write(
     Parameters
     ----------
     fdm : jsbsim.FGFDMExec
-        The loaded model.
+        The loaded model written to.
     name : str
-        The property's name, existing in ``fdm``.
+        The property written, which ``fdm`` must have.
     value : float
         The value to write.
     aircraft_xml : pathlib.Path
@@ -505,14 +505,14 @@ def check_write(
     Returns
     -------
     float
-        The value to store.
+        What to store: :func:`check_value`'s result.
 
     Raises
     ------
     ReadOnlyPropertyError
         ``name`` is not an input (:func:`writable_input`).
     OutOfBoundsError
-        Not a finite number, or outside the input's bounds.
+        A value that is no finite number or is out of the input's bounds.
     LoadingError
         A gross weight or CG the airplane cannot be loaded to.
     """

@@ -165,7 +165,7 @@ def trim_case(c: Case) -> TrimResult:
     Parameters
     ----------
     c : Case
-        The case.
+        The case whose starting trim is made: its condition, ice and power rule.
 
     Returns
     -------
@@ -214,7 +214,7 @@ def case_files(c: Case) -> dict[Path, str]:
     Parameters
     ----------
     c : Case
-        The case.
+        The case whose two files are written (named by its ``reset`` and ``script``).
 
     Returns
     -------
