@@ -10,14 +10,14 @@ from __future__ import annotations
 import pandas as pd
 from matplotlib.figure import Figure
 
-from pyicing.performance.engine_flights import (
+from .engine_flights import (
     REGULATION_FRACTION,
     REGULATION_TIME_S,
     power_fraction,
     reverse_numbers,
     step_times,
 )
-from pyicing.performance.engine_glide import glide_numbers
+from .engine_glide import glide_numbers
 
 # --- public limits drawn on the figures ----------------------------------------------------
 

@@ -36,18 +36,18 @@ from collections.abc import Callable
 import numpy as np
 import pandas as pd
 
-from pyicing.core.units import FPS_TO_FPM, KTS_TO_FPS
-from pyicing.flight.trim import trim
-from pyicing.jsbsim import properties as P
-from pyicing.jsbsim.envelope import LIMITS
-from pyicing.jsbsim.model import C208B
-from pyicing.paper import conditions
+from ..core.units import FPS_TO_FPM, KTS_TO_FPS
+from ..flight.trim import trim
+from ..jsbsim import properties as P
+from ..jsbsim.envelope import LIMITS
+from ..jsbsim.model import C208B
+from ..paper import conditions
 
 # --- the conditions ------------------------------------------------------------------------
 
 # Table 3 loading (8,704 lb, CG 0.34 cbar), calibrated airspeed (pyicing.paper.conditions).
 TABLE3 = conditions.condition("table3")
-STEP_CONDITIONS = ((15000.0, 113.0), (0.0, 100.0))  # (altitude ft, KCAS): the brief's two
+STEP_CONDITIONS = ((TABLE3.altitude_ft, TABLE3.airspeed_kts), (0.0, 100.0))  # (altitude ft, KCAS): the brief's two
 REVERSE_GROUND_SPEED_KTS = 60.0  # a landing roll; Caravan pilots use full reverse down to about 30 kn
 
 # 14 CFR 33.73(b): from flight idle to 95 % of rated takeoff power in not over 5 s (a

@@ -14,10 +14,10 @@ import math
 import pandas as pd
 from scipy.optimize import minimize_scalar
 
-from pyicing.flight.trim import trim
-from pyicing.jsbsim import properties as P
-from pyicing.jsbsim.model import C208B
-from pyicing.performance.engine_flights import TABLE3, fly, hold_airspeed
+from ..flight.trim import trim
+from ..jsbsim import properties as P
+from ..jsbsim.model import C208B
+from .engine_flights import TABLE3, fly, hold_airspeed
 
 GLIDE_ALTITUDE_FT = 10000.0
 GLIDE_SEARCH_KCAS = (85.0, 130.0)  # above the 10,000 ft idle stall (trims fail at 75-80 KCAS)

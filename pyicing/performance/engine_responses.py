@@ -21,17 +21,17 @@ import argparse
 import math
 import sys
 
-from pyicing.core.outputs import check_output_dir, write_figure
-from pyicing.core.provenance import provenance
-from pyicing.performance.engine_figures import glide_figure, reverse_figure, step_figure
-from pyicing.performance.engine_flights import (
+from ..core.outputs import check_output_dir, write_figure
+from ..core.provenance import provenance
+from .engine_figures import glide_figure, reverse_figure, step_figure
+from .engine_flights import (
     STEP_CONDITIONS,
     reverse_numbers,
     reverse_on_ground,
     step_response,
     step_times,
 )
-from pyicing.performance.engine_glide import GLIDE_ALTITUDE_FT, best_glide_kcas, glide, glide_numbers
+from .engine_glide import GLIDE_ALTITUDE_FT, best_glide_kcas, glide, glide_numbers
 
 
 def run_all() -> dict:
