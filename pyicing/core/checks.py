@@ -61,7 +61,20 @@ def finite(
 
 def finite_values(name: str, values: Iterable) -> tuple[float, ...]:
     """Every value of a sequence (a table's column) as a float, or ``ValueError`` naming
-    ``name`` and the first row that is not a finite number."""
+    ``name`` and the first row that is not a finite number.
+
+    Parameters
+    ----------
+    name : str
+        The column or argument, as named in the message.
+    values : iterable
+        The numbers (any shape numpy reads; flattened).
+
+    Returns
+    -------
+    tuple of float
+        Each value as a float, in order.
+    """
     try:
         array = np.asarray(values, dtype=float).ravel()
     except (TypeError, ValueError):
@@ -72,7 +85,18 @@ def finite_values(name: str, values: Iterable) -> tuple[float, ...]:
 
 
 def severity_option(text: str) -> float:
-    """An option's ice severity, 0 (clean) .. 1 (the paper's full ice)."""
+    """An option's ice severity, 0 (clean) .. 1 (the paper's full ice).
+
+    Parameters
+    ----------
+    text : str
+        The option's value as typed.
+
+    Returns
+    -------
+    float
+        The severity; ``argparse.ArgumentTypeError`` if not a number in [0, 1].
+    """
     try:
         value = float(text)
     except ValueError:
@@ -85,7 +109,20 @@ def severity_option(text: str) -> float:
 def seed_option(text: str, maximum: int | None = None) -> str:
     """An option's seed as typed (a whole number >= 0, at most ``maximum``); kept as text:
     a seed is no quantity. ASCII digits only: ``str.isdigit`` also takes '²', which ``int``
-    refuses."""
+    refuses.
+
+    Parameters
+    ----------
+    text : str
+        The seed, as the command line gives it.
+    maximum : int, optional
+        The largest seed allowed (none if not given).
+
+    Returns
+    -------
+    str
+        ``text`` itself; ``argparse.ArgumentTypeError`` if it is not such a number.
+    """
     whole = text.isascii() and text.isdigit()
     if not whole or (maximum is not None and int(text) > maximum):
         allowed = ">= 0" if maximum is None else f"in [0, {maximum}]"
@@ -94,7 +131,23 @@ def seed_option(text: str, maximum: int | None = None) -> str:
 
 
 def positive_int_option(text: str) -> int:
-    """An option's whole number above zero (a count of workers, of cases)."""
+    """An option's whole number above zero (a count of workers, of cases).
+
+    Parameters
+    ----------
+    text : str
+        The count, as the command line gives it (decimal digits).
+
+    Returns
+    -------
+    int
+        The count.
+
+    Raises
+    ------
+    argparse.ArgumentTypeError
+        Not a whole number, or not above 0.
+    """
     try:
         value = int(text)
     except ValueError:

@@ -28,7 +28,17 @@ class LoadingError(PyicingError, ValueError):
 
 
 class TrimError(PyicingError, RuntimeError):
-    """Trim did not converge. Carries the condition asked for and the final residuals."""
+    """Trim did not converge. Carries the condition asked for and the final residuals.
+
+    Parameters
+    ----------
+    message : str
+        What failed, as ``str(error)`` gives it.
+    condition : dict
+        The trim condition asked for (copied, as ``condition``).
+    residuals : dict
+        The residuals left at the last iterate (copied, as ``residuals``).
+    """
 
     def __init__(self, message: str, condition: dict, residuals: dict):
         super().__init__(message)
@@ -40,7 +50,15 @@ class TrimError(PyicingError, RuntimeError):
 
 
 class DivergenceError(PyicingError, RuntimeError):
-    """A run produced NaN or infinite values. Carries the first time at which it did."""
+    """A run produced NaN or infinite values. Carries the first time at which it did.
+
+    Parameters
+    ----------
+    message : str
+        What diverged, as ``str(error)`` gives it.
+    time_sec : float
+        The simulation time of the first non-finite value, seconds (as ``time_sec``).
+    """
 
     def __init__(self, message: str, time_sec: float):
         super().__init__(message)
@@ -64,7 +82,18 @@ class OutOfBoundsError(PyicingError, ValueError):
 
 class EnvelopeError(PyicingError, RuntimeError):
     """A run left the range where the model's aerodynamic data mean something (raised
-    only when asked, e.g. ``strict=True`` or ``--strict``; otherwise it is flagged)."""
+    only when asked, e.g. ``strict=True`` or ``--strict``; otherwise it is flagged).
+
+    Parameters
+    ----------
+    message : str
+        Which limit was passed, as ``str(error)`` gives it.
+    time_sec : float
+        The simulation time at which it was, seconds (as ``time_sec``).
+    status : str
+        The run's worst status, ``departed``, ``diverged`` or ``failed``
+        (:data:`pyicing.jsbsim.envelope.STATUSES`; as ``status``).
+    """
 
     def __init__(self, message: str, time_sec: float, status: str):
         super().__init__(message)

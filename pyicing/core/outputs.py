@@ -25,7 +25,26 @@ def check_output_dir(out_dir: Path | str, create: bool = False) -> Path:
     """``out_dir`` made absolute, once a result can be written there: it is not an existing
     file, it is not under one, and its nearest existing folder is writable. With
     ``create`` the folder is made now; otherwise nothing is created (a run that then fails
-    leaves no empty folder)."""
+    leaves no empty folder).
+
+    Parameters
+    ----------
+    out_dir : Path or str
+        The output directory (``~`` expanded).
+    create : bool, optional
+        Make the folder (and its parents) now; default False.
+
+    Returns
+    -------
+    Path
+        The directory, absolute.
+
+    Raises
+    ------
+    OutputError
+        It is a file or under one, its nearest existing folder is not writable, or it
+        cannot be made.
+    """
     directory = Path(out_dir).expanduser().absolute()
     for parent in (directory, *directory.parents):
         if parent.exists():
@@ -45,7 +64,23 @@ def check_output_dir(out_dir: Path | str, create: bool = False) -> Path:
 
 def check_output_file(path: Path | str) -> Path:
     """``path`` made absolute, once a file can be written there (not a folder; its folder
-    passes :func:`check_output_dir`)."""
+    passes :func:`check_output_dir`).
+
+    Parameters
+    ----------
+    path : Path or str
+        The file to be written (``~`` expanded).
+
+    Returns
+    -------
+    Path
+        The file's path, absolute.
+
+    Raises
+    ------
+    OutputError
+        It is a directory, or its folder fails :func:`check_output_dir`.
+    """
     target = Path(path).expanduser().absolute()
     if target.is_dir():
         raise OutputError(f"{target} is a directory, not a file")
@@ -62,7 +97,20 @@ def _umask() -> int:
 def write_atomic(path: Path | str, write: Callable[[Path], None]) -> Path:
     """Call ``write(tmp)`` on a temporary file beside ``path`` (a hidden ``.tmp``), then move it
     onto ``path``. The folder is created if needed; an OS error becomes :class:`OutputError`
-    and leaves neither the temporary nor a partial ``path``."""
+    and leaves neither the temporary nor a partial ``path``.
+
+    Parameters
+    ----------
+    path : Path or str
+        The file to write.
+    write : callable
+        Writes the whole content to the temporary file it is given.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -85,7 +133,20 @@ def write_atomic(path: Path | str, write: Callable[[Path], None]) -> Path:
 
 
 def write_text(path: Path | str, text: str) -> Path:
-    """``text`` (UTF-8, ``\\n`` line ends) to ``path``, atomically."""
+    """``text`` (UTF-8, ``\\n`` line ends) to ``path``, atomically.
+
+    Parameters
+    ----------
+    path : Path or str
+        The file to write.
+    text : str
+        Its whole content.
+
+    Returns
+    -------
+    Path
+        ``path`` (:func:`write_atomic`).
+    """
 
     def write(tmp: Path) -> None:
         with open(tmp, "w", encoding="utf-8", newline="\n") as fh:
@@ -96,7 +157,23 @@ def write_text(path: Path | str, text: str) -> Path:
 
 def write_csv(path: Path | str, frame: pd.DataFrame, provenance: dict) -> Path:
     """``frame`` as CSV headed by ``provenance`` as ``# key: value`` lines (read it back
-    with ``pandas.read_csv(path, comment="#")``), atomically."""
+    with ``pandas.read_csv(path, comment="#")``), atomically.
+
+    Parameters
+    ----------
+    path : Path or str
+        The CSV file to write.
+    frame : pandas.DataFrame
+        The table, written without its index.
+    provenance : dict
+        The header (:func:`pyicing.core.provenance.provenance`; a nested dict's keys
+        are written as ``key.subkey``).
+
+    Returns
+    -------
+    Path
+        ``path`` (:func:`write_atomic`).
+    """
 
     def write(tmp: Path) -> None:
         with open(tmp, "w", encoding="utf-8", newline="") as fh:
@@ -112,7 +189,20 @@ DEFAULT_DPI = 300  # print quality (a PNG's pixels; the raster parts of an SVG o
 
 def figure_file_name(stem: str, fmt: str) -> str:
     """``stem`` with the suffix of figure format ``fmt`` (one of :data:`FIGURE_FORMATS`;
-    another raises ``ValueError`` before anything is drawn)."""
+    another raises ``ValueError`` before anything is drawn).
+
+    Parameters
+    ----------
+    stem : str
+        The file name, any suffix of which is replaced.
+    fmt : str
+        The figure format: png, svg or pdf.
+
+    Returns
+    -------
+    str
+        The file name with ``.fmt``.
+    """
     if fmt not in FIGURE_FORMATS:
         raise ValueError(f"figure format must be one of {', '.join(FIGURE_FORMATS)}, got {fmt!r}")
     return str(Path(stem).with_suffix(f".{fmt}"))

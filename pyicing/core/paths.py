@@ -17,7 +17,18 @@ def _is_root(path: Path) -> bool:
 
 
 def jsbsim_root() -> Path:
-    """The JSBSim root directory holding the C208B model."""
+    """The JSBSim root directory holding the C208B model.
+
+    Returns
+    -------
+    Path
+        The wheel's ``pyicing/jsbsim_root`` if it holds the model, else the checkout's root.
+
+    Raises
+    ------
+    FileNotFoundError
+        Neither holds ``aircraft/c208b/c208b.xml`` and ``engine/``.
+    """
     for candidate in (_PACKAGE_DIR / "jsbsim_root", _PACKAGE_DIR.parent):
         if _is_root(candidate):
             return candidate
@@ -30,6 +41,18 @@ def jsbsim_root() -> Path:
 
 def resolve_script(script: str | Path, root: Path | str | None = None) -> Path:
     """The file a script argument names: as given if it exists, else below the JSBSim root.
+
+    Parameters
+    ----------
+    script : str or Path
+        The script, as a path from the current directory or (relative) from the root.
+    root : Path or str, optional
+        The JSBSim root (default :func:`jsbsim_root`).
+
+    Returns
+    -------
+    Path
+        The script file found.
 
     Raises
     ------

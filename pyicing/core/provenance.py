@@ -25,7 +25,13 @@ MODEL_FOLDERS = ("aircraft", "engine", "systems")
 
 
 def package_version() -> str:
-    """The installed pyicing's version (its one home: :data:`pyicing.__version__`)."""
+    """The installed pyicing's version (its one home: :data:`pyicing.__version__`).
+
+    Returns
+    -------
+    str
+        The version string.
+    """
     return __version__
 
 
@@ -35,7 +41,19 @@ def _model_files(root: Path) -> list[Path]:
 
 def model_sha256(root: Path | None = None) -> str:
     """SHA-256 over the relative path and bytes of every XML file of the model (read
-    afresh each call, so a file changed between two runs changes the hash)."""
+    afresh each call, so a file changed between two runs changes the hash).
+
+    Parameters
+    ----------
+    root : Path, optional
+        The JSBSim root whose ``aircraft``, ``engine`` and ``systems`` folders are
+        hashed (default :func:`pyicing.core.paths.jsbsim_root`).
+
+    Returns
+    -------
+    str
+        The hex digest.
+    """
     root = Path(root) if root is not None else jsbsim_root()
     digest = hashlib.sha256()
     for path in _model_files(root):
@@ -50,7 +68,13 @@ def code_sha256() -> str:
     """SHA-256 over the relative path and bytes of pyicing's own code and data (every .py
     and .toml of the installed package, read afresh each call): a study store keys on it,
     so that results computed by other code (an estimator's, a metric's) are never resumed
-    as this code's, even at the same version number."""
+    as this code's, even at the same version number.
+
+    Returns
+    -------
+    str
+        The hex digest.
+    """
     package = Path(__file__).resolve().parent.parent  # pyicing/, above core/
     digest = hashlib.sha256()
     for path in sorted(p for pattern in ("*.py", "*.toml") for p in package.rglob(pattern) if p.is_file()):
@@ -62,6 +86,18 @@ def code_sha256() -> str:
 
 
 def file_sha256(path: Path) -> str:
+    """SHA-256 of one file's bytes (a script a run used, for instance).
+
+    Parameters
+    ----------
+    path : Path
+        The file.
+
+    Returns
+    -------
+    str
+        The hex digest.
+    """
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
@@ -90,7 +126,21 @@ def git_describe() -> str | None:
 
 
 def provenance(parameters: dict | None = None, root: Path | None = None) -> dict:
-    """The identity of a result: versions, the model's hash and the run's parameters."""
+    """The identity of a result: versions, the model's hash and the run's parameters.
+
+    Parameters
+    ----------
+    parameters : dict, optional
+        The run's parameters, copied under ``"parameters"`` (default none).
+    root : Path, optional
+        The JSBSim root whose model is hashed (:func:`model_sha256`).
+
+    Returns
+    -------
+    dict
+        ``pyicing_version``, ``git_describe``, ``model_sha256``, ``jsbsim_version``,
+        ``python_version`` and ``parameters``.
+    """
     return {
         "pyicing_version": package_version(),
         "git_describe": git_describe() or "none (not run from a git checkout)",
@@ -102,7 +152,18 @@ def provenance(parameters: dict | None = None, root: Path | None = None) -> dict
 
 
 def comment_lines(record: dict) -> list[str]:
-    """``record`` as '# key: value' lines, for the head of a CSV or a Markdown file."""
+    """``record`` as '# key: value' lines, for the head of a CSV or a Markdown file.
+
+    Parameters
+    ----------
+    record : dict
+        The entries; a dict value gives one ``# key.subkey: value`` line per item.
+
+    Returns
+    -------
+    list of str
+        The lines, without line ends.
+    """
     lines = []
     for key, value in record.items():
         if isinstance(value, dict):

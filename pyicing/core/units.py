@@ -27,7 +27,21 @@ COUNTS_PER_UNIT_CD = 1e4  # one drag count is 0.0001 of CD
 
 
 def isa_troposphere(altitude_ft: float) -> tuple[float, float]:
-    """ISA density (slug/ft^3) and speed of sound (ft/s) below 36,089 ft."""
+    """ISA density (slug/ft^3) and speed of sound (ft/s) below 36,089 ft.
+
+    Parameters
+    ----------
+    altitude_ft : float
+        Pressure altitude, feet (the troposphere's lapse rate; not checked against
+        the tropopause).
+
+    Returns
+    -------
+    density : float
+        Air density, slug/ft^3.
+    speed_of_sound : float
+        Speed of sound, ft/s.
+    """
     temperature_r = T_SL_R - LAPSE_R_PER_FT * altitude_ft
     density = RHO_SL_SLUG_FT3 * (temperature_r / T_SL_R) ** DENSITY_EXPONENT
     speed_of_sound = math.sqrt(GAMMA_AIR * R_AIR_FT_LBF_SLUG_R * temperature_r)
