@@ -45,7 +45,25 @@ TIME_INDEX = "time_sec"
 
 def time_indexed(data: pd.DataFrame, **attrs) -> pd.DataFrame:
     """A run's output (:func:`pyicing.jsbsim.runs.run_script`) indexed by its ``time_sec``, with
-    ``attrs`` first and the run's own attrs (provenance, envelope, output path) after."""
+    ``attrs`` first and the run's own attrs (provenance, envelope, output path) after.
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        A run's output, with a ``time_sec`` column.
+    **attrs
+        Entries put in the result's ``attrs`` (the run's own win on a clash).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``data`` indexed by ``time_sec``.
+
+    Raises
+    ------
+    OutputError
+        ``time_sec`` is not strictly increasing (not one run's output).
+    """
     out = data.set_index(TIME_INDEX)
     if not (out.index.is_monotonic_increasing and out.index.is_unique):
         raise OutputError(f"the output's {TIME_INDEX} is not strictly increasing: not one run's output")

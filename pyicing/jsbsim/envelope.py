@@ -59,7 +59,23 @@ _RANK = {status: rank for rank, status in enumerate(STATUSES)}
 
 
 def worse(a: str, b: str) -> str:
-    """The worse of two statuses (``failed`` > ``diverged`` > ``departed`` > ``stalled`` > ``ok``)."""
+    """The worse of two statuses (``failed`` > ``diverged`` > ``departed`` > ``stalled`` > ``ok``).
+
+    Parameters
+    ----------
+    a, b : str
+        Two of :data:`STATUSES`.
+
+    Returns
+    -------
+    str
+        ``a`` if it ranks at least as bad as ``b``, else ``b``.
+
+    Raises
+    ------
+    ValueError
+        Either is not a status.
+    """
     for status in (a, b):
         if status not in _RANK:
             raise ValueError(f"status must be one of {', '.join(STATUSES)}, got {status!r}")
@@ -68,7 +84,32 @@ def worse(a: str, b: str) -> str:
 
 @dataclass(frozen=True)
 class Limits:
-    """Where the model's data and the airplane's limits hold (module docstring: sources)."""
+    """Where the model's data and the airplane's limits hold (module docstring: sources).
+
+    Parameters
+    ----------
+    alpha_min_deg : float
+        Lowest body angle of attack, deg (-12: no negative stall is modeled).
+    alpha_max_deg : float
+        Highest body angle of attack, deg (30: the post-stall break's end).
+    tail_alpha_max_deg : float
+        Largest tail angle of attack, either sign, deg (30).
+    beta_max_deg : float
+        Largest sideslip, either sign, deg (15: linear lateral derivatives).
+    load_factor_min_g, load_factor_max_g : float
+        Normal load factor range, g (-1.52 .. 3.8, 14 CFR 23.337).
+    vmo_kcas : float
+        Maximum operating speed, knots calibrated (175).
+    gear_height_ft : float
+        Least height of the CG above the ground, ft (55 in: the gear's contact points).
+    true_airspeed_max_fps : float
+        Numeric bound on the true airspeed, ft/s (1000); beyond it, ``diverged``.
+    body_rate_max_rad_sec : float
+        Numeric bound on each body rate p, q, r, rad/s (10); beyond it, ``diverged``.
+    altitude_bounds_ft : tuple of float
+        Numeric bounds on the altitude above sea level, ft (-2000, 100000); outside
+        them, ``diverged``.
+    """
 
     # The wing's lift in the XML is linear below the stall (aero/wf/alpha-eff-rad = alpha):
     # no negative stall. NACA 230-series sections stall negatively near -12 deg section angle
@@ -176,7 +217,13 @@ class EnvelopeMonitor:
             self.status, self.message = status, self.first[status]
 
     def fail(self, message: str) -> None:
-        """Record that the point could not be flown (trim failure, invalid request)."""
+        """Record that the point could not be flown (trim failure, invalid request).
+
+        Parameters
+        ----------
+        message : str
+            Why; it becomes :attr:`message` (``failed`` is the worst status).
+        """
         self._flag("failed", message)
 
     def _track(self, v: dict) -> None:
@@ -209,6 +256,11 @@ class EnvelopeMonitor:
         not the model's. After it, samples still count toward :attr:`worst` and can still
         make the run ``diverged``, but a stall margin below zero no longer says ``stalled``:
         a stall is a statement about the data, and the run has left them.
+
+        Returns
+        -------
+        bool
+            True while every sample so far was inside the limits.
         """
         v = {key: node.get_double_value() for key, node in self._nodes}
         self.samples += 1
@@ -280,7 +332,14 @@ class EnvelopeMonitor:
 
     # --- results -------------------------------------------------------------------
     def summary(self) -> dict:
-        """Status, message, first exit and stall times and the worst values, for a result row."""
+        """Status, message, first exit and stall times and the worst values, for a result row.
+
+        Returns
+        -------
+        dict
+            ``status``, ``message``, ``first_exit_time_sec`` and ``first_stall_time_sec``
+            (seconds; NaN if never), and the peak and least values seen (units in the keys).
+        """
         return {
             "status": self.status,
             "message": self.message,

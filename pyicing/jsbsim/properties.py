@@ -25,7 +25,25 @@ INF = math.inf
 @dataclass(frozen=True)
 class Prop:
     """A property: ``writable`` inputs have ``bounds`` (inclusive; ``integer`` for
-    switches and enumerations); outputs say in ``controlled_by`` what to set instead."""
+    switches and enumerations); outputs say in ``controlled_by`` what to set instead.
+
+    Parameters
+    ----------
+    name : str
+        The JSBSim property name (``str(prop)`` gives it too).
+    unit : str
+        Its unit, ``"-"`` for none.
+    meaning : str
+        What it is, in words (quoted by the error messages).
+    writable : bool
+        An input a user may set; default False (an output).
+    bounds : tuple of float
+        The values an input accepts, inclusive, in ``unit``; default unbounded.
+    integer : bool
+        The input takes whole numbers only; default False.
+    controlled_by : str
+        For an output, what to set instead; default "" (nothing known).
+    """
 
     name: str
     unit: str
@@ -40,7 +58,24 @@ class Prop:
 
     def check(self, value: float) -> float:
         """``value`` as a float if this input accepts it; raises ``ValueError`` naming the
-        property and what is allowed."""
+        property and what is allowed.
+
+        Parameters
+        ----------
+        value : float
+            The value to write, in :attr:`unit`.
+
+        Returns
+        -------
+        float
+            ``value`` as a float.
+
+        Raises
+        ------
+        OutOfBoundsError
+            It is not finite, lies outside :attr:`bounds`, or is not whole for an
+            ``integer`` input.
+        """
         from ..core.errors import OutOfBoundsError
 
         value = float(value)
@@ -420,7 +455,18 @@ UNSERVED_JSBSIM_COMMANDS = {
 
 
 def controlled_by(name: str) -> str:
-    """What to set instead of the output ``name`` ("" when nothing is known)."""
+    """What to set instead of the output ``name`` ("" when nothing is known).
+
+    Parameters
+    ----------
+    name : str
+        A JSBSim property name.
+
+    Returns
+    -------
+    str
+        The catalog's ``controlled_by`` for it, else the hint of its prefix, else "".
+    """
     if name in BY_NAME and BY_NAME[name].controlled_by:
         return BY_NAME[name].controlled_by
     for prefix, text in _CONTROLLED_BY_PREFIX:
@@ -440,7 +486,15 @@ _COMPONENTS = frozenset(
 @dataclass(frozen=True)
 class ModelInterface:
     """The inputs an aircraft's XML declares (``<property value=...>``: name and default)
-    and the properties its components and functions compute."""
+    and the properties its components and functions compute.
+
+    Parameters
+    ----------
+    declared_inputs : dict of str to float
+        Each declared property that no component or function computes, and its default.
+    outputs : frozenset of str
+        The properties the flight-control components and named functions write.
+    """
 
     declared_inputs: dict[str, float]
     outputs: frozenset[str]
@@ -467,7 +521,23 @@ def _xml_files(aircraft_xml: Path) -> list[Path]:
 
 @cache
 def model_interface(aircraft_xml: Path) -> ModelInterface:
-    """Parse the aircraft's XML (and its systems) once per path for its inputs and outputs."""
+    """Parse the aircraft's XML (and its systems) once per path for its inputs and outputs.
+
+    Parameters
+    ----------
+    aircraft_xml : Path
+        The aircraft file (``aircraft/NAME/NAME.xml``); results are cached by path.
+
+    Returns
+    -------
+    ModelInterface
+        The declared inputs and the computed outputs.
+
+    Raises
+    ------
+    FileNotFoundError
+        It names a system file JSBSim would not find.
+    """
     declared: dict[str, float] = {}
     outputs: set[str] = set()
     for path in _xml_files(Path(aircraft_xml)):

@@ -50,22 +50,54 @@ def run_script(
     envelope, :mod:`pyicing.jsbsim.envelope`; 0 from the first sample outside it to the end of
     the run, even where a later sample is within the limits again).
 
-    ``script`` is a path as given, or below the JSBSim root (``root``: pyicing's own unless
-    given, e.g. a copy with a new aircraft file or script). The script is linted first
-    (:func:`pyicing.jsbsim.lint.lint_script`; ``lint=False`` skips it) and any problem raises
-    ``ValueError``. ``properties`` are set after loading, before the initial condition,
-    each through the model's one write check (an input of the model or a variable the
-    script declares, finite and within its bounds). ``end_time_sec`` stops early;
-    ``each_step(fdm)`` runs before every step.
-
     JSBSim writes into a fresh temporary directory this call made, so the data read back
-    are this run's; with ``out_dir``, the CSV (provenance in ``#`` comment lines, then the
-    data) is then moved into ``out_dir`` atomically. ``attrs["provenance"]`` and
-    ``attrs["envelope"]`` describe the run.
+    are this run's.
 
-    Raises :class:`DivergenceError` if the output holds NaN or infinite values; a run that
-    left the envelope is flagged (a warning, ``attrs["envelope"]``), or raises
-    :class:`EnvelopeError` with ``strict=True``.
+    Parameters
+    ----------
+    script : str or Path
+        The JSBSim script: a path as given, or below the JSBSim root.
+    out_dir : Path, optional
+        Where the CSV (provenance in ``#`` comment lines, then the data) is moved,
+        atomically, once the run is complete; checked before the run. Default: no file.
+    properties : dict of str to float, optional
+        Values set after loading, before the initial condition, each through the
+        model's one write check (an input of the model or a variable the script
+        declares, finite and within its bounds).
+    end_time_sec : float, optional
+        Stop at this simulation time, seconds (> 0); default: where the script ends.
+    each_step : callable, optional
+        ``each_step(fdm)`` is called with the ``jsbsim.FGFDMExec`` before every step.
+    strict : bool, optional
+        Raise :class:`EnvelopeError` for a run that left the envelope, instead of a
+        warning; default False.
+    lint : bool, optional
+        Lint the script first (:func:`pyicing.jsbsim.lint.lint_script`); default True.
+    root : Path, optional
+        The JSBSim root (pyicing's own unless given, e.g. a copy with a new aircraft
+        file or script).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The script's first output, ``Time`` renamed ``time_sec``, plus ``in_envelope``;
+        ``attrs["provenance"]`` and ``attrs["envelope"]`` describe the run, and
+        ``attrs["output_path"]`` names the CSV written to ``out_dir``.
+
+    Raises
+    ------
+    ValueError
+        The script has a lint problem, cannot be loaded or writes no output.
+    UnknownPropertyError
+        A name of ``properties`` is no property of the model or the script.
+    DivergenceError
+        The output holds NaN or infinite values.
+    EnvelopeError
+        With ``strict=True``, the run left the envelope (otherwise an
+        :class:`EnvelopeWarning`, and ``attrs["envelope"]``).
+    OutputError
+        JSBSim's output is missing or not this run's complete one, or the CSV
+        cannot be written.
     """
     root = Path(root).absolute() if root is not None else jsbsim_root()
     path = resolve_script(script, root).absolute()
