@@ -4,12 +4,15 @@
 Scope: each name of ``pyicing._EXPORTS`` that is a function or a class (``CASES``, a
 dict, has no signature), and every public function and class of the modules in
 ``MODULES`` (``pyicing.flight.trim``, ``.icing``, ``.inputs``, ``.linearize``,
-``.modal``, ``.simulate``, ``.script_files``, ``pyicing.jsbsim.model``,
-``pyicing.paper.conditions`` and ``.cases``): a name not starting with ``_``, defined in
-the module itself (not imported into it). For a function, its signature; for a class,
+``.modal``, ``.simulate``, ``.script_files``, ``pyicing.jsbsim.model``, ``.runs``,
+``.envelope``, ``.columns``, ``.properties``, ``pyicing.paper.conditions``, ``.cases``,
+``pyicing.core.checks``, ``.units``, ``.paths``, ``.outputs``, ``.provenance`` and
+``.errors``): a name not starting with ``_``, defined in the module itself (not imported
+into it). For a function, its signature; for a class,
 its constructor and each public method defined on it (a name not starting with ``_``;
-properties are attributes, read with no argument, and are not checked). Each object is
-also to have a one-line summary.
+properties are attributes, read with no argument, and are not checked). An exception
+class that defines no ``__init__`` takes Python's own (the message): its parameters are
+not checked. Each object is also to have a one-line summary.
 
 The convention is numpydoc's: a class's constructor is documented in the class
 docstring, so its ``Parameters`` section names the constructor's parameters, and for a
@@ -75,7 +78,14 @@ def problems(obj: Callable, *, constructor: bool = False, docstring: str | None 
             doc = NumpyDocString(text)
         except Exception as exc:
             return [f"docstring not numpydoc: {exc}"]
-    signature = inspect.signature(obj)
+    try:
+        signature = inspect.signature(obj)
+    except ValueError:
+        # A class whose constructor is a builtin's (an exception defining no __init__):
+        # its parameters are Python's (the message), not pyicing's to document.
+        if constructor:
+            return []
+        raise
     wanted = [
         ("*" if p.kind is p.VAR_POSITIONAL else "**" if p.kind is p.VAR_KEYWORD else "") + name
         for name, p in signature.parameters.items()
@@ -126,6 +136,16 @@ MODULES = (
     "pyicing.jsbsim.model",
     "pyicing.paper.conditions",
     "pyicing.paper.cases",
+    "pyicing.jsbsim.runs",
+    "pyicing.jsbsim.envelope",
+    "pyicing.jsbsim.columns",
+    "pyicing.jsbsim.properties",
+    "pyicing.core.checks",
+    "pyicing.core.units",
+    "pyicing.core.paths",
+    "pyicing.core.outputs",
+    "pyicing.core.provenance",
+    "pyicing.core.errors",
 )
 
 
