@@ -207,3 +207,21 @@ def test_a_trim_request_runs_down_the_layers_and_never_back_up(capsys):
         if a in position and b in position and (position[b][0], -position[b][1]) < (position[a][0], -position[a][1])
     )
     assert not upward, "calls that climb back up the diagram:\n" + "\n".join(upward)
+
+
+def test_every_module_over_450_lines_is_named_with_its_reason():
+    """Issue 21: no file of the package over 450 lines unless docs/architecture.md names it
+    (as `room/module.py` followed by its line count and the reason it is one idea)."""
+    text = (REPO / "docs" / "architecture.md").read_text(encoding="utf-8")
+    long = {
+        path.relative_to(PACKAGE).as_posix(): len(path.read_text(encoding="utf-8").splitlines())
+        for path in PACKAGE.rglob("*.py")
+    }
+    unnamed = sorted(
+        f"{rel} ({n} lines)"
+        for rel, n in long.items()
+        if n > 450 and not re.search(rf"`{re.escape(rel)}` \({n}( lines)?\):", text)
+    )
+    assert not unnamed, "over 450 lines and not named, with its line count, in docs/architecture.md:\n" + "\n".join(
+        unnamed
+    )
