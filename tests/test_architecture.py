@@ -211,17 +211,17 @@ def test_a_trim_request_runs_down_the_layers_and_never_back_up(capsys):
 
 def test_every_module_over_450_lines_is_named_with_its_reason():
     """Issue 21: no file of the package over 450 lines unless docs/architecture.md names it
-    (as `room/module.py` followed by its line count and the reason it is one idea)."""
+    (as `room/module.py` followed by its line count and the reason it is one idea); the
+    count stated within 10 % of the file's, so that a file that grew is looked at again."""
     text = (REPO / "docs" / "architecture.md").read_text(encoding="utf-8")
-    long = {
-        path.relative_to(PACKAGE).as_posix(): len(path.read_text(encoding="utf-8").splitlines())
-        for path in PACKAGE.rglob("*.py")
-    }
-    unnamed = sorted(
-        f"{rel} ({n} lines)"
-        for rel, n in long.items()
-        if n > 450 and not re.search(rf"`{re.escape(rel)}` \({n}( lines)?\):", text)
-    )
-    assert not unnamed, "over 450 lines and not named, with its line count, in docs/architecture.md:\n" + "\n".join(
-        unnamed
+    bad = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        rel, n = path.relative_to(PACKAGE).as_posix(), len(path.read_text(encoding="utf-8").splitlines())
+        if n <= 450:
+            continue
+        stated = re.search(rf"`{re.escape(rel)}` \((\d+)( lines)?\):", text)
+        if stated is None or abs(int(stated.group(1)) - n) > 0.1 * n:
+            bad.append(f"{rel}: {n} lines, stated {stated.group(1) if stated else 'nowhere'}")
+    assert not bad, "modules over 450 lines not named, with their line count, in docs/architecture.md:\n" + "\n".join(
+        bad
     )

@@ -143,3 +143,10 @@ def test_a_recorded_condition_reads_back_as_the_request_it_was():
         TrimRequest.from_fields({**asdict(request), "altitude_m": 4572.0})
     with pytest.raises(ValueError, match="mapping of a TrimRequest's fields"):
         TrimRequest.from_fields([("altitude_ft", 15000.0)])
+
+
+def test_a_requests_fields_given_loose_are_refused_saying_how_to_ask(model):
+    """The form before requests were one type, trim(model, altitude_ft=...), is one clear
+    error naming the fields and the way to ask, before anything is written to the model."""
+    with pytest.raises(TypeError, match=r"not its fields \(airspeed_kts, altitude_ft\): trim\(model, TrimRequest"):
+        trim(model, conditions.condition("FC1"), altitude_ft=15000.0, airspeed_kts=113.0)

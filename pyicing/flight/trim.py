@@ -469,7 +469,7 @@ def max_trimmed_lift_coefficient(
     return best
 
 
-def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400) -> TrimResult:
+def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400, **fields: object) -> TrimResult:
     """Trim wings-level as ``request`` asks: at its flight-path angle or rate of climb
     (power lever solved for), or at its power lever (flight-path angle solved for). The
     paper's conditions are :func:`pyicing.paper.conditions.condition`; any other is a
@@ -492,6 +492,9 @@ def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400) -
         What to trim at (positional only).
     max_evaluations : int, optional
         Most residual evaluations the solver may make (keyword only, default 400).
+    **fields : object
+        Refused: a request's fields given loose (``trim(model, altitude_ft=...)``, the
+        form before requests were one type) raise a TypeError saying how to ask.
 
     Returns
     -------
@@ -503,6 +506,8 @@ def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400) -
 
     Raises
     ------
+    TypeError
+        A request's fields given as keywords (``**fields``).
     ValueError
         ``request`` is not a :class:`TrimRequest`, its altitude is less than
         :data:`MIN_HEIGHT_ABOVE_TERRAIN_FT` (10 ft) above the model's terrain, or its
@@ -514,6 +519,11 @@ def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400) -
         :data:`TOLERANCE` (the message names the condition, the residuals, the unknowns
         at their limits and a stalled surface).
     """
+    if fields:
+        raise TypeError(
+            f"trim takes one TrimRequest, not its fields ({', '.join(sorted(fields))}): "
+            "trim(model, TrimRequest(...)), or trim(model, pyicing.paper.conditions.condition(name)) for the paper's"
+        )
     if not isinstance(request, TrimRequest):
         raise ValueError(
             "request must be a TrimRequest (pyicing.paper.conditions.condition(name) gives the paper's), "
