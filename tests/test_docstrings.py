@@ -137,6 +137,7 @@ MODULES = (
     "pyicing.paper.conditions",
     "pyicing.paper.cases",
     "pyicing.jsbsim.runs",
+    "pyicing.jsbsim.recording",
     "pyicing.jsbsim.envelope",
     "pyicing.jsbsim.columns",
     "pyicing.jsbsim.properties",

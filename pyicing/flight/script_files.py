@@ -4,7 +4,7 @@ properties that hold a trim, and a script flying it with the pilot, its input an
 from __future__ import annotations
 
 import tempfile
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
@@ -12,6 +12,7 @@ import pandas as pd
 
 from ..jsbsim import properties as P
 from ..jsbsim.columns import COLUMNS, DT_S, OUTPUT_RATE_HZ
+from ..jsbsim.recording import Recorder
 from ..jsbsim.runs import run_script
 from .icing import Icing
 from .inputs import SHAPES, PilotInput
@@ -305,11 +306,12 @@ def fly_trim(
     fuel_burn: bool = True,
     properties: Mapping[str, float] | None = None,
     each_step: Callable | None = None,
+    recorders: Sequence[Recorder] = (),
     strict: bool = False,
 ) -> pd.DataFrame:
     """Fly trim point ``t`` from a reset file and a script written for it in a temporary
     folder (:func:`reset_file_text`, :func:`flight_script_text`), through
-    :func:`pyicing.jsbsim.runs.run_script` (``properties``, ``each_step``, ``strict`` as there):
+    :func:`pyicing.jsbsim.runs.run_script` (``properties``, ``each_step``, ``recorders``, ``strict`` as there):
     the one way a trim is flown, for ``caller`` (``simulate``, ``identify``: it names the
     files and says who wrote them). The rest is :func:`flight_script_text`'s.
 
@@ -338,6 +340,8 @@ def fly_trim(
         the initial condition (default None).
     each_step : callable or None, optional
         Called with the ``FGFDMExec`` before every step (default None).
+    recorders : sequence of Recorder, optional
+        More recorders sampled through the run (default none).
     strict : bool, optional
         Raise on leaving the model's envelope rather than warn (default False).
 
@@ -377,5 +381,9 @@ def fly_trim(
         )
         script.write_text(text, encoding="utf-8")
         return run_script(
-            script, properties=dict(properties) if properties else None, each_step=each_step, strict=strict
+            script,
+            properties=dict(properties) if properties else None,
+            each_step=each_step,
+            recorders=recorders,
+            strict=strict,
         )

@@ -7,9 +7,10 @@ from inside the run, at the rate asked: it flies the trim exactly as
 :func:`pyicing.flight.simulate.simulate` does (the script and reset file written from the trim by
 :func:`pyicing.flight.script_files.flight_script_text` and :func:`~pyicing.flight.script_files.reset_file_text`,
 run by :func:`pyicing.jsbsim.runs.run_script`: linted, every write through the model's one write
-check, the envelope sampled, the output checked), and reads the properties in the
-``each_step`` hook that run_script calls before every step, the elevator history being
-replayed by the same hook as :meth:`pyicing.flight.inputs.ElevatorTable.each_step` does it.
+check, the envelope sampled, the output checked), with one more
+:class:`~pyicing.jsbsim.recording.Recorder` (:func:`recorder`) sampled by the run's one flight
+loop before every step it is due, the elevator history replayed by
+:meth:`pyicing.flight.inputs.ElevatorTable.each_step`.
 Python computes no force.
 
 The specific forces (what an accelerometer at the CG senses) are JSBSim's total
@@ -26,7 +27,6 @@ import math
 from collections.abc import Mapping
 from types import MappingProxyType
 
-import jsbsim
 import numpy as np
 import pandas as pd
 
@@ -38,6 +38,7 @@ from ..flight.script_files import fly_trim
 from ..flight.trim import TrimResult
 from ..jsbsim import properties as P
 from ..jsbsim.columns import DT_S, TIME_INDEX
+from ..jsbsim.recording import Recorder
 
 SIM_RATE_HZ = round(1.0 / DT_S)  # 120 Hz: the rate every recording rate divides
 
@@ -90,27 +91,30 @@ def check_rate(rate_hz: float) -> int:
     return round(every)
 
 
-def _recorder(every: int, rows: list, wind_history=None):
-    names = [prop for _, prop in SENSED if prop is not None] + [prop for _, prop in TRUTH]
-    counter = [0]
+def recorder(every: int) -> Recorder:
+    """What an identification flight records: ``time_sec``, :data:`SENSED` then :data:`TRUTH`,
+    before every ``every``-th step from t = 0 (a data system's grid: no extra sample at the end).
 
-    def record(fdm: jsbsim.FGFDMExec) -> None:
-        if counter[0] % every == 0:
-            weight = fdm[WEIGHT]
-            values = {prop: fdm[prop] for prop in names}
-            row = [fdm.get_sim_time()]
-            for caption, prop in SENSED:
-                if caption == "nx_g":
-                    row.append(fdm[FORCE_X] / weight)
-                elif caption == "nz_g":
-                    row.append(-fdm[FORCE_Z] / weight)
-                else:
-                    row.append(values[prop])
-            row.extend(values[prop] for _, prop in TRUTH)
-            rows.append(row)
-        counter[0] += 1
+    Parameters
+    ----------
+    every : int
+        JSBSim steps between two samples (:func:`check_rate`).
 
-    return record
+    Returns
+    -------
+    Recorder
+        For :func:`pyicing.jsbsim.runs.run_script`'s ``recorders``.
+    """
+    columns: dict = {TIME_INDEX: lambda fdm: fdm.get_sim_time()}
+    for caption, prop in SENSED:
+        if caption == "nx_g":
+            columns[caption] = lambda fdm: fdm[FORCE_X] / fdm[WEIGHT]
+        elif caption == "nz_g":
+            columns[caption] = lambda fdm: -fdm[FORCE_Z] / fdm[WEIGHT]
+        else:
+            columns[caption] = prop
+    columns.update(TRUTH)
+    return Recorder(columns, every=every, final=False)
 
 
 def fly(
@@ -152,15 +156,7 @@ def fly(
         raise ValueError(f"start must be a TrimResult of pyicing.flight.trim.trim (with its request), got {start!r}")
     finite("duration_sec", duration_sec, positive=True)
     flown_icing = icing if icing is not None else (start.icing if start.icing is not None else Icing())
-    rows: list[list[float]] = []
-    record = _recorder(every, rows)
-    replay = elevator.each_step() if elevator is not None else None
-
-    def each_step(fdm: jsbsim.FGFDMExec) -> None:
-        record(fdm)
-        if replay is not None:
-            replay(fdm)
-
+    sensed = recorder(every)
     extra = {P.REPLAY_ELEVATOR.name: elevator.pilot_elevator_deg[0]} if elevator is not None else None
     data = fly_trim(
         start,
@@ -170,10 +166,10 @@ def fly(
         duration_sec=float(duration_sec),
         extra=extra,
         properties={**INTEGRATORS, **(properties or {})},
-        each_step=each_step,
+        each_step=elevator.each_step() if elevator is not None else None,
+        recorders=[sensed],
     )
-    columns = [TIME_INDEX, *SENSED_COLUMNS, *(c for c, _ in TRUTH)]
-    frame = pd.DataFrame(np.asarray(rows, dtype=float), columns=columns).set_index(TIME_INDEX)
+    frame = sensed.frame().set_index(TIME_INDEX)
     frame.index = np.round(frame.index.to_numpy() * SIM_RATE_HZ) / SIM_RATE_HZ  # exact multiples of 1/120 s
     frame.index.name = TIME_INDEX
     frame.attrs = {

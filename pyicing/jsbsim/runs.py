@@ -2,7 +2,8 @@
 
 :func:`run_script` lints the script against the model, checks every override through the
 model's one write check, has JSBSim write into a fresh temporary folder, checks the output
-is this run's and complete, samples the model's envelope, and only then moves the CSV,
+is this run's and complete, samples the model's envelope (flown by :func:`pyicing.jsbsim.recording.fly_steps`, the one
+flight loop), and only then moves the CSV,
 with its provenance, into place (docs/errors.md).
 """
 
@@ -11,7 +12,7 @@ from __future__ import annotations
 import tempfile
 import warnings
 import xml.etree.ElementTree as ElementTree
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import jsbsim
@@ -25,6 +26,7 @@ from ..core.paths import jsbsim_root, resolve_script
 from ..core.provenance import file_sha256, provenance
 from .envelope import SAMPLE_EVERY_STEPS, EnvelopeMonitor
 from .model import check_write
+from .recording import Recorder, fly_steps
 
 
 def _script_variables(script: Path) -> frozenset[str]:
@@ -41,6 +43,7 @@ def run_script(
     properties: dict[str, float] | None = None,
     end_time_sec: float | None = None,
     each_step: Callable[[jsbsim.FGFDMExec], None] | None = None,
+    recorders: Sequence[Recorder] = (),
     strict: bool = False,
     lint: bool = True,
     root: Path | None = None,
@@ -68,6 +71,9 @@ def run_script(
         Stop at this simulation time, seconds (> 0); default: where the script ends.
     each_step : callable, optional
         ``each_step(fdm)`` is called with the ``jsbsim.FGFDMExec`` before every step.
+    recorders : sequence of Recorder, optional
+        More :class:`~pyicing.jsbsim.recording.Recorder` s sampled through the run, before
+        ``each_step`` (what the output's columns and rate lack); their rows are theirs to read.
     strict : bool, optional
         Raise :class:`EnvelopeError` for a run that left the envelope, instead of a
         warning; default False.
@@ -131,23 +137,13 @@ def run_script(
             raise ValueError(f"the script {script} writes no output")
         fdm.run_ic()
         monitor = EnvelopeMonitor(fdm)
-        sample_times: list[float] = []
-        flags: list[int] = []
-        step = 0
-        while True:
-            if step % SAMPLE_EVERY_STEPS == 0:
-                sample_times.append(fdm.get_sim_time())
-                flags.append(int(monitor.update()))
-            step += 1
-            if each_step is not None:
-                each_step(fdm)
-            if not fdm.run():
-                break
-            if end_time_sec is not None and fdm.get_sim_time() >= end_time_sec - 1e-9:
-                break
-        last_time = fdm.get_sim_time()
-        sample_times.append(last_time)
-        flags.append(int(monitor.update()))
+        envelope = Recorder(
+            {"time_sec": lambda f: f.get_sim_time(), "in_envelope": lambda _f: monitor.update()},
+            every=SAMPLE_EVERY_STEPS,
+        )
+        last_time = fly_steps(fdm, [envelope, *recorders], end_time_sec=end_time_sec, each_step=each_step).time_sec
+        samples = envelope.array()
+        sample_times, flags = samples[:, 0], samples[:, 1].astype(int)
         del fdm  # flushes and closes the CSV
         written = Path(tmp) / output
         if not written.is_file():
@@ -161,8 +157,8 @@ def run_script(
     # Each row takes the flag of the latest envelope sample at or before it. The monitor's
     # flag never comes back once it fell (a departure stays departed), so neither does the
     # column: 0 from the first sample outside the envelope to the last row.
-    at = np.searchsorted(np.asarray(sample_times), data["time_sec"].to_numpy() + 1e-9, side="right") - 1
-    data["in_envelope"] = np.asarray(flags)[np.clip(at, 0, None)]
+    at = np.searchsorted(sample_times, data["time_sec"].to_numpy() + 1e-9, side="right") - 1
+    data["in_envelope"] = flags[np.clip(at, 0, None)]
     values = data.to_numpy(dtype=float)
     bad = ~np.isfinite(values).all(axis=1)
     if bad.any():

@@ -41,6 +41,7 @@ from ..flight.trim import trim
 from ..jsbsim import properties as P
 from ..jsbsim.envelope import LIMITS
 from ..jsbsim.model import C208B
+from ..jsbsim.recording import Recorder, fly_steps
 from ..paper import conditions
 
 # --- the conditions ------------------------------------------------------------------------
@@ -80,13 +81,10 @@ COLUMNS: dict[str, tuple[str, float]] = {
 }
 
 
-def _row(model: C208B) -> list[float]:
-    return [model.get(name) * factor for name, factor in COLUMNS.values()]
-
-
 def fly(model: C208B, lead_s: float, duration_s: float, move: Callable[[C208B], None]) -> pd.DataFrame:
     """Fly ``model`` from its current state: ``lead_s`` seconds as it is, then ``move(model)``
-    (the lever movement), then ``duration_s`` seconds.
+    (the lever movement), then ``duration_s`` seconds, through the one flight loop
+    (:func:`pyicing.jsbsim.recording.fly_steps`).
 
     Parameters
     ----------
@@ -109,20 +107,29 @@ def fly(model: C208B, lead_s: float, duration_s: float, move: Callable[[C208B], 
     dt = model.fdm.get_delta_t()
     steps_lead = round(lead_s / dt)
     steps_after = round(duration_s / dt)
-    start = model.get(P.SIM_TIME)
-    times, rows = [start], [_row(model)]
-    for step in range(steps_lead + steps_after):
-        if step == steps_lead:
+    for name, _ in COLUMNS.values():
+        model.get(name)  # checked names (an unknown one is refused before the flight)
+    frames = Recorder(
+        {
+            "time_sec": lambda fdm: fdm.get_sim_time(),
+            **{caption: (lambda fdm, n=name, f=factor: fdm[n] * f) for caption, (name, factor) in COLUMNS.items()},
+        }
+    )
+    moved_at: list[float] = []
+    steps_flown = [0]
+
+    def move_on_time(_fdm) -> None:
+        if steps_flown[0] == steps_lead:
             move(model)
-            moved_at = model.get(P.SIM_TIME)
-        model.run()
-        times.append(model.get(P.SIM_TIME))
-        rows.append(_row(model))
-    if steps_after == 0:
+            moved_at.append(model.get(P.SIM_TIME))
+        steps_flown[0] += 1
+
+    fly_steps(model.fdm, [frames], steps=steps_lead + steps_after, each_step=move_on_time)
+    if not moved_at:  # no step after the movement: it is the last thing done
         move(model)
-        moved_at = model.get(P.SIM_TIME)
-    frame = pd.DataFrame(rows, columns=list(COLUMNS))
-    frame.insert(0, "time_sec", np.asarray(times) - moved_at)
+        moved_at.append(model.get(P.SIM_TIME))
+    frame = frames.frame()
+    frame["time_sec"] -= moved_at[0]
     return frame
 
 

@@ -6,14 +6,13 @@ from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 
-import numpy as np
-
 from ..core.errors import TrimError
 from ..flight.icing import Icing
 from ..flight.trim import TrimRequest, TrimResult, trim
 from ..jsbsim import properties as P
 from ..jsbsim.envelope import SAMPLE_EVERY_STEPS, EnvelopeMonitor
 from ..jsbsim.model import C208B
+from ..jsbsim.recording import Recorder, fly_steps
 from ..paper import conditions
 
 SAMPLE_EVERY = SAMPLE_EVERY_STEPS  # recorded and checked at 10 Hz (pyicing.jsbsim.envelope)
@@ -38,21 +37,34 @@ def trimmed(icing: Icing, airspeed_kcas: float, throttle: float, root: Path | No
 
 def record(model: C208B, props: Sequence, duration_sec: float, every: int = SAMPLE_EVERY):
     """Fly ``duration_sec``, sampling ``props`` and checking the envelope every ``every``
-    steps (and at the end); returns the samples and the :class:`EnvelopeMonitor`."""
+    steps and at the end, through the one flight loop
+    (:func:`pyicing.jsbsim.recording.fly_steps`).
+
+    Parameters
+    ----------
+    model : C208B
+        A model at its trim.
+    props : sequence of str or Prop
+        The properties sampled, each a property of the model.
+    duration_sec : float
+        Seconds flown (rounded to whole JSBSim steps).
+    every : int, optional
+        Steps between two samples (default :data:`SAMPLE_EVERY`, 10 Hz).
+
+    Returns
+    -------
+    samples : numpy.ndarray
+        One row per sample, one column per property of ``props``.
+    monitor : EnvelopeMonitor
+        The envelope, updated at every sample.
+    """
     for prop in props:
-        model.get(prop)  # checked names, then read from their nodes
-    pm = model.fdm.get_property_manager()
-    nodes = [pm.get_node(str(prop)) for prop in props]
+        model.get(prop)  # checked names (an unknown one is refused before the flight)
     monitor = EnvelopeMonitor(model.fdm)
-    rows = []
-    steps = round(duration_sec / model.fdm.get_delta_t())
-    for k in range(steps + 1):
-        if k % every == 0 or k == steps:
-            monitor.update()
-            rows.append([node.get_double_value() for node in nodes])
-        if k < steps and not model.fdm.run():
-            break
-    return np.array(rows), monitor
+    columns = {"in_envelope": lambda _fdm: monitor.update(), **{f"column {i}": prop for i, prop in enumerate(props)}}
+    samples = Recorder(columns, every=every)
+    fly_steps(model.fdm, [samples], steps=round(duration_sec / model.fdm.get_delta_t()))
+    return samples.array()[:, 1:], monitor
 
 
 def fly_climb(icing: Icing, airspeed_kcas: float, throttle: float, duration_sec: float, root: Path | None):
