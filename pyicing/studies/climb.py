@@ -46,7 +46,19 @@ DEFAULT_DURATION_SEC = 700.0
 
 @dataclass(frozen=True)
 class ClimbPoint:
-    """One point of a map: severities, and the climb's calibrated airspeed (Table 3's by default)."""
+    """One point of a map: severities, and the climb's calibrated airspeed (Table 3's by default).
+
+    Each value is checked when the point is made (``ValueError``).
+
+    Parameters
+    ----------
+    wing : float
+        Wing ice severity, 0 (clean) to 1 (the paper's fully iced wing).
+    tail : float
+        Horizontal-tail ice severity, 0 (clean) to 1.
+    airspeed_kcas : float, optional
+        The climb's calibrated airspeed, knots (> 0); by default the Table 3 climb's.
+    """
 
     wing: float
     tail: float
@@ -69,7 +81,22 @@ def _steps(name: str, value) -> int:
 
 
 def grid(wing_steps: int, tail_steps: int) -> list[ClimbPoint]:
-    """An even grid over [0, 1] x [0, 1] (a single step: 0), tail fastest."""
+    """An even grid over [0, 1] x [0, 1] (a single step: 0), tail fastest.
+
+    Parameters
+    ----------
+    wing_steps : int
+        Wing severities, evenly from 0 to 1 (1: the clean wing alone); a whole number >= 1,
+        else ``ValueError``.
+    tail_steps : int
+        Tail severities, likewise.
+
+    Returns
+    -------
+    list of ClimbPoint
+        ``wing_steps * tail_steps`` points at the default airspeed, the tail severity
+        varying fastest.
+    """
     wing_steps, tail_steps = _steps("wing steps", wing_steps), _steps("tail steps", tail_steps)
     ws = np.linspace(0.0, 1.0, wing_steps) if wing_steps > 1 else np.array([0.0])
     ts = np.linspace(0.0, 1.0, tail_steps) if tail_steps > 1 else np.array([0.0])
@@ -77,18 +104,68 @@ def grid(wing_steps: int, tail_steps: int) -> list[ClimbPoint]:
 
 
 def parameters(duration_sec: float) -> dict:
+    """The climb map's study-wide parameters, checked.
+
+    Parameters
+    ----------
+    duration_sec : float
+        The climb flown per point, seconds (finite, > 0; else ``ValueError``).
+
+    Returns
+    -------
+    dict
+        ``{"duration_sec": duration_sec}`` as a float: the parameters that key the store.
+    """
     return {"duration_sec": finite("duration_sec", duration_sec, positive=True)}
 
 
 def prepare(points, params: dict, root: Path | None) -> dict:
-    """The clean reference per airspeed, once in the parent (instead of once per worker)."""
+    """The clean reference per airspeed, once in the parent (instead of once per worker).
+
+    Parameters
+    ----------
+    points : sequence of ClimbPoint
+        The points still to compute; their airspeeds are the ones referenced.
+    params : dict
+        The study's parameters (:func:`parameters`): the clean climb is flown ``duration_sec``.
+    root : Path or None
+        The JSBSim root of the model (None: pyicing's).
+
+    Returns
+    -------
+    dict
+        The ``context`` of :func:`climb_point`: ``"root"`` (``root`` as a string, or None)
+        and ``"references"``, per airspeed (knots) the clean trim and the clean climb's final
+        altitude (ft), or the message of a trim that failed
+        (:func:`pyicing.studies.flight.references`).
+    """
     refs = flight.references([p.airspeed_kcas for p in points], params["duration_sec"], root)
     return {"root": None if root is None else str(root), "references": refs}
 
 
 def climb_point(point: ClimbPoint, params: dict, context: dict | None = None) -> dict:
-    """Fly one point; never raises for a physical failure, records it as a status. A bad
-    ``params`` is refused (``ValueError``) before the flight, by the study's own check."""
+    """Fly one point; never raises for a physical failure, records it as a status.
+
+    A bad ``params`` is refused (``ValueError``) before the flight, by the study's own check.
+
+    Parameters
+    ----------
+    point : ClimbPoint
+        The severities and airspeed to fly.
+    params : dict
+        The study's parameters, the keyword arguments of :func:`parameters`.
+    context : dict, optional
+        What :func:`prepare` returned; without it (or without this airspeed's reference)
+        the clean reference is computed here, with pyicing's model.
+
+    Returns
+    -------
+    dict
+        The result row, one value per column of :data:`COLUMNS`: the envelope status and
+        message; and unless the point ``failed`` (a trim that failed or a bad value,
+        message kept), ``departed`` or ``diverged``, the climb's figures against the
+        clean reference (NaN where not computed).
+    """
     duration_sec = parameters(**params)["duration_sec"]
     context = context or {"root": None, "references": {}}
     root = context["root"]
@@ -137,5 +214,24 @@ CLIMB_MAP = Study("climb-map", COLUMNS, "sweep.csv", climb_point, prepare)
 
 
 def run_climb_map(points, out_dir: Path, duration_sec: float = DEFAULT_DURATION_SEC, **options) -> StudyRun:
-    """Run (or resume) a severity map; ``options`` as :func:`~pyicing.studies.runner.run_study`."""
+    """Run (or resume) a severity map; ``options`` as :func:`~pyicing.studies.runner.run_study`.
+
+    Parameters
+    ----------
+    points : sequence of ClimbPoint
+        The points of the map (e.g. :func:`grid`).
+    out_dir : Path
+        The store's directory; the table is written there as ``sweep.csv``.
+    duration_sec : float, optional
+        The climb flown per point, seconds (> 0).
+    **options
+        ``workers``, ``scheduler``, ``root``, ``fresh``, ``progress``, ``max_new_points`` of
+        :func:`~pyicing.studies.runner.run_study`.
+
+    Returns
+    -------
+    StudyRun
+        The table (one row per point of ``points`` finished, in their order), the keys of the
+        points this run computed and the damaged files set aside.
+    """
     return run_study(CLIMB_MAP, points, parameters(duration_sec), out_dir, **options)

@@ -26,9 +26,20 @@ _STORE_HELP = (
 
 
 def add_figure_options(parser: argparse.ArgumentParser, dpi: int = DEFAULT_DPI) -> None:
-    """``--format`` and ``--dpi`` of a command that writes figures (``args.figure_format``,
-    ``args.dpi``, by default ``dpi``); shared by the studies, ``pyicing identify-study`` and
-    ``pyicing reproduce``, so that each refuses a bad value when parsed, before any work."""
+    """``--format`` and ``--dpi`` of a command that writes figures.
+
+    They land in ``args.figure_format`` and ``args.dpi``; shared by the studies, ``pyicing
+    identify-study`` and ``pyicing reproduce``, so that each refuses a bad value when
+    parsed, before any work.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser; the options are added in a ``figures`` group.
+    dpi : int, optional
+        The default of ``--dpi``, dots per inch (the help says "print quality" when it is
+        pyicing's default).
+    """
     group = parser.add_argument_group("figures")
     group.add_argument(
         "--format",
@@ -59,7 +70,13 @@ def _common(parser: argparse.ArgumentParser, out: str) -> None:
 
 
 def register(subparsers) -> None:
-    """Add ``sweep`` and ``overshoot`` to the ``pyicing`` command's subparsers."""
+    """Add ``sweep`` and ``overshoot`` to the ``pyicing`` command's subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``add_subparsers`` of the ``pyicing`` parser returned.
+    """
     sw = subparsers.add_parser("sweep", help="map the case-1 climb over wing x tail severity (parallel, resumable)")
     sw.add_argument("--wing-steps", type=int, metavar="N", default=11, help="wing severities, evenly over [0, 1]")
     sw.add_argument("--tail-steps", type=int, metavar="N", default=11, help="tail severities, evenly over [0, 1]")
@@ -152,6 +169,19 @@ def _run(runner, points, args, parameter) -> object | None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
+    """``pyicing sweep``: run (or resume) the climb severity map, write its maps, list the points not ok.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``sweep`` options (``wing_steps``, ``tail_steps``, ``duration_sec``,
+        ``out``, ``fresh``, ``workers``, ``scheduler``, ``figure_format``, ``dpi``).
+
+    Returns
+    -------
+    int
+        The exit status: 0, or ``EXIT_INTERRUPTED`` after Ctrl-C.
+    """
     points = grid(args.wing_steps, args.tail_steps)  # checks the steps before any work
     run = _run(run_climb_map, points, args, args.duration_sec)
     if run is None:
@@ -166,6 +196,23 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_overshoot(args: argparse.Namespace) -> int:
+    """``pyicing overshoot``: run (or resume) the overcontrol envelope, write its figure and its largest safe sizes.
+
+    The largest safe overshoot per severity and duration is written to
+    ``largest-safe-overshoot.csv`` and printed.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``overshoot`` options (``sizes_deg``, ``durations_sec``, ``severities``,
+        ``surfaces``, ``run_time_sec``, ``out``, ``fresh``, ``workers``, ``scheduler``,
+        ``figure_format``, ``dpi``).
+
+    Returns
+    -------
+    int
+        The exit status: 0, or ``EXIT_INTERRUPTED`` after Ctrl-C.
+    """
     points = overshoot_grid(args.sizes_deg, args.durations_sec, args.severities, args.surfaces)
     run = _run(run_overshoot, points, args, args.run_time_sec)
     if run is None:

@@ -48,7 +48,21 @@ DEFAULT_RUN_SEC = 30.0
 
 @dataclass(frozen=True)
 class OvershootPoint:
-    """A case-3 overcontrol of ``overshoot_deg`` held ``duration_sec`` at severities ``wing``, ``tail``."""
+    """A case-3 overcontrol of ``overshoot_deg`` held ``duration_sec`` at severities ``wing``, ``tail``.
+
+    Each value is checked when the point is made (``ValueError``).
+
+    Parameters
+    ----------
+    overshoot_deg : float
+        The elevator singlet's size, degrees (nose up negative), within the pilot input's travel.
+    duration_sec : float
+        How long the singlet is held, seconds (> 0); the climb pilot takes over at its end.
+    wing : float
+        Wing ice severity, 0 (clean) to 1 (the paper's fully iced wing).
+    tail : float
+        Horizontal-tail ice severity, 0 (clean) to 1.
+    """
 
     overshoot_deg: float
     duration_sec: float
@@ -70,8 +84,26 @@ def overshoot_grid(
     sizes_deg: Sequence[float], durations_sec: Sequence[float], severities: Sequence[float], surfaces: str = "both"
 ) -> list[OvershootPoint]:
     """Overshoot size x duration x severity; ``surfaces`` 'both', 'wing' or 'tail' carry the severity.
+
     Every value is checked (finite; sizes within the pilot input's travel, durations > 0,
-    severities in [0, 1]) before any point is made."""
+    severities in [0, 1]) before any point is made.
+
+    Parameters
+    ----------
+    sizes_deg : sequence of float
+        Elevator overshoot sizes, degrees (nose up negative); at least one.
+    durations_sec : sequence of float
+        How long each overshoot is held, seconds; at least one.
+    severities : sequence of float
+        Ice severities, 0 (clean) to 1; at least one.
+    surfaces : {'both', 'wing', 'tail'}, optional
+        The surfaces that carry each severity (the other one is clean).
+
+    Returns
+    -------
+    list of OvershootPoint
+        Every size x duration for each severity in turn, sizes outermost within a severity.
+    """
     if surfaces not in SURFACES:
         raise ValueError(f"surfaces must be 'both', 'wing' or 'tail', got {surfaces!r}")
     for label, values in (("sizes", sizes_deg), ("durations", durations_sec), ("severities", severities)):
@@ -94,18 +126,68 @@ def overshoot_grid(
 
 
 def parameters(run_sec: float) -> dict:
+    """The overcontrol envelope's study-wide parameters, checked.
+
+    Parameters
+    ----------
+    run_sec : float
+        The time flown per point from the start of the overshoot, seconds (finite, > 0;
+        else ``ValueError``).
+
+    Returns
+    -------
+    dict
+        ``{"run_sec": run_sec}`` as a float: the parameters that key the store.
+    """
     return {"run_sec": finite("run_sec", run_sec, positive=True)}
 
 
 def prepare(points, params: dict, root: Path | None) -> dict:
-    """The clean trim (its power lever), once in the parent."""
+    """The clean trim (its power lever), once in the parent.
+
+    Parameters
+    ----------
+    points : sequence of OvershootPoint
+        The points still to compute (not read: every point flies the Table 3 airspeed).
+    params : dict
+        The study's parameters (not read: the clean trim alone is needed).
+    root : Path or None
+        The JSBSim root of the model (None: pyicing's).
+
+    Returns
+    -------
+    dict
+        The ``context`` of :func:`overshoot_point`: ``"root"`` (``root`` as a string, or
+        None) and ``"references"``, for the Table 3 airspeed (knots) the clean trim (and a
+        NaN altitude), or the message of a trim that failed.
+    """
     refs = flight.references([flight.table3_airspeed_kcas()], 0.0, root)
     return {"root": None if root is None else str(root), "references": refs}
 
 
 def overshoot_point(point: OvershootPoint, params: dict, context: dict | None = None) -> dict:
-    """Fly one overcontrol; never raises for a physical failure, records it as a status. A
-    bad ``params`` is refused (``ValueError``) before the flight, by the study's own check."""
+    """Fly one overcontrol; never raises for a physical failure, records it as a status.
+
+    A bad ``params`` is refused (``ValueError``) before the flight, by the study's own check.
+
+    Parameters
+    ----------
+    point : OvershootPoint
+        The overshoot and severities to fly.
+    params : dict
+        The study's parameters, the keyword arguments of :func:`parameters`.
+    context : dict, optional
+        What :func:`prepare` returned; without it the clean trim is computed here, with
+        pyicing's model.
+
+    Returns
+    -------
+    dict
+        The result row, one value per column of :data:`COLUMNS`: the envelope status and
+        message; unless the point ``failed`` (a trim that failed or a bad value) or
+        ``diverged``, the peak angle of attack and pitch attitude (deg), the least stall
+        margins (deg), and ``stalled`` (a margin went below zero); NaN where not computed.
+    """
     run_sec = parameters(**params)["run_sec"]
     context = context or {"root": None, "references": {}}
     root = context["root"]
@@ -155,7 +237,26 @@ OVERSHOOT = Study("overshoot", COLUMNS, "overshoot.csv", overshoot_point, prepar
 
 
 def run_overshoot(points, out_dir: Path, run_sec: float = DEFAULT_RUN_SEC, **options) -> StudyRun:
-    """Run (or resume) an overcontrol envelope; ``options`` as :func:`~pyicing.studies.runner.run_study`."""
+    """Run (or resume) an overcontrol envelope; ``options`` as :func:`~pyicing.studies.runner.run_study`.
+
+    Parameters
+    ----------
+    points : sequence of OvershootPoint
+        The points of the envelope (e.g. :func:`overshoot_grid`).
+    out_dir : Path
+        The store's directory; the table is written there as ``overshoot.csv``.
+    run_sec : float, optional
+        The time flown per point, seconds (> 0).
+    **options
+        ``workers``, ``scheduler``, ``root``, ``fresh``, ``progress``, ``max_new_points`` of
+        :func:`~pyicing.studies.runner.run_study`.
+
+    Returns
+    -------
+    StudyRun
+        The table (one row per point of ``points`` finished, in their order), the keys of the
+        points this run computed and the damaged files set aside.
+    """
     return run_study(OVERSHOOT, points, parameters(run_sec), out_dir, **options)
 
 
@@ -167,6 +268,19 @@ def largest_safe_overshoot(table: pd.DataFrame) -> pd.DataFrame:
     ``first_unsafe_overshoot_deg``, was not safe), ``at least`` (every size was safe: the
     edge lies beyond the grid), ``none safe`` (not even the smallest size: value NaN), or
     ``unknown`` (no point could be flown). Points that ``failed`` are left out.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        An overcontrol envelope's table (:func:`run_overshoot`): one row per point; a
+        point's severity is the larger of its wing and tail severities.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per severity and overshoot duration: ``severity``,
+        ``overshoot_duration_sec``, ``largest_safe_overshoot_deg`` (a size, positive),
+        ``bound`` and ``first_unsafe_overshoot_deg``.
     """
     table = table.assign(severity=table[["wing_severity", "tail_severity"]].max(axis=1))
     rows = []

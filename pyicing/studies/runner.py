@@ -39,6 +39,20 @@ class Study:
     pickled to workers) that never raises for a physical failure; ``prepare(points,
     parameters, root)`` runs once in the parent and returns ``context`` (e.g. the clean
     reference every point of a climb map compares with).
+
+    Parameters
+    ----------
+    kind : str
+        The study's name (e.g. ``climb-map``), recorded in the store's identity.
+    columns : tuple of Column
+        The result row's schema, checked on every read of a point file.
+    table_name : str
+        The file name of the table written in the output directory (e.g. ``sweep.csv``).
+    point_function : callable
+        ``point_function(point, parameters, context)``: one point's result row, a dict.
+    prepare : callable, optional
+        ``prepare(points, parameters, root)``: the ``context`` handed to every point (None:
+        no preparation, the context is None).
     """
 
     kind: str
@@ -54,7 +68,20 @@ class Study:
 
 @dataclass
 class StudyRun:
-    """A study's outcome: the table, the points this run computed, the damaged files set aside."""
+    """A study's outcome: the table, the points this run computed, the damaged files set aside.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        One row per finished point, in the order of the points asked for; its
+        ``attrs["provenance"]`` is the run's provenance.
+    computed : list of str
+        The keys of the points this run computed (the others were read from the store).
+    damaged : list of Path
+        Point files that could not be read back, set aside in ``points/damaged/`` and recomputed.
+    set_aside : Path, optional
+        Where an earlier store was moved by ``fresh`` (None: nothing was set aside).
+    """
 
     table: pd.DataFrame
     computed: list[str] = field(default_factory=list)
@@ -172,10 +199,14 @@ def run_study(
         What to compute.
     points : sequence
         Frozen dataclasses with a ``key``; already validated by the study's grid.
+        At least one, no key twice (``ValueError``).
     parameters : dict
         Study-wide parameters (e.g. ``duration_sec``), already validated; with the model's
         identity they key the store: a store of other parameters or another model is
         refused (:class:`~pyicing.core.errors.StoreError`) unless ``fresh``.
+    out_dir : Path
+        The store's directory (``study.json``, ``points/``); the table is written there as
+        ``study.table_name``.
     workers, scheduler : int, str or distributed.Client
         A local pool of ``workers`` processes (default every core), or a Dask scheduler.
     root : Path
@@ -186,6 +217,13 @@ def run_study(
         ``progress(done, total)`` after each point.
     max_new_points : int
         Stop after computing this many points (a batch; the store resumes).
+
+    Returns
+    -------
+    StudyRun
+        The table of every point of ``points`` finished (also written to
+        ``out_dir / study.table_name`` with the provenance), the keys this run computed,
+        the damaged files set aside and where a ``fresh`` run set the old store.
     """
     points = list(points)
     if not points:

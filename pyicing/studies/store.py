@@ -36,7 +36,15 @@ _POINT_KEYS = ("schema", "kind", "key", "point", "parameters", "identity", "resu
 
 @dataclass(frozen=True)
 class Column:
-    """A result column and the JSON type its values must have (float, str or bool)."""
+    """A result column and the JSON type its values must have (float, str or bool).
+
+    Parameters
+    ----------
+    name : str
+        The column's name, a key of every result row.
+    kind : type
+        ``float`` (any JSON number, not a bool), ``str`` or ``bool``.
+    """
 
     name: str
     kind: type
@@ -53,7 +61,23 @@ def _pid_alive(pid: int) -> bool:
 
 
 def identity(kind: str, parameters: dict, root: Path | None) -> dict:
-    """Everything besides a point's own values that changes its result."""
+    """Everything besides a point's own values that changes its result.
+
+    Parameters
+    ----------
+    kind : str
+        The study's name (``Study.kind``).
+    parameters : dict
+        The study-wide parameters; stored as their JSON round trip, keys sorted.
+    root : Path or None
+        The JSBSim root of the model whose XML is hashed (None: pyicing's).
+
+    Returns
+    -------
+    dict
+        ``kind``, ``parameters``, ``model_sha256``, ``code_sha256`` and ``pyicing_version``:
+        what a store's manifest and every point file must match.
+    """
     return {
         "kind": kind,
         "parameters": json.loads(json.dumps(parameters, sort_keys=True)),
@@ -140,9 +164,33 @@ class Store:
 
     # --- point files -----------------------------------------------------------------
     def path(self, key: str) -> Path:
+        """The point file of ``key``.
+
+        Parameters
+        ----------
+        key : str
+            A point's ``key``.
+
+        Returns
+        -------
+        Path
+            ``points/<key>.json`` under the store (it may not exist).
+        """
         return self.points / f"{key}.json"
 
     def has(self, key: str) -> bool:
+        """Whether the point file of ``key`` exists (readable or not).
+
+        Parameters
+        ----------
+        key : str
+            A point's ``key``.
+
+        Returns
+        -------
+        bool
+            True if ``points/<key>.json`` exists.
+        """
         return self.path(key).exists()
 
     def _problem(self, record, key: str, point: dict) -> str:
@@ -176,7 +224,24 @@ class Store:
 
     def read(self, key: str, point: dict) -> dict | None:
         """The result row of a finished point; ``None`` (and the file set aside in
-        ``points/damaged/``, named in :attr:`damaged`) when it cannot be read back."""
+        ``points/damaged/``, named in :attr:`damaged`) when it cannot be read back.
+
+        A readable file computed for another study (another identity) raises
+        :class:`~pyicing.core.errors.StoreError`.
+
+        Parameters
+        ----------
+        key : str
+            The point's ``key``.
+        point : dict
+            The point's values (``dataclasses.asdict`` of it), which the file must hold.
+
+        Returns
+        -------
+        dict or None
+            The result row, checked against the columns; None if the file is absent or was
+            set aside as damaged.
+        """
         path = self.path(key)
         try:
             record = json.loads(path.read_text(encoding="utf-8"))
@@ -206,6 +271,17 @@ class Store:
         (folder / f"{target.name}.why").write_text(f"{path.name}: {problem}\n", encoding="utf-8")
 
     def write(self, key: str, point: dict, result: dict) -> None:
+        """Write the point file of ``key`` (to a temporary name, then renamed: whole or absent).
+
+        Parameters
+        ----------
+        key : str
+            The point's ``key``.
+        point : dict
+            The point's values (``dataclasses.asdict`` of it).
+        result : dict
+            Its result row, JSON-serialisable.
+        """
         record = {
             "schema": SCHEMA,
             "kind": self.ident["kind"],
@@ -224,7 +300,20 @@ class Store:
         return self.points / f"{key}.claim"
 
     def claim(self, key: str) -> bool:
-        """Claim ``key`` for this process; False if a live process holds it."""
+        """Claim ``key`` for this process; False if a live process holds it.
+
+        A stale claim (its process dead on this host) is taken over.
+
+        Parameters
+        ----------
+        key : str
+            The point's ``key``.
+
+        Returns
+        -------
+        bool
+            True if this process now holds ``points/<key>.claim``.
+        """
         path = self._claim_path(key)
         for _ in range(2):
             try:
@@ -261,9 +350,27 @@ class Store:
         return pid != os.getpid() and not _pid_alive(pid)
 
     def claimed(self, key: str) -> bool:
-        """Whether a live claim is held on ``key`` (by anyone)."""
+        """Whether a live claim is held on ``key`` (by anyone).
+
+        Parameters
+        ----------
+        key : str
+            The point's ``key``.
+
+        Returns
+        -------
+        bool
+            True if ``points/<key>.claim`` exists and is not stale.
+        """
         path = self._claim_path(key)
         return path.exists() and not self._stale(path)
 
     def release(self, key: str) -> None:
+        """Remove the claim on ``key`` (nothing if there is none).
+
+        Parameters
+        ----------
+        key : str
+            The point's ``key``.
+        """
         self._claim_path(key).unlink(missing_ok=True)
