@@ -22,7 +22,18 @@ AMBIENT = 0.6  # a material's ambient colour, as a fraction of its colour
 
 
 def to_ac(point: tuple[float, float, float]) -> tuple[float, float, float]:
-    """A structural-frame point (inches; x aft, y right, z up) in AC3D's frame (metres; x aft, y up, z left)."""
+    """A structural-frame point (inches; x aft, y right, z up) in AC3D's frame (metres; x aft, y up, z left).
+
+    Parameters
+    ----------
+    point : tuple of float
+        ``(x, y, z)`` in the model's structural frame, inches.
+
+    Returns
+    -------
+    tuple of float
+        ``(x, z, -y)`` in metres.
+    """
     x, y, z = point
     return (x * METRES_PER_INCH, z * METRES_PER_INCH, -y * METRES_PER_INCH)
 

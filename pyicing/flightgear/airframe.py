@@ -34,8 +34,40 @@ SPINNER_AHEAD_OF_HUB_IN = 20.0  # spinner tip ahead of the propeller plane (esti
 
 @dataclass(frozen=True)
 class Airframe:
-    """The dimensions the 3D model is built from (inches, structural frame), read from the
-    model's XML by :func:`read_airframe`."""
+    """The dimensions the 3D model is built from (inches, structural frame).
+
+    Read from the model's XML by :func:`read_airframe`. A point is ``(x, y, z)``,
+    inches, x aft, y right, z up.
+
+    Parameters
+    ----------
+    wingspan_in : float
+        The wing span (``<metrics> wingspan``), inches.
+    wing_area_in2 : float
+        The wing reference area (``wingarea``), square inches.
+    chord_in : float
+        The wing reference chord (``chord``), inches.
+    htail_area_in2 : float
+        The horizontal tail's area (``htailarea``), square inches.
+    htail_arm_in : float
+        The horizontal tail's arm (``htailarm``), inches aft of the aerodynamic reference point.
+    aero_reference : tuple of float
+        The aerodynamic reference point (``AERORP``).
+    eyepoint : tuple of float
+        The pilot's eye point (``EYEPOINT``).
+    nose_gear : tuple of float
+        The nose wheel's contact point (``NOSE``).
+    main_gear : tuple of float
+        The right main wheel's contact point (``RIGHT_MAIN``); the left is its mirror image.
+    propeller_hub : tuple of float
+        Where the ``propeller`` external force acts.
+    propeller_diameter_in : float
+        The propeller's diameter (the engine's ``powerplant/param/prop-diameter-ft``), inches.
+    wing_incidence_deg : float
+        The wing's incidence, degrees (:class:`pyicing.paper.derivation.Geometry`).
+    sources : dict of str to str, optional
+        Which numbers (key) were read where (value); not compared.
+    """
 
     wingspan_in: float
     wing_area_in2: float

@@ -68,7 +68,19 @@ HUD_LABELS = (
 @dataclass(frozen=True)
 class Assembled:
     """What :func:`assemble` wrote: the aircraft folder, its files, the trimmed start and
-    where each system file came from (name in ``c208b.xml`` -> source file)."""
+    where each system file came from (name in ``c208b.xml`` -> source file).
+
+    Parameters
+    ----------
+    folder : Path
+        The aircraft folder, ``out_dir/c208b``.
+    files : tuple of Path
+        Every file written into it, in the order written.
+    start : TrimResult
+        The trim of the set file's start.
+    systems : dict of str to Path
+        Each ``<system file=...>`` name of ``c208b.xml`` and the source file it was copied from.
+    """
 
     folder: Path
     files: tuple[Path, ...]
@@ -78,12 +90,30 @@ class Assembled:
 
 def default_start() -> TrimRequest:
     """The set file's start: Table 3's altitude, calibrated airspeed and loading (15,000 ft,
-    113 KCAS, 8704 lb at 0.340 cbar), in level flight."""
+    113 KCAS, 8704 lb at 0.340 cbar), in level flight.
+
+    Returns
+    -------
+    TrimRequest
+        The Table 3 condition with a flight path angle of zero as its trim target.
+    """
     return conditions.condition("table3").with_target(gamma_deg=0.0)
 
 
 def start_label(request: TrimRequest) -> str:
-    """The start in words, e.g. ``15000 ft, 113 kn calibrated airspeed, 8704 lb at 0.34 cbar, flight path 0 deg``."""
+    """The start in words, e.g. ``15000 ft, 113 kn calibrated airspeed, 8704 lb at 0.34 cbar, flight path 0 deg``.
+
+    Parameters
+    ----------
+    request : TrimRequest
+        The start: its altitude, airspeed and its type, weight, centre of gravity, and trim
+        target (flight path angle, rate of climb or power lever).
+
+    Returns
+    -------
+    str
+        One line, trailing zeros dropped; written into the set file and the provenance.
+    """
     target = {
         "gamma_deg": f"flight path {_number(request.gamma_deg or 0.0, 3)} deg",
         "rate_of_climb_fpm": f"climbing at {_number(request.rate_of_climb_fpm or 0.0, 1)} ft/min",
@@ -98,7 +128,22 @@ def start_label(request: TrimRequest) -> str:
 
 def resolve_system(aircraft_xml: Path, name: str, root: Path) -> Path:
     """The file JSBSim loads for ``<system file="name">`` of ``aircraft_xml``: beside it,
-    in its ``Systems/``, or in the root's ``systems/`` (``.xml`` appended)."""
+    in its ``Systems/``, or in the root's ``systems/`` (``.xml`` appended).
+
+    Parameters
+    ----------
+    aircraft_xml : Path
+        The aircraft file that names the system.
+    name : str
+        The ``file`` attribute, with or without ``.xml``.
+    root : Path
+        The JSBSim root, whose ``systems/`` is searched last.
+
+    Returns
+    -------
+    Path
+        The first of those files that exists, resolved; ``FileNotFoundError`` if none does.
+    """
     for folder in (aircraft_xml.parent, aircraft_xml.parent / SYSTEMS_DIR, root / "systems"):
         candidate = folder / name
         candidate = candidate if candidate.suffix == ".xml" else candidate.with_name(candidate.name + ".xml")
@@ -109,7 +154,22 @@ def resolve_system(aircraft_xml: Path, name: str, root: Path) -> Path:
 
 def flightgear_aircraft_xml(text: str, renames: dict[str, str]) -> str:
     """The aircraft file for FlightGear: each ``<system file=...>`` renamed as ``renames``
-    says, the license added to the ``<fileheader>``, a comment saying so; nothing else."""
+    says, the license added to the ``<fileheader>``, a comment saying so; nothing else.
+
+    Parameters
+    ----------
+    text : str
+        The repository's ``c208b.xml``; it must have exactly one ``</fileheader>``
+        (else ``ValueError``).
+    renames : dict of str to str
+        Each ``file`` attribute of a ``<system>`` and what it becomes (e.g. ``Systems/NAME``);
+        every one named in ``text`` must be a key.
+
+    Returns
+    -------
+    str
+        The new text, the comment right after the XML declaration (or first, without one).
+    """
 
     def rename(match: re.Match) -> str:
         return match.group(1) + renames[match.group(2)] + match.group(3)
@@ -135,7 +195,18 @@ def flightgear_aircraft_xml(text: str, renames: dict[str, str]) -> str:
 
 def license_text(root: Path) -> str:
     """The repository's LICENSE: beside the JSBSim root (a checkout), else the installed
-    distribution's license file."""
+    distribution's license file.
+
+    Parameters
+    ----------
+    root : Path
+        The JSBSim root; ``root/LICENSE`` is read if it exists.
+
+    Returns
+    -------
+    str
+        The license's text; ``FileNotFoundError`` if neither place has it.
+    """
     if (root / "LICENSE").is_file():
         return (root / "LICENSE").read_text(encoding="utf-8")
     try:
@@ -306,7 +377,20 @@ def assemble(out_dir: Path | str, root: Path | str | None = None, start: TrimReq
 
 
 def systems_path(systems: dict[str, Path], stem: str) -> Path:
-    """The source of the system file named ``stem`` (the engine, for its propeller diameter)."""
+    """The source of the system file named ``stem`` (the engine, for its propeller diameter).
+
+    Parameters
+    ----------
+    systems : dict of str to Path
+        The system files the aircraft names, as :attr:`Assembled.systems`.
+    stem : str
+        The file name without ``.xml``, e.g. ``pt6a-114a``.
+
+    Returns
+    -------
+    Path
+        The first source file of that stem; ``FileNotFoundError`` if there is none.
+    """
     for path in systems.values():
         if path.stem == stem:
             return path
@@ -315,7 +399,20 @@ def systems_path(systems: dict[str, Path], stem: str) -> Path:
 
 def fgfs_command(out_dir: Path | str, start: TrimResult) -> list[str]:
     """The ``fgfs`` command line that flies the assembled aircraft from its trimmed start
-    (FlightGear's standard install; add ``--props=PORT`` to script it)."""
+    (FlightGear's standard install; add ``--props=PORT`` to script it).
+
+    Parameters
+    ----------
+    out_dir : Path or str
+        The folder that holds ``c208b/`` (``--fg-aircraft``), made absolute.
+    start : TrimResult
+        The trimmed start: its altitude (ft) and calibrated airspeed (kn) are passed on.
+
+    Returns
+    -------
+    list of str
+        The program and its arguments, for :func:`subprocess.run` or :func:`shlex.join`.
+    """
     return [
         "fgfs",
         f"--aircraft={AIRCRAFT_NAME}",

@@ -31,8 +31,16 @@ JSBSIM_ROOT = "/fdm/jsbsim"
 class Binding:
     """One FlightGear property and the model property (below ``/fdm/jsbsim``) it is joined to.
 
-    ``model`` lists candidates, the first one the loaded model defines is used;
-    ``meaning`` is for the documentation."""
+    Parameters
+    ----------
+    flightgear : str
+        The FlightGear property, an absolute path (e.g. ``/controls/flight/elevator``).
+    model : tuple of str
+        Candidate model properties, relative to ``/fdm/jsbsim``: the first one the loaded
+        model defines is used (the set file's alias takes the first alone).
+    meaning : str
+        What it is, in words, with its range or unit; for the documentation.
+    """
 
     flightgear: str
     model: tuple[str, ...]
@@ -97,7 +105,21 @@ def set_file_aliases(bindings: tuple[Binding, ...], indent: str = "      ") -> s
     """XML for the set file's ``<fdm><jsbsim>`` section: each binding's first model
     property made an alias of its FlightGear property before the FDM loads (JSBSim then
     finds the node defined and reads through it from its first frame, its own trim
-    included)."""
+    included).
+
+    Parameters
+    ----------
+    bindings : tuple of Binding
+        The bindings to alias (the model properties' folders become nested elements).
+    indent : str, optional
+        Prefix of every line, to sit inside the set file's ``<jsbsim>``.
+
+    Returns
+    -------
+    str
+        One ``<leaf alias="/flightgear/path"/>`` element per binding, nested in its folders,
+        no trailing newline.
+    """
     tree: dict = {}
     for b in bindings:
         *folders, leaf = b.model[0].split("/")
@@ -124,7 +146,18 @@ def _nasal_string(text: str) -> str:
 
 
 def nasal_table(bindings: tuple[Binding, ...]) -> str:
-    """``bindings`` as the body of a Nasal vector: one ``[flightgear, [candidates...]]`` per line."""
+    """``bindings`` as the body of a Nasal vector: one ``[flightgear, [candidates...]]`` per line.
+
+    Parameters
+    ----------
+    bindings : tuple of Binding
+        The rows to write, each followed by its meaning as a comment.
+
+    Returns
+    -------
+    str
+        The rows, quoted as Nasal strings, no trailing newline.
+    """
     rows = []
     for b in bindings:
         candidates = ", ".join(_nasal_string(m) for m in b.model)

@@ -10,7 +10,15 @@ from .assemble import AIRCRAFT_NAME, assemble, default_start, fgfs_command
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add ``pyicing flightgear`` to the command line's subparsers."""
+    """Add ``pyicing flightgear`` to the command line's subparsers.
+
+    Its options' defaults are those of :func:`~pyicing.flightgear.assemble.default_start`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``add_subparsers`` of the ``pyicing`` parser returned.
+    """
     start = default_start()
     p = subparsers.add_parser(
         "flightgear",

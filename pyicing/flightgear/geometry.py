@@ -66,7 +66,20 @@ MATERIALS: dict[str, tuple[tuple[float, float, float], float, float]] = {
 class Hinge:
     """A control surface's hinge line (two points, structural inches) and the property that
     turns it, as FlightGear's rotate animation takes them: a positive ``factor * value``
-    turns the surface by the right-hand rule about the line from ``start`` to ``end``."""
+    turns the surface by the right-hand rule about the line from ``start`` to ``end``.
+
+    Parameters
+    ----------
+    objects : tuple of str
+        The names of the parts it turns (AC3D object names).
+    property : str
+        The FlightGear property whose value turns them (e.g. ``fdm/jsbsim/fcs/elevator-pos-deg``).
+    factor : float
+        Degrees of rotation per unit of the property (e.g. degrees per radian for a ``-rad`` one),
+        its sign giving the direction.
+    start, end : tuple of float
+        Two points of the hinge line, structural frame, inches.
+    """
 
     objects: tuple[str, ...]
     property: str
@@ -78,7 +91,21 @@ class Hinge:
 @dataclass(frozen=True)
 class Shape:
     """The 3D model: its parts, its control-surface hinges and the points the set file
-    needs (views, the propeller)."""
+    needs (views, the propeller).
+
+    Parameters
+    ----------
+    airframe : Airframe
+        The dimensions it was built from.
+    parts : tuple of Part
+        The meshes, one AC3D object each.
+    hinges : tuple of Hinge
+        The control surfaces' hinge lines and the properties that turn them.
+    wing, htail : Planform
+        The wing's and the horizontal tail's planforms.
+    fin : Fin
+        The vertical tail.
+    """
 
     airframe: Airframe
     parts: tuple[Part, ...]
@@ -88,6 +115,18 @@ class Shape:
     fin: Fin
 
     def part(self, name: str) -> Part:
+        """The first part named ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A part's name, e.g. ``wing`` or ``elevator``.
+
+        Returns
+        -------
+        Part
+            That part (``StopIteration`` if there is none).
+        """
         return next(p for p in self.parts if p.name == name)
 
 
@@ -101,7 +140,19 @@ def _wheel(name: str, center: Vertex, radius: float, width: float) -> Part:
 
 
 def fuselage_stations(a: Airframe) -> list[tuple[float, float, float, float]]:
-    """(x, width, height, z of the centre) of the fuselage's rings, nose to tail (inches)."""
+    """(x, width, height, z of the centre) of the fuselage's rings, nose to tail (inches).
+
+    Parameters
+    ----------
+    a : Airframe
+        The dimensions: the fuselage runs from just behind the propeller hub to the tail
+        end, its rings fractions of the cabin's width and height.
+
+    Returns
+    -------
+    list of tuple of float
+        One ``(x, width, height, z)`` per ring, inches.
+    """
     x0, x1 = a.propeller_hub[0] + 2.0, a.tail_end_x_in
     hub_z = a.propeller_hub[2]
     w, h = CABIN_WIDTH_IN, CABIN_HEIGHT_IN
@@ -126,6 +177,16 @@ def build_shape(a: Airframe) -> Shape:
     reference chord's quarter chord), its root chord and taper give the model's wing area
     and span; the horizontal tail's quarter chord sits one tail arm behind it, with the
     model's tail area; the propeller disc is at the hub, of the engine file's diameter.
+
+    Parameters
+    ----------
+    a : Airframe
+        The dimensions read from the model (:func:`~pyicing.flightgear.airframe.read_airframe`).
+
+    Returns
+    -------
+    Shape
+        The parts, the hinges of the elevator, ailerons, flaps and rudder, and the planforms.
     """
     stations = fuselage_stations(a)
     fuselage = loft("fuselage", "paint", [ellipse(x, 0.0, z, w, h) for x, w, h, z in stations])

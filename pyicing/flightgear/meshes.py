@@ -22,7 +22,21 @@ from .airframe import Vertex
 @dataclass(frozen=True)
 class Part:
     """One named object of the 3D model: vertices (structural inches) and faces (vertex
-    indices, counterclockwise seen from outside), one material."""
+    indices, counterclockwise seen from outside), one material.
+
+    Parameters
+    ----------
+    name : str
+        The object's name in the AC3D file (what a hinge animation names).
+    material : str
+        A key of :data:`pyicing.flightgear.geometry.MATERIALS`.
+    vertices : tuple of tuple of float
+        The points ``(x, y, z)``, structural frame, inches.
+    faces : tuple of tuple of int
+        Each face's vertex indices, counterclockwise seen from outside.
+    two_sided : bool, optional
+        Drawn from both sides (the propeller disc).
+    """
 
     name: str
     material: str
@@ -32,7 +46,13 @@ class Part:
 
     def signed_volume_in3(self) -> float:
         """The enclosed volume by the divergence theorem: positive when every face is wound
-        counterclockwise seen from outside (a closed mesh)."""
+        counterclockwise seen from outside (a closed mesh).
+
+        Returns
+        -------
+        float
+            The signed volume, cubic inches (meaningful for a closed mesh only).
+        """
         v = np.asarray(self.vertices)
         total = 0.0
         for face in self.faces:
@@ -51,7 +71,22 @@ def _oriented(name: str, material: str, vertices: list[Vertex], faces: list[tupl
 
 
 def merge(name: str, material: str, parts: Sequence[Part]) -> Part:
-    """Several oriented shells as one object."""
+    """Several oriented shells as one object.
+
+    Parameters
+    ----------
+    name : str
+        The merged object's name.
+    material : str
+        Its material (the parts' own are dropped).
+    parts : sequence of Part
+        The shells, their faces kept as they are (not re-oriented), indices shifted.
+
+    Returns
+    -------
+    Part
+        One part holding every vertex and face of ``parts``, in order.
+    """
     vertices: list[Vertex] = []
     faces: list[tuple[int, ...]] = []
     for part in parts:
@@ -63,7 +98,23 @@ def merge(name: str, material: str, parts: Sequence[Part]) -> Part:
 
 def loft(name: str, material: str, sections: Sequence[Sequence[Vertex]]) -> Part:
     """A closed shell through rings of equal size: quads between consecutive rings, each
-    end closed by a fan (a ring of one point closes to that point)."""
+    end closed by a fan (a ring of one point closes to that point).
+
+    Parameters
+    ----------
+    name : str
+        The part's name.
+    material : str
+        Its material.
+    sections : sequence of sequence of tuple of float
+        The rings, in order, each of the same number of points or of one point (else
+        ``ValueError``); points ``(x, y, z)``, inches.
+
+    Returns
+    -------
+    Part
+        The shell, its faces turned outwards (positive signed volume).
+    """
     ring = max(len(s) for s in sections)
     vertices: list[Vertex] = []
     starts = []
@@ -92,7 +143,26 @@ def loft(name: str, material: str, sections: Sequence[Sequence[Vertex]]) -> Part
 
 
 def ellipse(x: float, y: float, z: float, width: float, height: float, n: int = 16, power: float = 2.5) -> list[Vertex]:
-    """A superellipse ring in the plane x = const (a rounded rectangle for power > 2)."""
+    """A superellipse ring in the plane x = const (a rounded rectangle for power > 2).
+
+    Parameters
+    ----------
+    x, y, z : float
+        The ring's centre, inches.
+    width : float
+        Its extent along y, inches.
+    height : float
+        Its extent along z, inches.
+    n : int, optional
+        The number of points.
+    power : float, optional
+        The superellipse exponent: 2 an ellipse, larger squarer.
+
+    Returns
+    -------
+    list of tuple of float
+        ``n`` points ``(x, y, z)``, evenly spaced in the parameter angle.
+    """
     ring = []
     for i in range(n):
         t = 2.0 * math.pi * i / n
@@ -108,7 +178,24 @@ def ellipse(x: float, y: float, z: float, width: float, height: float, n: int = 
 
 
 def ring_y(x: float, y: float, z: float, dx: float, dz: float, n: int = 12) -> list[Vertex]:
-    """An ellipse in the plane y = const (a wheel, a strut end)."""
+    """An ellipse in the plane y = const (a wheel, a strut end).
+
+    Parameters
+    ----------
+    x, y, z : float
+        The ellipse's centre, inches.
+    dx : float
+        Its extent along x, inches.
+    dz : float
+        Its extent along z, inches.
+    n : int, optional
+        The number of points.
+
+    Returns
+    -------
+    list of tuple of float
+        ``n`` points ``(x, y, z)``, evenly spaced in angle.
+    """
     return [
         (x + 0.5 * dx * math.cos(2 * math.pi * i / n), y, z + 0.5 * dz * math.sin(2 * math.pi * i / n))
         for i in range(n)
@@ -118,7 +205,23 @@ def ring_y(x: float, y: float, z: float, dx: float, dz: float, n: int = 12) -> l
 def airfoil(thickness: float, camber: float = 0.02, n: int = 9) -> list[tuple[float, float]]:
     """A NACA four-digit section (camber at 40 % chord) as a closed outline of chord
     fractions (x from 0 at the leading edge, z up): upper surface forward to aft, then
-    the lower surface back. ``n`` points per surface, cosine spaced."""
+    the lower surface back. ``n`` points per surface, cosine spaced.
+
+    Parameters
+    ----------
+    thickness : float
+        The thickness ratio, a fraction of the chord.
+    camber : float, optional
+        The maximum camber, a fraction of the chord.
+    n : int, optional
+        Points per surface, leading and trailing edges included.
+
+    Returns
+    -------
+    list of tuple of float
+        ``(x, z)`` chord fractions: the ``n`` upper-surface points, then the lower surface's
+        ``n - 2`` inner points, aft to forward.
+    """
     xs = [0.5 * (1.0 - math.cos(math.pi * i / (n - 1))) for i in range(n)]
 
     def half_thickness(x: float) -> float:
@@ -164,7 +267,27 @@ def _chord_slice(outline: list[tuple[float, float]], start: float, end: float) -
 @dataclass(frozen=True)
 class Planform:
     """A straight-tapered lifting surface: its quarter-chord line from ``root`` (x, y, z) to
-    the tip at ``half_span``, with the chord, incidence and dihedral laws (inches, deg)."""
+    the tip at ``half_span``, with the chord, incidence and dihedral laws (inches, deg).
+
+    Parameters
+    ----------
+    root : tuple of float
+        The root section's quarter-chord point ``(x, y, z)``, inches.
+    half_span : float
+        The span of one side, inches.
+    root_chord, tip_chord : float
+        The chords at the root and the tip, inches (linear in between).
+    thickness : tuple of float
+        The thickness ratios at the root and the tip (linear in between).
+    dihedral_deg : float, optional
+        The dihedral angle, degrees.
+    incidence_deg : float, optional
+        The incidence, degrees, leading edge up (a rotation about the quarter chord).
+    sweep_qc_deg : float, optional
+        The quarter-chord line's sweep, degrees.
+    camber : float, optional
+        The sections' maximum camber, a fraction of the chord.
+    """
 
     root: Vertex
     half_span: float
@@ -177,11 +300,38 @@ class Planform:
     camber: float = 0.0
 
     def chord(self, eta: float) -> float:
+        """The chord at ``eta`` of the half span.
+
+        Parameters
+        ----------
+        eta : float
+            The spanwise station, a fraction of the half span (0 root, 1 tip).
+
+        Returns
+        -------
+        float
+            The chord, inches.
+        """
         return self.root_chord + (self.tip_chord - self.root_chord) * eta
 
     def section(self, eta: float, side: int, start: float = 0.0, end: float = 1.0) -> list[Vertex]:
         """The section at ``eta`` of the half span on ``side`` (+1 right, -1 left), between
-        chord fractions ``start`` and ``end``."""
+        chord fractions ``start`` and ``end``.
+
+        Parameters
+        ----------
+        eta : float
+            The spanwise station, a fraction of the half span (0 root, 1 tip).
+        side : int
+            +1 for the right side, -1 for the left.
+        start, end : float, optional
+            The chord fractions that bound the slice (e.g. a flap aft of ``1 - flap chord``).
+
+        Returns
+        -------
+        list of tuple of float
+            The slice's closed outline, points ``(x, y, z)``, inches.
+        """
         c = self.chord(eta)
         thickness = self.thickness[0] + (self.thickness[1] - self.thickness[0]) * eta
         outline = _chord_slice(airfoil(thickness, self.camber), start, end)
@@ -203,7 +353,23 @@ class Planform:
         return points
 
     def hinge(self, eta: float, side: int, fraction: float) -> Vertex:
-        """The point at chord ``fraction`` on the mean line of the section at ``eta``."""
+        """The point at chord ``fraction`` on the mean line of the section at ``eta``.
+
+        Parameters
+        ----------
+        eta : float
+            The spanwise station, a fraction of the half span (0 root, 1 tip).
+        side : int
+            +1 for the right side, -1 for the left.
+        fraction : float
+            The chordwise position, a fraction of the local chord from the leading edge.
+
+        Returns
+        -------
+        tuple of float
+            The point ``(x, y, z)``, inches, on the section's chord line (incidence
+            included, camber not).
+        """
         c = self.chord(eta)
         x_qc = self.root[0] + eta * self.half_span * math.tan(math.radians(self.sweep_qc_deg))
         z0 = self.root[2] + eta * self.half_span * math.tan(math.radians(self.dihedral_deg))
@@ -212,12 +378,46 @@ class Planform:
         return (x_qc + dx * math.cos(inc), self.root[1] + side * eta * self.half_span, z0 + dx * math.sin(inc))
 
     def panel(self, name: str, material: str, eta0: float, eta1: float, side: int, start=0.0, end=1.0) -> Part:
+        """A spanwise panel: the shell lofted between the sections at ``eta0`` and ``eta1``.
+
+        Parameters
+        ----------
+        name : str
+            The part's name.
+        material : str
+            Its material.
+        eta0, eta1 : float
+            The panel's inner and outer stations, fractions of the half span.
+        side : int
+            +1 for the right side, -1 for the left.
+        start, end : float, optional
+            The chord fractions that bound it (e.g. a control surface aft of its hinge).
+
+        Returns
+        -------
+        Part
+            The closed panel.
+        """
         return loft(name, material, [self.section(eta0, side, start, end), self.section(eta1, side, start, end)])
 
 
 @dataclass(frozen=True)
 class Fin:
-    """The vertical tail: root and tip chords, leading-edge sweep, from ``root_le`` up to ``height``."""
+    """The vertical tail: root and tip chords, leading-edge sweep, from ``root_le`` up to ``height``.
+
+    Parameters
+    ----------
+    root_le : tuple of float
+        The root section's leading edge ``(x, y, z)``, inches.
+    height : float
+        The fin's height above its root, inches.
+    root_chord, tip_chord : float
+        The chords at the root and the tip, inches (linear in between).
+    sweep_le_deg : float
+        The leading edge's sweep, degrees.
+    thickness : float, optional
+        The thickness ratio (a symmetric section).
+    """
 
     root_le: Vertex
     height: float
@@ -227,6 +427,20 @@ class Fin:
     thickness: float = 0.11
 
     def section(self, eta: float, start: float = 0.0, end: float = 1.0) -> list[Vertex]:
+        """The fin's section at ``eta`` of its height, between chord fractions ``start`` and ``end``.
+
+        Parameters
+        ----------
+        eta : float
+            The station, a fraction of the height (0 root, 1 tip).
+        start, end : float, optional
+            The chord fractions that bound the slice (e.g. the rudder aft of its hinge).
+
+        Returns
+        -------
+        list of tuple of float
+            The slice's closed outline in the plane z = const, points ``(x, y, z)``, inches.
+        """
         c = self.root_chord + (self.tip_chord - self.root_chord) * eta
         x_le = self.root_le[0] + eta * self.height * math.tan(math.radians(self.sweep_le_deg))
         z = self.root_le[2] + eta * self.height
@@ -234,12 +448,44 @@ class Fin:
         return [(x_le + fx * c, self.root_le[1] + fz * c, z) for fx, fz in outline]
 
     def hinge(self, eta: float, fraction: float) -> Vertex:
+        """The point at chord ``fraction`` on the fin's plane of symmetry at ``eta`` of its height.
+
+        Parameters
+        ----------
+        eta : float
+            The station, a fraction of the height (0 root, 1 tip).
+        fraction : float
+            The chordwise position, a fraction of the local chord from the leading edge.
+
+        Returns
+        -------
+        tuple of float
+            The point ``(x, y, z)``, inches.
+        """
         c = self.root_chord + (self.tip_chord - self.root_chord) * eta
         x_le = self.root_le[0] + eta * self.height * math.tan(math.radians(self.sweep_le_deg))
         return (x_le + fraction * c, self.root_le[1], self.root_le[2] + eta * self.height)
 
 
 def box(name: str, material: str, center: Vertex, size: Vertex) -> Part:
+    """An axis-aligned box.
+
+    Parameters
+    ----------
+    name : str
+        The part's name.
+    material : str
+        Its material.
+    center : tuple of float
+        Its centre ``(x, y, z)``, inches.
+    size : tuple of float
+        Its extents along x, y and z, inches.
+
+    Returns
+    -------
+    Part
+        The closed box.
+    """
     cx, cy, cz = center
     dx, dy, dz = (s / 2 for s in size)
     return loft(
@@ -263,7 +509,27 @@ def box(name: str, material: str, center: Vertex, size: Vertex) -> Part:
 
 
 def tube(name: str, material: str, a: Vertex, b: Vertex, width: float, depth: float, n: int = 8) -> Part:
-    """A strut of elliptical section from ``a`` to ``b``."""
+    """A strut of elliptical section from ``a`` to ``b``.
+
+    Parameters
+    ----------
+    name : str
+        The part's name.
+    material : str
+        Its material.
+    a, b : tuple of float
+        The strut's ends ``(x, y, z)``, inches (distinct points).
+    width, depth : float
+        The section's two axes, inches: ``width`` square to the strut's axis and to x (to z
+        for a strut along x), ``depth`` square to the axis and to ``width``.
+    n : int, optional
+        Points per end ring.
+
+    Returns
+    -------
+    Part
+        The closed strut.
+    """
     pa, pb = np.asarray(a, float), np.asarray(b, float)
     axis = (pb - pa) / np.linalg.norm(pb - pa)
     helper = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 0.9 else np.array([0.0, 0.0, 1.0])

@@ -68,7 +68,22 @@ def thumbnail_figure(shape: Shape):
 
 
 def write_thumbnail(path: Path, shape: Shape, provenance: dict) -> Path:
-    """Write the thumbnail PNG (provenance in its metadata) through :func:`pyicing.core.outputs.write_figure`."""
+    """Write the thumbnail PNG (provenance in its metadata) through :func:`pyicing.core.outputs.write_figure`.
+
+    Parameters
+    ----------
+    path : Path
+        The PNG file to write (``thumbnail.png`` of the aircraft folder).
+    shape : Shape
+        The 3D model drawn (:func:`thumbnail_figure`).
+    provenance : dict
+        The run's provenance, written into the PNG's metadata.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     from ..core.outputs import write_figure
 
     return write_figure(path, thumbnail_figure(shape), provenance, dpi=_DPI)
