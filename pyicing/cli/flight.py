@@ -54,8 +54,24 @@ def _as_options(error: ValueError) -> ValueError:
 
 
 def trim_request_from_args(args: argparse.Namespace) -> tuple[TrimRequest, dict | None]:
-    """The trim request ``pyicing trim`` asks for, and the paper's trim to show beside it;
-    a bad one is refused naming its option (:func:`_request_from_args`)."""
+    """The trim request ``pyicing trim`` asks for, and the paper's trim to show beside it.
+
+    A bad one is refused (``ValueError``) naming its option, as typed, instead of the
+    request's field (:func:`_request_from_args`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``trim`` options: ``condition``, ``altitude_ft``, ``airspeed_kts``,
+        ``airspeed_type``, ``weight_lbs``, ``cg_fraction`` and at most one target
+        (``gamma_deg``, ``rate_of_climb_fpm``, ``throttle``); None where not given.
+
+    Returns
+    -------
+    tuple of (TrimRequest, dict or None)
+        The request, and the paper's trim of the condition as published (None without
+        ``--condition``, when the condition has none, or when one of its quantities was replaced).
+    """
     try:
         return _request_from_args(args)
     except ValueError as exc:
@@ -151,7 +167,23 @@ def write_reset_file(
     path: str, result: TrimResult, request: TrimRequest, icing: Icing | None = None, preset: str | None = None
 ) -> None:
     """A JSBSim initialization file holding a trim point (controls go in the script), its
-    comment saying which airplane (``icing``) it is the trim of."""
+    comment saying which airplane (``icing``) it is the trim of.
+
+    The text is :func:`~pyicing.flight.script_files.trim_reset_text`'s, written atomically.
+
+    Parameters
+    ----------
+    path : str
+        The file to write.
+    result : TrimResult
+        The trim point.
+    request : TrimRequest
+        What was asked (said in the comment; its airspeed type chooses ``<vc>`` or ``<vt>``).
+    icing : Icing, optional
+        The ice ``result`` was trimmed with (None: the comment says nothing of ice).
+    preset : str, optional
+        The ice preset's name, said with ``icing``.
+    """
     write_text(path, trim_reset_text(result, request, icing, preset))
 
 
@@ -226,7 +258,19 @@ def _cmd_derive(args: argparse.Namespace) -> int:
 
 
 def parse_assignments(items: Sequence[str] | None) -> dict[str, float]:
-    """``NAME=VALUE`` strings as a dict (one line naming the bad item otherwise)."""
+    """``NAME=VALUE`` strings as a dict (one line naming the bad item otherwise).
+
+    Parameters
+    ----------
+    items : sequence of str or None
+        The ``--set`` arguments, e.g. ``icing/wing/severity=0.5`` (None: none given).
+
+    Returns
+    -------
+    dict of str to float
+        Each name (stripped) and its value; a later item of the same name wins. An item
+        without ``=``, without a name or whose value is not a number raises ``ValueError``.
+    """
     overrides: dict[str, float] = {}
     for item in items or []:
         name, sep, value = item.partition("=")
@@ -291,7 +335,13 @@ def _airspeed_type_help() -> str:
 
 
 def register(sub) -> None:
-    """Add ``trim``, ``linear``, ``run`` and ``derive`` to the command line."""
+    """Add ``trim``, ``linear``, ``run`` and ``derive`` to the command line.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        What ``add_subparsers`` of the ``pyicing`` parser returned.
+    """
     p_trim = sub.add_parser(
         "trim",
         help="trim the airplane and print the trim table",

@@ -39,6 +39,21 @@ _TRIM_ROWS = (
 
 
 def format_trim(result: TrimResult, paper: dict | None = None) -> str:
+    """The trim table of ``pyicing trim``: each quantity with its unit, ours beside the paper's.
+
+    Parameters
+    ----------
+    result : TrimResult
+        The trim to print.
+    paper : dict, optional
+        The paper's trim, keyed by :class:`TrimResult` field names
+        (``pyicing.paper.conditions.PAPER_TRIM``); a quantity it lacks has an empty paper column.
+
+    Returns
+    -------
+    str
+        The table, a header line then one line per quantity, no trailing newline.
+    """
     paper = paper or {}
     lines = [f"{'quantity':<24}{'unit':<10}{'pyicing':>12}{'paper':>10}"]
     for key, label, unit, fmt in _TRIM_ROWS:
@@ -64,6 +79,26 @@ def _matrix_lines(
 
 
 def format_linear(name: str, ours, paper) -> str:
+    """The A and B matrices and the modes of ``pyicing linear``, ours beside the Appendix's.
+
+    Each matrix entry is printed with the paper's and their difference in percent of the
+    paper's (blank where the paper's is zero); at FC1 the modes also have the paper's
+    printed Eq. (11)-(12) values.
+
+    Parameters
+    ----------
+    name : str
+        The flight condition, ``"FC1"`` or ``"FC2"``.
+    ours : control.StateSpace
+        Our longitudinal linear model (states ``u, alpha, q, theta``; inputs elevator, power lever).
+    paper : control.StateSpace
+        The Appendix's linear model at the same condition.
+
+    Returns
+    -------
+    str
+        The tables, blank lines between them, no trailing newline.
+    """
     lines = _matrix_lines(
         f"A matrix at {name} (x = [u ft/s, alpha rad, q rad/s, theta rad])",
         ours.A,
@@ -122,7 +157,24 @@ def format_linear(name: str, ours, paper) -> str:
 
 
 def format_trim_change(clean: TrimResult, iced: TrimResult, icing: Icing, case: ClimbCase | None) -> str:
-    """Clean and iced trims side by side, with the paper's published change where it has one."""
+    """Clean and iced trims side by side, with the paper's published change where it has one.
+
+    Parameters
+    ----------
+    clean, iced : TrimResult
+        The clean airplane's trim and the iced one's, at the same request.
+    icing : Icing
+        The ice of ``iced`` (its severities head the table).
+    case : ClimbCase or None
+        The paper's case of the icing preset: its published changes of angle of attack,
+        drag coefficient and initial rate of climb (None: no paper column).
+
+    Returns
+    -------
+    str
+        The table: a title, a header, one line per quantity (altitude, weight and CG, which
+        ice does not change, left out), no trailing newline.
+    """
     paper = {}
     if case is not None:
         paper = {
@@ -156,12 +208,49 @@ _DERIVATIVES = (
 
 
 def derivative_value(sys, matrix: str, index: tuple[int, int], label: str) -> float:
+    """A dimensional stability derivative read off a linear model's A or B matrix.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A longitudinal linear model.
+    matrix : {'A', 'B'}
+        The matrix it sits in.
+    index : tuple of int
+        Its (row, column).
+    label : str
+        Its name (e.g. ``M_alpha``); ``Z_q``'s A entry is ``(U + Z_q)/(U - Z_alphadot)``,
+        so its aerodynamic part, the entry less 1, is returned.
+
+    Returns
+    -------
+    float
+        The entry (less 1 for ``Z_q``), in the units of the matrix.
+    """
     value = getattr(sys, matrix)[index]
     # Z_q: the A entry is (U + Z_q)/(U - Z_alphadot); its aerodynamic part is the entry less 1.
     return value - 1.0 if label == "Z_q" else value
 
 
 def format_icing_derivatives(clean, iced, icing: Icing) -> str:
+    """The derivatives and modes of a linear model clean and iced at the same flight state.
+
+    Each derivative is printed clean, iced and their ratio, beside the ratio Table 1 gives
+    (``1 + eta f``) when the wing and tail severities are equal; then each mode's
+    frequency and damping, clean, iced and the change.
+
+    Parameters
+    ----------
+    clean, iced : control.StateSpace
+        The longitudinal linear models, clean and iced, at the same trim (no re-trim).
+    icing : Icing
+        The ice of ``iced``.
+
+    Returns
+    -------
+    str
+        The two tables, a blank line between them, no trailing newline.
+    """
     lines = [
         f"Icing: wing {icing.wing:g}, tail {icing.tail:g}; derivatives at the same flight state "
         "(Z_q is its A entry less the kinematic 1)",
@@ -343,5 +432,17 @@ def linear_document(
 
 
 def to_json(document: dict) -> str:
-    """A document as JSON text (strict: no NaN)."""
+    """A document as JSON text (strict: no NaN).
+
+    Parameters
+    ----------
+    document : dict
+        What :func:`trim_document` or :func:`linear_document` returned: its numbers
+        finite or None.
+
+    Returns
+    -------
+    str
+        The JSON text, indented by two; a NaN or infinity left in it raises ``ValueError``.
+    """
     return json.dumps(document, indent=2, allow_nan=False)

@@ -58,6 +58,20 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
 
     An option whose default is None (or a flag's False) gets no "(default: None)": its
     help says in words what happens without it, e.g. "(default: the condition's)".
+
+    Its constructor is :class:`argparse.HelpFormatter`'s; argparse makes it from
+    ``formatter_class``.
+
+    Parameters
+    ----------
+    prog : str
+        The program's name, as in the usage line.
+    indent_increment : int, optional
+        Columns each nested section is indented by.
+    max_help_position : int, optional
+        The widest column at which an option's help starts.
+    width : int, optional
+        The text width, columns (None: the terminal's, less two).
     """
 
     def _get_help_string(self, action: argparse.Action) -> str:
@@ -76,12 +90,35 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
 
 
 class Parser(argparse.ArgumentParser):
-    """A parser whose usage errors are one line, ``pyicing CMD: message``, and exit 2."""
+    """A parser whose usage errors are one line, ``pyicing CMD: message``, and exit 2.
+
+    Parameters
+    ----------
+    *args
+        :class:`argparse.ArgumentParser`'s positional arguments (``prog``, ...).
+    formatter_class : type of argparse.HelpFormatter, optional
+        How ``--help`` is laid out; :class:`HelpFormatter` by default, so that it names
+        each option's default.
+    **kwargs
+        :class:`argparse.ArgumentParser`'s keyword arguments.
+    """
 
     def __init__(self, *args, formatter_class: type[argparse.HelpFormatter] = HelpFormatter, **kwargs) -> None:
         super().__init__(*args, formatter_class=formatter_class, **kwargs)
 
     def error(self, message: str):
+        """Print ``prog: message (see prog --help)`` on stderr and exit with status 2.
+
+        Parameters
+        ----------
+        message : str
+            argparse's account of the usage error.
+
+        Returns
+        -------
+        NoReturn
+            Never returns: it raises ``SystemExit`` (``EXIT_USAGE``).
+        """
         self.exit(EXIT_USAGE, f"{self.prog}: {message} (see {self.prog} --help)\n")
 
 
@@ -120,6 +157,14 @@ def _add_old_spellings(subparsers: argparse._SubParsersAction, used: list) -> No
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``pyicing`` parser with every command's subparser and the options' old spellings.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        A :class:`Parser`; each command sets ``func`` in the parsed namespace, and
+        ``parser.old_spellings_used`` collects ``(old, new)`` of each old spelling parsed.
+    """
     parser = Parser(
         prog="pyicing",
         description="Icing effects on the dynamic response and climb of a Cessna 208B (Lampton & Valasek 2007).",
@@ -145,7 +190,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     run, a run outside the envelope under ``--strict``), 2 for a usage error, 130 on Ctrl-C.
 
     An old spelling of an option is reported after the command has run, one line each,
-    unless the command stopped on a usage error: that error stays the one line printed."""
+    unless the command stopped on a usage error: that error stays the one line printed.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after ``pyicing`` (None: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status: the command's own on success, 1 (``EXIT_COMPUTATION``), 2
+        (``EXIT_USAGE``, also for a bad value or a file that cannot be read or written) or
+        130 (``EXIT_INTERRUPTED``). A usage error found while parsing exits at once
+        (``SystemExit``) instead of returning.
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     name = f"pyicing {args.command}"
