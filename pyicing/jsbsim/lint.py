@@ -50,6 +50,22 @@ class Problem:
 
     ``unreadable`` marks a file that is not a JSBSim script at all (missing, not XML,
     not a ``<runscript>``): ``pyicing lint`` exits 2 for it.
+
+    Parameters
+    ----------
+    file : str
+        The file the problem is in: the script, or a file it references (e.g. the
+        initialization file or an output directives file).
+    line : int
+        Its line in ``file`` (1-based, as expat counts).
+    element : str
+        Which element, e.g. ``run/property``, ``xml`` for a file that is not XML.
+    property : str or None
+        The property concerned (None when the problem is not about one).
+    message : str
+        What is wrong, in words, with a close match of a misspelt name where there is one.
+    unreadable : bool, optional
+        The file is not a JSBSim script at all.
     """
 
     file: str
@@ -64,7 +80,15 @@ class Problem:
 
 
 class LintError(PyicingError, ValueError):
-    """A script with problems, refused before it runs (a usage error). Carries the problems."""
+    """A script with problems, refused before it runs (a usage error). Carries the problems.
+
+    Parameters
+    ----------
+    message : str
+        One line: the first problem and how many more there are.
+    problems : list of Problem
+        Every problem found, kept as :attr:`problems`.
+    """
 
     def __init__(self, message: str, problems: list[Problem]):
         super().__init__(message)
@@ -72,7 +96,15 @@ class LintError(PyicingError, ValueError):
 
 
 class ScriptError(ValueError):
-    """A file that cannot be read as XML; carries the line expat stopped at."""
+    """A file that cannot be read as XML; carries the line expat stopped at.
+
+    Parameters
+    ----------
+    message : str
+        expat's error, in words.
+    line : int
+        The line expat stopped at, kept as :attr:`line`.
+    """
 
     def __init__(self, message: str, line: int):
         super().__init__(message)
@@ -542,6 +574,15 @@ def require_clean(script: str | Path, root: Path | str | None = None, model: C20
     """Raise :class:`LintError` (one line: the first problem and how many) if ``script`` has problems.
 
     For callers that run the script next (arguments as :func:`lint_script`).
+
+    Parameters
+    ----------
+    script : str or Path
+        The script: a path as given if it exists, else below ``root``.
+    root : Path or str, optional
+        The JSBSim root (None: the model's, or pyicing's own).
+    model : C208B, optional
+        A loaded model to check against (None: a fresh ``C208B(root)``). It is only read.
     """
     problems = lint_script(script, root, model)
     if problems:
@@ -570,7 +611,13 @@ def _cmd_lint(args: argparse.Namespace) -> int:
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add ``pyicing lint`` to the command line's subparsers."""
+    """Add ``pyicing lint`` to the command line's subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``add_subparsers`` of the ``pyicing`` parser returned.
+    """
     p = subparsers.add_parser(
         "lint",
         help="check JSBSim scripts against the C208B model without running them",
