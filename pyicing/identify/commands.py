@@ -33,7 +33,14 @@ RECURSIVE_DURATION_SEC = 180.0  # the default encounter: the ramp and 90 s of fu
 
 
 def register(sub) -> None:
-    """Add ``identify`` to the command line."""
+    """Add ``identify`` to the command line.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The ``pyicing`` parser's subcommands (what ``add_subparsers()`` returned); the
+        ``identify`` parser added to it runs the identification as its ``func``.
+    """
     p = sub.add_parser(
         "identify",
         help="fly a maneuver (or, --recursive, an ice encounter) with the ice given, measure it, identify the ice",
@@ -248,7 +255,24 @@ def _seconds(value: float) -> str:
 
 
 def format_recursive(run: RecursiveIdentification, detection: dict, simulated_sec: float) -> str:
-    """The recursive run: the detection beside the truth, the final estimate, the speed."""
+    """The recursive run: the detection beside the truth, the final estimate, the speed.
+
+    Parameters
+    ----------
+    run : RecursiveIdentification
+        The recursive estimator's run (its history, final result and time taken).
+    detection : dict
+        Per surface (``"wing"``, ``"tail"``), a dict of ``true_crossing_sec``,
+        ``estimate_crossing_sec``, ``delay_sec`` and ``alarm_sec`` (s; NaN: never).
+    simulated_sec : float
+        The seconds flown, for the estimator's speed relative to real time.
+
+    Returns
+    -------
+    str
+        The text: a row per surface (the crossings, the delay and the alarm), the result at the
+        end of the record (:func:`format_identification`) and the estimator's time.
+    """
     lines = [
         f"{'surface':<10}{'truth crossed ' + format(ALARM_SEVERITY, 'g'):>20}{'estimate crossed':>20}"
         f"{'delay':>10}{'alarm (> ' + format(ALARM_HOLD_SEC, 'g') + ' s)':>20}"
@@ -267,7 +291,20 @@ def format_recursive(run: RecursiveIdentification, detection: dict, simulated_se
 
 
 def format_stall(stall: StallPrediction) -> str:
-    """The stall predictions as a table: estimate and 95 % interval."""
+    """The stall predictions as a table: estimate and 95 % interval.
+
+    Parameters
+    ----------
+    stall : StallPrediction
+        The prediction (the stall angles, the stall speed if there is one, and the loading and
+        altitude they hold at).
+
+    Returns
+    -------
+    str
+        The table, a row per prediction (marked when not identifiable), and the weight, CG,
+        altitude and flaps it is at.
+    """
     rows = [
         ("wing stall angle of attack, deg", stall.wing_alpha_stall_deg, stall.wing_identifiable),
         ("tail stall angle (its own AoA), deg", stall.tail_alpha_stall_deg, stall.tail_identifiable),
@@ -286,7 +323,22 @@ def format_stall(stall: StallPrediction) -> str:
 
 
 def format_identification(result: IdentificationResult, truth: dict | None = None) -> str:
-    """The result as a text table (with the truth beside it when known)."""
+    """The result as a text table (with the truth beside it when known).
+
+    Parameters
+    ----------
+    result : IdentificationResult
+        The identification's result.
+    truth : dict, optional
+        The truth flown (``wing_severity``, ``tail_severity``, and optionally ``turbulence``
+        and ``sensors``, as ``truth_dict()`` gives it); default None: no truth shown.
+
+    Returns
+    -------
+    str
+        A row per surface (the truth if known, the estimate, its sigma and 95 % interval), the
+        location (and the true one), the method and its message, and a row per channel fitted.
+    """
     truth = truth or {}
     lines = [f"{'surface':<10}{'true':>8}{'estimate':>10}{'sigma':>9}{'95 % interval':>18}"]
     for name, est in (("wing", result.wing), ("tail", result.tail)):

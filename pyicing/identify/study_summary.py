@@ -17,7 +17,22 @@ GROUPS = ("turbulence", "sensor_grade", "maneuver")
 def summary(table: pd.DataFrame) -> pd.DataFrame:
     """Per turbulence level, sensor grade and maneuver (in the grid's order): cases, error RMS
     per surface, location right, interval coverage and within 2 sigma per surface (in %),
-    failed points (left out of the statistics)."""
+    failed points (left out of the statistics).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The study's table, one row per point (the columns :func:`pyicing.identify.study.identify_point`
+        writes: ``turbulence``, ``sensor_grade``, ``maneuver``, ``status``, ``wing_error``, ...).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per group: ``cases`` (points flown), ``wing_rms`` and ``tail_rms`` (error RMS),
+        ``location_right_pct``, ``wing_interval_pct``, ``tail_interval_pct``, ``wing_2sigma_pct``,
+        ``tail_2sigma_pct``, ``output_error_pct`` (points settled by the output error), ``failed``
+        and ``not_ok`` (points neither ok nor failed).
+    """
     rows = []
     order = {name: {v: i for i, v in enumerate(values)} for name, values in _ORDERS.items()}
     for keys, group in table.groupby(list(GROUPS), sort=False):
@@ -49,7 +64,19 @@ def _pct(flags: pd.Series) -> float:
 
 
 def markdown_table(frame: pd.DataFrame) -> str:
-    """A summary as a Markdown table (numbers to 3 decimals, percentages to 1)."""
+    """A summary as a Markdown table (numbers to 3 decimals, percentages to 1).
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        A table such as :func:`summary`'s (columns ending ``_pct`` are percentages).
+
+    Returns
+    -------
+    str
+        The table in Markdown, a header row with the column names (underscores as spaces) and
+        a row per row of ``frame`` (NaN as an empty cell).
+    """
     names = list(frame.columns)
     lines = ["| " + " | ".join(n.replace("_", " ") for n in names) + " |", "|" + "---|" * len(names)]
     for _, row in frame.iterrows():

@@ -30,13 +30,38 @@ MIN_RECORD_SEC = 30.0  # the shortest record taken: the burn-in and some filteri
 class Tuning:
     """The recursive estimator's settings (module docstring: why these values).
 
-    ``update_rate_hz`` (Hz, a divisor of the pitch-rate gyro's rate), ``severity_rate``
-    (sqrt of the severities' random-walk intensity, severity per sqrt(s)),
-    ``bias_time_sec`` (the biases' tracking time constant, s), ``noise_time_sec`` (the
-    window of R's estimate, s), ``burn_in_sec`` (the batch fit the filter starts from, s),
-    ``prior`` (wing, tail) and ``prior_sigma`` (clean until the data say otherwise, and how
-    unsure), ``pitch_gust`` (reconstruct the pitch gust) and ``gust_rate_hz`` (the rate it
-    is reconstructed at, a multiple of the update rate)."""
+    Validated when made.
+
+    Parameters
+    ----------
+    update_rate_hz : float, optional
+        The filter's update rate, Hz (a divisor of the pitch-rate gyro's rate).
+    severity_rate : float, optional
+        The square root of the severities' random-walk intensity, severity per sqrt(s).
+    bias_time_sec : float, optional
+        The biases' tracking time constant, s.
+    noise_time_sec : float, optional
+        The window of R's (the measurement noise's) estimate, s.
+    burn_in_sec : float, optional
+        The length of the batch fit the filter starts from, s (below :data:`MIN_RECORD_SEC`).
+    prior : tuple of float, optional
+        The (wing, tail) severities assumed before the data (default clean until the data
+        say otherwise), each in [0, 1].
+    prior_sigma : float, optional
+        How unsure the prior is, severity (at most 1).
+    pitch_gust : bool, optional
+        Whether to reconstruct the pitch gust.
+    gust_rate_hz : float, optional
+        The rate the pitch gust is reconstructed at, Hz (a multiple of the update rate).
+
+    Raises
+    ------
+    ValueError
+        A rate, time or sigma that is not a finite positive number, a rate that does not divide
+        the simulation's (:func:`pyicing.identify.flight.check_rate`), a prior that is not two
+        severities in [0, 1], a ``prior_sigma`` above 1, or a burn-in not shorter than the
+        shortest record.
+    """
 
     update_rate_hz: float = 5.0
     severity_rate: float = 0.012
@@ -69,4 +94,11 @@ class Tuning:
             raise ValueError(f"burn_in_sec must be below the shortest record, {MIN_RECORD_SEC:g} s")
 
     def as_dict(self) -> dict:
+        """The settings as a plain dict.
+
+        Returns
+        -------
+        dict
+            Each field's name and value.
+        """
         return asdict(self)
