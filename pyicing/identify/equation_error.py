@@ -59,7 +59,27 @@ MAX_GUST_GAIN = 2.0
 
 def evaluation_every(evaluation_rate_hz: float | None, gyro_rate_hz: float, name: str = "evaluation_rate_hz") -> int:
     """Every how many gyro samples the equation error evaluates: ``evaluation_rate_hz``
-    must divide the gyro's rate (None: every sample)."""
+    must divide the gyro's rate (None: every sample).
+
+    Parameters
+    ----------
+    evaluation_rate_hz : float or None
+        The rate the model is evaluated at, Hz (None: at every gyro sample).
+    gyro_rate_hz : float
+        The pitch-rate gyro's sample rate, Hz.
+    name : str, optional
+        The rate's name in an error message (an option's, for the command line).
+
+    Returns
+    -------
+    int
+        The number of gyro samples between two evaluations (1: every sample).
+
+    Raises
+    ------
+    ValueError
+        A rate that is not a finite positive number, or one that does not divide the gyro's.
+    """
     if evaluation_rate_hz is None:
         return 1
     rate = finite(name, evaluation_rate_hz, positive=True)
@@ -74,7 +94,26 @@ def check_evaluation_rate(
     evaluation_rate_hz: float | None, method: str, gyro_rate_hz: float | None = None, name: str = "evaluation_rate_hz"
 ) -> None:
     """Refuse an evaluation rate the method would ignore, or (the gyro's rate given) one
-    that does not divide it."""
+    that does not divide it.
+
+    Parameters
+    ----------
+    evaluation_rate_hz : float or None
+        The rate asked for, Hz (None: nothing to check).
+    method : str
+        The estimator (one of :data:`pyicing.identify.maneuver.METHODS`); ``"output-error"``
+        evaluates no equation error and refuses a rate.
+    gyro_rate_hz : float, optional
+        The pitch-rate gyro's sample rate, Hz (default None: the division is not checked).
+    name : str, optional
+        The rate's name in an error message (an option's, for the command line).
+
+    Raises
+    ------
+    ValueError
+        A rate that is not a finite positive number, one given to the output error, or one
+        that does not divide ``gyro_rate_hz``.
+    """
     if evaluation_rate_hz is None:
         return
     finite(name, evaluation_rate_hz, positive=True)
@@ -86,7 +125,18 @@ def check_evaluation_rate(
 
 def bias_rms(attrs: dict) -> dict[str, float]:
     """Each channel's calibration-bias RMS from the sensors' description, if the
-    measurements carry one (:meth:`pyicing.identify.sensors.SensorSuite.as_dict`)."""
+    measurements carry one (:meth:`pyicing.identify.sensors.SensorSuite.as_dict`).
+
+    Parameters
+    ----------
+    attrs : dict
+        The measurements' ``attrs``, whose ``"sensors"`` entry (if any) is the suite's dict.
+
+    Returns
+    -------
+    dict of str to float
+        The bias RMS per channel name, in the channel's unit (empty without a description).
+    """
     sensors = (attrs.get("sensors") or {}).get("sensors") or ()
     return {s["channel"]: float(s["bias_rms"]) for s in sensors if "channel" in s and "bias_rms" in s}
 
@@ -96,7 +146,24 @@ class EquationError:
 
     States and compared quantities are on the pitch-rate gyro's samples (other channels
     interpolated onto them), smoothed by one Savitzky-Golay filter; the measured pitch
-    acceleration is the same filter's derivative of the pitch rate."""
+    acceleration is the same filter's derivative of the pitch rate.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measured channels indexed by time (s), NaN between a channel's samples: at
+        least :data:`EE_MEASURED`, and :data:`EE_KINEMATICS` with ``kinematics``.
+    condition : pyicing.flight.trim.TrimRequest
+        The condition flown: its weight and CG load the model.
+    pitch_gust : bool
+        Whether to reconstruct the pitch gust (:meth:`update_gust`).
+    kinematics : bool, optional
+        Whether the evaluations are set to the measured attitude and lateral state (default
+        True); without, they are zero.
+    evaluation_rate_hz : float, optional
+        The rate the model is evaluated at, Hz, a divisor of the gyro's (default None: every
+        gyro sample).
+    """
 
     def __init__(
         self,
@@ -205,6 +272,12 @@ class EquationError:
         gain of 0.7 in light turbulence), because the reconstruction carries the vane's
         noise and the frozen-turbulence hypothesis's error, which the gain shrinks as a
         least-squares fit does; in calm air it tends to zero (docs/identify-method.md, "Method, and why").
+        Without ``pitch_gust`` it does nothing.
+
+        Parameters
+        ----------
+        theta : sequence of float
+            The (wing, tail) severities the model is evaluated at.
         """
         if not self.pitch_gust:
             return
@@ -228,11 +301,39 @@ class EquationError:
             self._last = None
 
     def predict(self, theta) -> np.ndarray:
+        """The model's specific forces and pitch acceleration at every evaluated state.
+
+        At the severities ``theta``, with the pitch gust as last reconstructed (:meth:`update_gust`).
+
+        Parameters
+        ----------
+        theta : sequence of float
+            The (wing, tail) severities, 0 .. 1.
+
+        Returns
+        -------
+        numpy.ndarray
+            (N, 3): per evaluated state, nz and nx (g) and the pitch acceleration (rad/s^2), the
+            columns of :data:`EQUATION_ERROR_CHANNELS`.
+        """
         return self._evaluate(theta, self.q_gust)[:, :3]
 
     def considered(self, bias_rms: dict[str, float]) -> list:
         """For each air-data channel with a calibration bias (RMS, from the sensors'
-        description), the prediction with one RMS of it removed from the measured state."""
+        description), the prediction with one RMS of it removed from the measured state.
+
+        Parameters
+        ----------
+        bias_rms : dict of str to float
+            The bias RMS per channel (:func:`bias_rms`); of :data:`CONSIDERED_BIASES`, a channel
+            absent or zero is not considered.
+
+        Returns
+        -------
+        list of callable
+            Each ``prediction(theta)``: :meth:`predict` with the state shifted by one RMS of one
+            bias (the ``consider`` of :func:`pyicing.identify.solver.solve`).
+        """
         shifted = []
         for channel in CONSIDERED_BIASES:
             rms = bias_rms.get(channel, 0.0)
@@ -255,7 +356,20 @@ class EquationError:
     def solve(self, first, consider) -> solver.Solution:
         """The solver's estimate from ``first`` with the ``consider`` predictions
         (:meth:`considered`); with the pitch gust, solved to :data:`GUST_TOLERANCE`, the
-        gust reconstructed there, then to the end."""
+        gust reconstructed there, then to the end.
+
+        Parameters
+        ----------
+        first : sequence of float
+            The first guess of the (wing, tail) severities.
+        consider : sequence of callable
+            The predictions with a calibration bias applied (:meth:`considered`).
+
+        Returns
+        -------
+        pyicing.identify.solver.Solution
+            The estimate, its covariances and the residuals' statistics.
+        """
         self.update_gust(first)
         if self.pitch_gust:
             near, sensitivities = solver.refine(self.predict, self.measured, first, GUST_TOLERANCE)

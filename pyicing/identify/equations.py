@@ -28,7 +28,24 @@ _FORCE_X, _FORCE_Z = "forces/fbx-total-lbs", "forces/fbz-total-lbs"
 def prepared_model(theta, weight_lbs: float, cg_fraction: float, power_lever: float) -> C208B:
     """A model with the ice ``theta`` = (wing, tail) severity (no ramp, no boots), loaded to
     ``weight_lbs`` at ``cg_fraction``, the elevator command zero (the measured elevator is
-    replayed by :func:`evaluate_state`) and the power lever at ``power_lever``."""
+    replayed by :func:`evaluate_state`) and the power lever at ``power_lever``.
+
+    Parameters
+    ----------
+    theta : sequence of float
+        The (wing, tail) severities, 0 .. 1.
+    weight_lbs : float
+        The gross weight, lb.
+    cg_fraction : float
+        The CG position, fraction of the mean aerodynamic chord.
+    power_lever : float
+        The power lever (throttle command), 0 .. 1.
+
+    Returns
+    -------
+    pyicing.jsbsim.model.C208B
+        The prepared model.
+    """
     model = C208B()
     Icing(wing=float(theta[0]), tail=float(theta[1])).apply(model)
     model.set_loading(weight_lbs, cg_fraction)
@@ -39,7 +56,15 @@ def prepared_model(theta, weight_lbs: float, cg_fraction: float, power_lever: fl
 
 def set_severities(model: C208B, theta) -> None:
     """Move a prepared model's ice to ``theta`` = (wing, tail) (its ramp and boots are none:
-    the severity the aerodynamics see is the final one)."""
+    the severity the aerodynamics see is the final one).
+
+    Parameters
+    ----------
+    model : pyicing.jsbsim.model.C208B
+        A model from :func:`prepared_model`.
+    theta : sequence of float
+        The (wing, tail) severities, 0 .. 1.
+    """
     model.set(_SEVERITY_FINAL["wing"], float(theta[0]))
     model.set(_SEVERITY_FINAL["tail"], float(theta[1]))
 
@@ -107,6 +132,26 @@ def evaluate_states(model: C208B, *state, alphadot_iterations: int = 8, **latera
     accelerometer at the CG senses it), the pitch acceleration, the inertial alpha-dot and
     the true airspeed. Through :meth:`pyicing.jsbsim.model.C208B.evaluate_states` (every write
     checked once per column); ``alphadot_iterations``: :meth:`pyicing.jsbsim.model.C208B.evaluate`'s.
+
+    Parameters
+    ----------
+    model : pyicing.jsbsim.model.C208B
+        A prepared model (:func:`prepared_model`).
+    *state : numpy.ndarray or float
+        In order: the angle of attack (rad), the airmass-relative pitch rate (rad/s), the
+        calibrated airspeed (kt), the altitude (ft) and the elevator (deg).
+    alphadot_iterations : int, optional
+        The evaluations per state after the first, for alpha-dot and the accelerations to
+        agree (default 8).
+    **lateral : numpy.ndarray or float
+        Any of ``p_rad_sec``, ``r_rad_sec`` (roll and yaw rates, rad/s), ``beta_rad``
+        (sideslip), ``phi_rad`` (bank) and ``gamma_rad`` (flight-path angle), rad.
+
+    Returns
+    -------
+    numpy.ndarray
+        (N, 5): per state, nz and nx (g), the pitch acceleration (rad/s^2), the inertial
+        alpha-dot (rad/s) and the true airspeed (ft/s).
     """
     columns = _columns(*state, **lateral)
     n = max(np.size(v) for v in columns.values())
@@ -119,7 +164,28 @@ def evaluate_state(
 ) -> tuple[float, float, float, float, float]:
     """The model at one measured state (the arguments of :func:`evaluate_states`, single
     numbers), as a tuple of :data:`OUTPUTS`; without arrays, since the recursive estimator
-    evaluates one state at a time."""
+    evaluates one state at a time.
+
+    Parameters
+    ----------
+    model : pyicing.jsbsim.model.C208B
+        A prepared model (:func:`prepared_model`).
+    *state : float
+        In order: the angle of attack (rad), the airmass-relative pitch rate (rad/s), the
+        calibrated airspeed (kt), the altitude (ft) and the elevator (deg).
+    alphadot_iterations : int, optional
+        The evaluations after the first, for alpha-dot and the accelerations to agree
+        (default 8).
+    **lateral : float
+        Any of ``p_rad_sec``, ``r_rad_sec`` (rad/s), ``beta_rad``, ``phi_rad`` and
+        ``gamma_rad`` (rad), as for :func:`evaluate_states`.
+
+    Returns
+    -------
+    tuple of float
+        nz and nx (g), the pitch acceleration (rad/s^2), the inertial alpha-dot (rad/s) and
+        the true airspeed (ft/s).
+    """
     states = {prop: (float(v),) for prop, v in _columns(*state, **lateral).items()}
     row = model.evaluate_states(states, _READ, alphadot_iterations)[0]
     return _outputs(*(float(v) for v in row))
@@ -136,7 +202,20 @@ def rate_of(smoothed: np.ndarray, dt: float) -> np.ndarray:
     (that of the fitted polynomial), 2 % low at the maneuver's frequencies, and the
     difference read as a pitch gust biased the noise-free tail by up to 0.08. This
     stencil is within 0.2 % of the derivative up to 3 Hz at 40 Hz (its error is
-    (omega dt)^4 / 30)."""
+    (omega dt)^4 / 30).
+
+    Parameters
+    ----------
+    smoothed : numpy.ndarray
+        The smoothed signal, at equal steps.
+    dt : float
+        The sample period, s.
+
+    Returns
+    -------
+    numpy.ndarray
+        The signal's rate at each sample, its unit per s.
+    """
     x = np.asarray(smoothed, dtype=float)
     rate = np.gradient(x, dt, edge_order=2)
     rate[2:-2] = (x[:-4] - 8.0 * x[1:-3] + 8.0 * x[3:-1] - x[4:]) / (12.0 * dt)
@@ -146,7 +225,24 @@ def rate_of(smoothed: np.ndarray, dt: float) -> np.ndarray:
 def flight_path_angle(alpha_rad, beta_rad, phi_rad, theta_rad):
     """The flight-path angle that gives the pitch attitude ``theta_rad`` with the vane's
     alpha and beta and the bank ``phi_rad`` (JSBSim's initial-condition relation, as
-    :func:`evaluate_state` is given it); arrays or numbers, rad."""
+    :func:`evaluate_state` is given it); arrays or numbers, rad.
+
+    Parameters
+    ----------
+    alpha_rad : numpy.ndarray or float
+        The angle of attack, rad.
+    beta_rad : numpy.ndarray or float
+        The sideslip angle, rad.
+    phi_rad : numpy.ndarray or float
+        The bank angle, rad.
+    theta_rad : numpy.ndarray or float
+        The pitch attitude, rad.
+
+    Returns
+    -------
+    numpy.ndarray
+        The flight-path angle, rad (a 0-d array for numbers).
+    """
     a, b, f, t = (np.asarray(v, dtype=float) for v in (alpha_rad, beta_rad, phi_rad, theta_rad))
     sin_gamma = np.cos(a) * np.cos(b) * np.sin(t) - (
         np.sin(f) * np.sin(b) + np.cos(f) * np.sin(a) * np.cos(b)

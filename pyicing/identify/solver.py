@@ -56,7 +56,35 @@ RELATIVE_FLOOR = 1e-9
 
 @dataclass(frozen=True)
 class Solution:
-    """The outcome of :func:`solve`: estimates, covariances, residual statistics."""
+    """The outcome of :func:`solve`: estimates, covariances, residual statistics.
+
+    Parameters
+    ----------
+    theta : tuple of float
+        The estimated (wing, tail) severities, 0 .. 1.
+    covariance : tuple of tuple of float
+        Their 2 x 2 covariance, corrected for colored residuals (and the considered biases);
+        inf where the record has no information.
+    covariance_white : tuple of tuple of float
+        The plain Cramér-Rao bound, the covariance if the residuals were white.
+    residual_rms : tuple of float
+        Per channel, the residuals' RMS after the biases, in the channel's unit.
+    residual_lag1 : tuple of float
+        Per channel, the residuals' lag-one autocorrelation coefficient (0 for white).
+    biases : tuple of float
+        Per channel, the mean of measured minus model, in the channel's unit.
+    cost : float
+        The weighted sum of squared residuals at the solution (each channel's over its noise
+        variance estimate).
+    iterations : int
+        The Gauss-Newton iterations taken.
+    evaluations : int
+        The model's predictions made (distinct severities).
+    converged : bool
+        Whether the iteration converged.
+    message : str
+        How the iteration ended.
+    """
 
     theta: tuple[float, float]
     covariance: tuple[tuple[float, float], tuple[float, float]]  # corrected for colored residuals
@@ -234,7 +262,29 @@ def refine(
     max_iterations: int = MAX_ITERATIONS,
 ) -> tuple[tuple[float, float], np.ndarray]:
     """An intermediate estimate to ``tolerance``: theta and the sensitivities last computed
-    (for :func:`solve`'s ``sensitivities``); no covariance."""
+    (for :func:`solve`'s ``sensitivities``); no covariance.
+
+    Parameters
+    ----------
+    predict : callable
+        ``predict((wing, tail))`` -> array (N samples, K channels), the model's values.
+    measured : numpy.ndarray
+        (N, K), NaN where a channel has no sample.
+    start : tuple of float
+        The first guess.
+    tolerance : float
+        Converged when no severity moves more than this.
+    max_iterations : int, optional
+        Gauss-Newton iterations at most.
+
+    Returns
+    -------
+    theta : tuple of float
+        The (wing, tail) estimate.
+    sensitivities : numpy.ndarray
+        (2, N, K) the predictions' finite-difference sensitivities to each severity (biases
+        projected out), as last computed.
+    """
     theta, _, j, _, _, _, _ = _Problem(predict, measured).iterate(start, None, tolerance, max_iterations, False)
     return (float(theta[0]), float(theta[1])), j
 
