@@ -34,7 +34,21 @@ IDENTIFIABLE_WINDOW_SEC = 20.0  # the window of the information the flag is judg
 def informed(info: np.ndarray) -> tuple[list[int], tuple[float, float]]:
     """The severities the information ``info`` (2 x 2) determines to a sigma of at most
     MAX_IDENTIFIABLE_SIGMA, and each one's sigma: jointly if both are, else each alone
-    (the other held: a consider state), the better-informed one first."""
+    (the other held: a consider state), the better-informed one first.
+
+    Parameters
+    ----------
+    info : numpy.ndarray
+        The (wing, tail) severities' 2 x 2 information matrix.
+
+    Returns
+    -------
+    free : list of int
+        The indices (0 wing, 1 tail) of the severities determined: ``[0, 1]``, the one, or none.
+    sigmas : tuple of float
+        The (wing, tail) sigmas, severity: the joint ones if both are determined, else each
+        alone (inf without information).
+    """
     diagonal = np.diag(info)
     alone = tuple(1.0 / math.sqrt(v) if v > 0 else math.inf for v in diagonal)
     try:
@@ -51,7 +65,18 @@ def informed(info: np.ndarray) -> tuple[list[int], tuple[float, float]]:
 
 
 class Filter:
-    """The Kalman filter: the two severities and a bias per channel; tiny dense algebra."""
+    """The Kalman filter: the two severities and a bias per channel; tiny dense algebra.
+
+    It starts at the prior (``tuning.prior``, ``tuning.prior_sigma``), the biases zero;
+    :meth:`burn_in` then :meth:`step` move it.
+
+    Parameters
+    ----------
+    tuning : pyicing.identify.tuning.Tuning
+        The estimator's settings: the prior, the process noises and R's window.
+    dt : float
+        The time between two updates, s.
+    """
 
     def __init__(self, tuning: Tuning, dt: float):
         self.t = tuning
@@ -73,7 +98,15 @@ class Filter:
     def accumulate(self, sens: np.ndarray, r: np.ndarray) -> None:
         """Add an update's information to the window's: only the sensitivities' variation
         informs (their mean is the biases'), so the information is that of the demeaned
-        sensitivities, sum (j - mean j)' R^-1 (j - mean j), exponentially weighted."""
+        sensitivities, sum (j - mean j)' R^-1 (j - mean j), exponentially weighted.
+
+        Parameters
+        ----------
+        sens : numpy.ndarray
+            (3, 2): the model's sensitivities of each channel to each severity at this update.
+        r : numpy.ndarray
+            (3,): each channel's R, the noise variance.
+        """
         decay = math.exp(-self.dt / IDENTIFIABLE_WINDOW_SEC)
         n, first, second = self.sums
         scaled = sens / np.sqrt(r)[:, None]
@@ -84,6 +117,16 @@ class Filter:
         self.info = second - first.T @ first / n
 
     def noise(self) -> np.ndarray:
+        """R, each channel's noise variance, from the innovations.
+
+        Their mean square (floored relative to the channel's scale) times (1 + rho) / (1 - rho),
+        rho their lag-one autocorrelation, clipped to [0, 0.95].
+
+        Returns
+        -------
+        numpy.ndarray
+            (3,): the variance per channel of :data:`CHANNELS`, in its unit squared.
+        """
         rho = np.clip(self.lag / np.maximum(self.msq, 1e-300), 0.0, 0.95)
         return np.maximum(self.msq, self.floor) * (1.0 + rho) / (1.0 - rho)
 
@@ -93,7 +136,15 @@ class Filter:
         out as the maneuver estimator's solver does (the airplane need not be clean at the
         start: the ice is found from the fluctuations, not from the mean), the severities
         the data do not inform left at the prior. ``innovations`` (n, 3): measured less
-        model at the prior; ``sens`` (n, 3, 2) the sensitivities there."""
+        model at the prior; ``sens`` (n, 3, 2) the sensitivities there.
+
+        Parameters
+        ----------
+        innovations : numpy.ndarray
+            (n, 3): per burn-in update, measured less model at the prior, per channel.
+        sens : numpy.ndarray
+            (n, 3, 2): the model's sensitivities there, per channel and severity.
+        """
         n = len(innovations)
         j = sens - sens.mean(axis=0)
         prior = np.eye(2) / self.t.prior_sigma**2
@@ -134,7 +185,22 @@ class Filter:
 
     def step(self, z: np.ndarray, h: np.ndarray, sens: np.ndarray) -> np.ndarray:
         """One update with measurement ``z``, the model's ``h`` at the estimate and its
-        sensitivities ``sens`` (3 channels x 2 severities); returns the innovation."""
+        sensitivities ``sens`` (3 channels x 2 severities); returns the innovation.
+
+        Parameters
+        ----------
+        z : numpy.ndarray
+            (3,): the measured channels of :data:`CHANNELS`.
+        h : numpy.ndarray
+            (3,): the model's values of them at the current estimate.
+        sens : numpy.ndarray
+            (3, 2): their sensitivities to each severity.
+
+        Returns
+        -------
+        numpy.ndarray
+            (3,): the innovation, measured less model less the estimated biases (before the update).
+        """
         t = self.t
         r = self.noise()
         q = np.empty(len(self.x))

@@ -65,14 +65,21 @@ HISTORY_COLUMNS = (
 class RecursiveIdentification:
     """What :func:`identify_recursive` returns.
 
-    ``history``: a DataFrame indexed by ``time_sec`` (the time of the newest sample each
-    estimate used), columns ``wing_severity``, ``wing_sigma`` (the filter's),
-    ``wing_information_sigma`` (the last 20 s alone's), ``wing_identifiable``, the same for
-    ``tail``, ``pitch_gust_sign`` and the filter's biases (``bias_nz_g``, ...); ``result``:
-    the :class:`~pyicing.identify.result.IdentificationResult` at the end of the record;
-    ``identifiable``: both surfaces flagged identifiable at the end; ``estimator_sec``, ``estimator_cpu_sec``: the
-    estimator's wall-clock and processor time (for the speed target: on a shared machine
-    the processor time is the one core's work)."""
+    Parameters
+    ----------
+    history : pandas.DataFrame
+        Indexed by ``time_sec`` (the time of the newest sample each estimate used), columns
+        ``wing_severity``, ``wing_sigma`` (the filter's), ``wing_information_sigma`` (the last
+        20 s alone's), ``wing_identifiable``, the same for ``tail``, ``pitch_gust_sign`` and
+        the filter's biases (``bias_nz_g``, ...): :data:`HISTORY_COLUMNS`.
+    result : pyicing.identify.result.IdentificationResult
+        The result at the end of the record.
+    identifiable : bool
+        Both surfaces flagged identifiable at the end.
+    estimator_sec, estimator_cpu_sec : float
+        The estimator's wall-clock and processor time, s (for the speed target: on a shared
+        machine the processor time is the one core's work).
+    """
 
     history: pd.DataFrame
     result: IdentificationResult

@@ -24,7 +24,29 @@ MIN_GYRO_RATE_HZ = 20.0  # the pitch acceleration is the gyro's derivative: belo
 def checked(measurements: pd.DataFrame, tuning: Tuning) -> tuple[np.ndarray, dict[str, tuple[np.ndarray, np.ndarray]]]:
     """The gyro's sample times and each measured channel's (times, values); ValueError for
     a record too short, a channel missing, NaN or infinite samples where its rate says one
-    is due, rates that do not divide 120 Hz or are irregular."""
+    is due, rates that do not divide 120 Hz or are irregular.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measured channels indexed by time (s), NaN between a channel's samples: at least
+        :data:`MEASURED`.
+    tuning : pyicing.identify.tuning.Tuning
+        The estimator's settings: its update rate must divide the gyro's.
+
+    Returns
+    -------
+    grid : numpy.ndarray
+        The pitch-rate gyro's sample times, s.
+    channels : dict
+        Per channel of :data:`MEASURED`, its (times in s, values) where sampled.
+
+    Raises
+    ------
+    ValueError
+        As above, or a gyro slower than :data:`MIN_GYRO_RATE_HZ`, or an update rate that does
+        not divide the gyro's.
+    """
     times, steps = checked_times(measurements, MEASURED)
     span = float(times[-1] - times[0])
     if span < MIN_RECORD_SEC:
@@ -70,7 +92,17 @@ RATE_STENCIL = 2  # equations.rate_of's reach, in samples on each side
 
 class Smoothed:
     """The measured channels on the gyro's samples, smoothed by the maneuver estimator's
-    Savitzky-Golay filter (window SMOOTHING_SEC), and the pitch rate's derivative."""
+    Savitzky-Golay filter (window SMOOTHING_SEC), and the pitch rate's derivative.
+
+    Also, per sample, ``available``: the latest time any channel contributes to it.
+
+    Parameters
+    ----------
+    grid : numpy.ndarray
+        The pitch-rate gyro's sample times, s (:func:`checked`'s).
+    channels : dict
+        Per channel of :data:`MEASURED`, its (times in s, values) (:func:`checked`'s).
+    """
 
     def __init__(self, grid: np.ndarray, channels: dict[str, tuple[np.ndarray, np.ndarray]]):
         # The gyro's period from its whole number of simulation steps (a median of the float
