@@ -75,7 +75,28 @@ class Maneuver:
     input is not a step, and a sampled record of a step is not the step). The record is
     ``record_sec`` long, at most 10 s. The default is the 3-2-1-1: on the same 200 cases in
     light turbulence it identifies the tail to 0.089 RMS against the doublet's 0.110 at the
-    same stall margin (docs/identify-study.md).
+    same stall margin (docs/identify-study.md). Validated when made.
+
+    Parameters
+    ----------
+    shape : str, optional
+        ``"doublet"`` or ``"3-2-1-1"`` (default), a key of :data:`SHAPES`.
+    amplitude_deg : float, optional
+        The input's amplitude, deg of elevator, trailing edge down positive (negative pulls
+        first); non-zero, within +/- 10 deg.
+    start_time_sec : float, optional
+        When the input starts, s from the record's start (at least :data:`MIN_STEADY_SEC`).
+    input_duration_sec : float, optional
+        The whole input's duration, s (default None: :data:`DEFAULT_INPUT_SEC` of the shape).
+    record_sec : float, optional
+        The record's length, s (at most :data:`MAX_RECORD_SEC`); the input must end within it.
+    rise_time_sec : float, optional
+        The time each change of level takes, s (below half the shortest pulse).
+
+    Raises
+    ------
+    ValueError
+        An unknown shape, or a value out of its range as above.
     """
 
     shape: str = "3-2-1-1"
@@ -118,7 +139,13 @@ class Maneuver:
 
     def elevator_table(self) -> ElevatorTable:
         """The input as an elevator history (deg added to the trim elevator), linear ramps of
-        ``rise_time_sec`` between its levels, zero before and after."""
+        ``rise_time_sec`` between its levels, zero before and after.
+
+        Returns
+        -------
+        pyicing.flight.inputs.ElevatorTable
+            The history's times (s from the record's start, to its end) and elevator values (deg).
+        """
         levels, widths = SHAPES[self.shape]
         times, values = [0.0, self.start_time_sec], [0.0, 0.0]
         t = self.start_time_sec
@@ -136,10 +163,34 @@ class Maneuver:
         return ElevatorTable(tuple(times), tuple(values))
 
     def as_dict(self) -> dict:
+        """The maneuver as a plain dict (what :meth:`from_dict` reads back).
+
+        Returns
+        -------
+        dict
+            Each field's name and value.
+        """
         return asdict(self)
 
     @classmethod
     def from_dict(cls, values) -> Maneuver:
+        """The maneuver a dict describes (:meth:`as_dict`'s, or a record's ``attrs["maneuver"]``).
+
+        Parameters
+        ----------
+        values : mapping
+            Field names and values; a field absent takes its default.
+
+        Returns
+        -------
+        Maneuver
+            The maneuver, validated.
+
+        Raises
+        ------
+        ValueError
+            An unknown field, or a value the constructor refuses.
+        """
         try:
             return cls(**dict(values))
         except TypeError as exc:

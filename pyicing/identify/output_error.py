@@ -38,7 +38,22 @@ def _steady(times: np.ndarray, values: np.ndarray, until_sec: float) -> float:
 
 
 def trimmed(condition: TrimRequest, theta) -> tuple:
-    """The airplane with the ice ``theta`` = (wing, tail) trimmed at ``condition``, and that ice."""
+    """The airplane with the ice ``theta`` = (wing, tail) trimmed at ``condition``, and that ice.
+
+    Parameters
+    ----------
+    condition : pyicing.flight.trim.TrimRequest
+        The flight condition to trim at.
+    theta : sequence of float
+        The (wing, tail) severities, 0 .. 1 (no ramp, no boots).
+
+    Returns
+    -------
+    start : pyicing.flight.trim.TrimResult
+        The trim of a new model with that ice.
+    icing : pyicing.flight.icing.Icing
+        The ice applied.
+    """
     model = C208B()
     icing = Icing(wing=float(theta[0]), tail=float(theta[1]))
     icing.apply(model)
@@ -47,7 +62,18 @@ def trimmed(condition: TrimRequest, theta) -> tuple:
 
 class OutputError:
     """The model flown for candidate severities, at the measurements' samples; the elevator's
-    steady value is taken before ``input_start_sec``."""
+    steady value is taken before ``input_start_sec``.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measured channels indexed by time (s, on the simulation's steps), NaN between a
+        channel's samples: at least ``elevator_deg`` and :data:`OUTPUT_ERROR_CHANNELS`.
+    condition : pyicing.flight.trim.TrimRequest
+        The flight condition trimmed at before the input.
+    input_start_sec : float
+        When the input starts, s: the elevator's mean before it is the steady value.
+    """
 
     def __init__(self, measurements: pd.DataFrame, condition: TrimRequest, input_start_sec: float):
         self.condition = condition
@@ -64,6 +90,26 @@ class OutputError:
         self.measured = measurements[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)
 
     def predict(self, theta) -> np.ndarray:
+        """The channels the model flies with the ice ``theta``, at the measured times.
+
+        The model trimmed with that ice (:func:`trimmed`) and flown with the measured elevator's
+        departure from its steady value.
+
+        Parameters
+        ----------
+        theta : sequence of float
+            The (wing, tail) severities, 0 .. 1.
+
+        Returns
+        -------
+        numpy.ndarray
+            (N, 6): per measured time, the channels of :data:`OUTPUT_ERROR_CHANNELS`.
+
+        Raises
+        ------
+        ValueError
+            The flight's samples do not include every measured time.
+        """
         start, icing = trimmed(self.condition, theta)
         flown = fly(start, self.elevator, self.duration_sec, icing, rate_hz=self.rate_hz)
         at = np.round(flown.index.to_numpy() * SIM_RATE_HZ).astype(int)

@@ -23,7 +23,20 @@ Z_95 = 1.959963984540054  # the two-sided 95 % point of the normal distribution
 
 
 def locate(wing: float, tail: float, threshold: float = LOCATION_THRESHOLD) -> str:
-    """The location class of a pair of severities: each surface iced at or above ``threshold``."""
+    """The location class of a pair of severities: each surface iced at or above ``threshold``.
+
+    Parameters
+    ----------
+    wing, tail : float
+        The wing's and the tail's severity, 0 .. 1.
+    threshold : float, optional
+        The severity at or above which a surface is iced (default :data:`LOCATION_THRESHOLD`).
+
+    Returns
+    -------
+    str
+        One of :data:`LOCATIONS`: ``"clean"``, ``"wing only"``, ``"tail only"`` or ``"both"``.
+    """
     iced_wing, iced_tail = wing >= threshold, tail >= threshold
     if iced_wing and iced_tail:
         return "both"
@@ -39,7 +52,23 @@ class SurfaceEstimate:
     """One surface's severity (0 clean .. 1 the paper's full ice) and its uncertainty.
 
     ``sigma`` is the Cramér-Rao bound corrected for colored residuals, ``sigma_white`` the
-    plain one; the 95 % interval is severity +/- 1.96 sigma, within [0, 1]."""
+    plain one; the 95 % interval is severity +/- 1.96 sigma, within [0, 1].
+
+    Parameters
+    ----------
+    severity : float
+        The estimated severity, 0 .. 1.
+    sigma : float
+        Its standard deviation, corrected for colored residuals (inf: not identifiable).
+    sigma_white : float
+        The plain Cramér-Rao bound's standard deviation.
+    ci_low, ci_high : float
+        The 95 % interval's ends, within [0, 1].
+    iced : bool
+        The severity is at or above the location threshold.
+    at_bound : bool
+        The severity is 0 or 1, at a bound of its range.
+    """
 
     severity: float
     sigma: float
@@ -51,6 +80,24 @@ class SurfaceEstimate:
 
     @classmethod
     def of(cls, severity: float, variance: float, variance_white: float, threshold: float) -> SurfaceEstimate:
+        """The estimate of a severity and its variances, the interval and flags derived from them.
+
+        Parameters
+        ----------
+        severity : float
+            The estimated severity, 0 .. 1.
+        variance : float
+            Its variance corrected for colored residuals (a negative one counts as 0).
+        variance_white : float
+            Its plain Cramér-Rao variance.
+        threshold : float
+            The severity at or above which the surface is iced.
+
+        Returns
+        -------
+        SurfaceEstimate
+            The estimate, with its sigmas, its 95 % interval clipped to [0, 1] and its flags.
+        """
         sigma = math.sqrt(max(variance, 0.0))
         return cls(
             severity=severity,
@@ -68,7 +115,19 @@ class ChannelFit:
     """How the model fits one channel: the residual RMS after the channel's bias (its square
     is the channel's R, the weighting's noise variance), the residuals' lag-one
     autocorrelation (0 for white residuals, near 1 for turbulence-driven ones), and the
-    bias (measured minus model)."""
+    bias (measured minus model).
+
+    Parameters
+    ----------
+    channel : str
+        The channel's name (a column of the measurements, e.g. ``"nz_g"``).
+    residual_rms : float
+        The residuals' RMS after the bias, in the channel's unit.
+    residual_lag1 : float
+        The residuals' lag-one autocorrelation coefficient.
+    bias : float
+        The mean of measured minus model, in the channel's unit.
+    """
 
     channel: str
     residual_rms: float
@@ -88,7 +147,18 @@ def _frozen(value: Any) -> Any:
 def plain(value: Any) -> Any:
     """``value`` with its dicts and sequences made plain and every number that is not finite
     (an undefined one: a time that never came, an estimate that could not be made) None, so
-    that it is null in JSON, which has no NaN (as ``pyicing trim --json`` writes them)."""
+    that it is null in JSON, which has no NaN (as ``pyicing trim --json`` writes them).
+
+    Parameters
+    ----------
+    value : object
+        A JSON-like value: mappings, lists or tuples, numbers, strings.
+
+    Returns
+    -------
+    object
+        The same value with mappings as dicts, sequences as lists and NaN and infinities as None.
+    """
     if isinstance(value, dict | MappingProxyType):
         return {k: plain(v) for k, v in value.items()}
     if isinstance(value, list | tuple):
@@ -102,7 +172,9 @@ def plain(value: Any) -> Any:
 class IdentificationResult:
     """The ice identified from a stretch of flight data.
 
-    Attributes
+    Frozen; ``provenance`` and ``alternatives`` are made read-only when made.
+
+    Parameters
     ----------
     wing, tail : SurfaceEstimate
         Each surface's severity, sigma and 95 % interval.
@@ -113,6 +185,8 @@ class IdentificationResult:
         ``threshold``).
     location_certain : bool
         Both 95 % intervals lie on one side of the threshold.
+    threshold : float
+        The severity at or above which a surface counts as iced.
     method : str
         ``output-error`` or ``equation-error`` (the one reported; ``auto`` picks one).
     channels : tuple of ChannelFit
@@ -124,12 +198,17 @@ class IdentificationResult:
         The iterations stopped on the step tolerance.
     message : str
         How they stopped, and what ``auto`` chose.
-    alternatives : tuple
+    alternatives : tuple, optional
         Other estimates computed on the way (``auto``: the method not chosen), as
         read-only dicts of :meth:`as_dict`.
-    provenance : mapping
+    provenance : mapping, optional
         :func:`pyicing.core.provenance.provenance` of the call: versions, the model's hash, the
         parameters and the measurements' own provenance.
+
+    Raises
+    ------
+    ValueError
+        A location not among :data:`LOCATIONS`.
     """
 
     wing: SurfaceEstimate
@@ -159,7 +238,14 @@ class IdentificationResult:
         return (self.wing.severity, self.tail.severity)
 
     def as_dict(self) -> dict:
-        """Plain values (JSON-ready)."""
+        """Plain values (JSON-ready).
+
+        Returns
+        -------
+        dict
+            Every field, the estimates and channel fits as dicts, a number that is not finite as
+            None (:func:`plain`).
+        """
         out = {
             "wing": asdict(self.wing),
             "tail": asdict(self.tail),
@@ -182,7 +268,28 @@ class IdentificationResult:
 def flown_condition(condition: TrimRequest | None, record: Mapping, what: str = "flight condition") -> TrimRequest:
     """The condition an estimate is made for: ``condition`` if given (a TrimRequest), else
     the one the record of the flight carries (its ``"condition"``, read by
-    :meth:`TrimRequest.from_fields`); ValueError naming what is missing otherwise."""
+    :meth:`TrimRequest.from_fields`); ValueError naming what is missing otherwise.
+
+    Parameters
+    ----------
+    condition : pyicing.flight.trim.TrimRequest or None
+        The condition given (None: the record's).
+    record : mapping
+        The record's metadata (a measurements' ``attrs``, or a result's provenance
+        parameters), read for its ``"condition"``.
+    what : str, optional
+        What the condition is, in an error message.
+
+    Returns
+    -------
+    pyicing.flight.trim.TrimRequest
+        The condition.
+
+    Raises
+    ------
+    ValueError
+        A ``condition`` that is not a TrimRequest, or none given and none in the record.
+    """
     if condition is not None:
         if not isinstance(condition, TrimRequest):
             raise ValueError(f"condition must be a TrimRequest (the {what} flown), got {condition!r}")

@@ -38,7 +38,28 @@ from .flight import SENSED_COLUMNS, SIM_RATE_HZ, check_rate
 @dataclass(frozen=True)
 class Sensor:
     """One channel's sensor: white noise RMS and bias RMS (in the channel's unit) and its
-    sample rate (Hz, a divisor of 120 Hz)."""
+    sample rate (Hz, a divisor of 120 Hz).
+
+    Parameters
+    ----------
+    channel : str
+        The channel measured, one of :data:`pyicing.identify.flight.SENSED_COLUMNS`.
+    noise_rms : float
+        The white noise's RMS, in the channel's unit (>= 0).
+    bias_rms : float
+        The RMS of the bias, drawn once per run from a zero-mean normal, in the channel's
+        unit (>= 0).
+    rate_hz : float
+        The sample rate, Hz (a divisor of the simulation's rate).
+    what : str
+        What the sensor is, in words.
+
+    Raises
+    ------
+    ValueError
+        An unknown channel, a negative or non-finite RMS, or a rate that does not divide the
+        simulation's.
+    """
 
     channel: str
     noise_rms: float
@@ -56,7 +77,24 @@ class Sensor:
 
 @dataclass(frozen=True)
 class SensorSuite:
-    """A sensor per channel of :data:`SENSED_COLUMNS`, under a grade's name."""
+    """A sensor per channel of :data:`SENSED_COLUMNS`, under a grade's name.
+
+    The sensors are kept in the order of :data:`SENSED_COLUMNS` (that of the random streams).
+
+    Parameters
+    ----------
+    name : str
+        The suite's name (a grade's, e.g. ``"research"``).
+    sensors : tuple of Sensor
+        One sensor per channel of :data:`SENSED_COLUMNS`, in any order.
+    description : str, optional
+        What the suite is, in words.
+
+    Raises
+    ------
+    ValueError
+        A channel without a sensor, or with more than one.
+    """
 
     name: str
     sensors: tuple[Sensor, ...]
@@ -80,7 +118,13 @@ class SensorSuite:
         return max(s.rate_hz for s in self.sensors)
 
     def noiseless(self) -> SensorSuite:
-        """The same rates with no noise and no bias (a noise-free experiment)."""
+        """The same rates with no noise and no bias (a noise-free experiment).
+
+        Returns
+        -------
+        SensorSuite
+            The suite named ``"<name> (noise-free)"``.
+        """
         return SensorSuite(
             f"{self.name} (noise-free)",
             tuple(Sensor(s.channel, 0.0, 0.0, s.rate_hz, s.what) for s in self.sensors),
@@ -89,7 +133,13 @@ class SensorSuite:
 
     def unbiased(self) -> SensorSuite:
         """The same noise and rates with every calibration bias removed: the limit of a
-        perfect calibration (what the biases cost the estimates, docs/identify.md)."""
+        perfect calibration (what the biases cost the estimates, docs/identify.md).
+
+        Returns
+        -------
+        SensorSuite
+            The suite named ``"<name> (unbiased)"``.
+        """
         return SensorSuite(
             f"{self.name} (unbiased)",
             tuple(Sensor(s.channel, s.noise_rms, 0.0, s.rate_hz, s.what) for s in self.sensors),
@@ -143,15 +193,43 @@ class SensorSuite:
 
     def stream(self, seed: int | np.random.SeedSequence) -> SensorStream:
         """A measurer fed sample by sample during a run (:meth:`SensorStream.sample`); it
-        gives what :meth:`measure` gives for the same run and seed."""
+        gives what :meth:`measure` gives for the same run and seed.
+
+        Parameters
+        ----------
+        seed : int or numpy.random.SeedSequence
+            The seed of the noise and biases (a whole number >= 0).
+
+        Returns
+        -------
+        SensorStream
+            The measurer, its biases drawn.
+        """
         return SensorStream(self, self._generators(seed))
 
     def as_dict(self) -> dict:
+        """The suite as a plain dict (what the measurements' ``attrs["sensors"]`` hold).
+
+        Returns
+        -------
+        dict
+            ``name``, ``description`` and ``sensors``, a dict per sensor of its fields.
+        """
         return {"name": self.name, "description": self.description, "sensors": [asdict(s) for s in self.sensors]}
 
 
 class SensorStream:
-    """Measurements made as a run goes (for an estimator that runs with the flight)."""
+    """Measurements made as a run goes (for an estimator that runs with the flight).
+
+    Made by :meth:`SensorSuite.stream`; each channel's bias is drawn when made.
+
+    Parameters
+    ----------
+    suite : SensorSuite
+        The sensors measuring.
+    generators : list of numpy.random.Generator
+        A random generator per sensor of the suite, in its order.
+    """
 
     def __init__(self, suite: SensorSuite, generators: list[np.random.Generator]):
         self.suite = suite
@@ -163,7 +241,25 @@ class SensorStream:
 
     def sample(self, time_sec: float, truth: Mapping[str, float]) -> dict[str, float]:
         """The channels due at ``time_sec`` (a multiple of 1/120 s), measured from ``truth``
-        (the channel's true values at that time); channels not due are absent."""
+        (the channel's true values at that time); channels not due are absent.
+
+        Parameters
+        ----------
+        time_sec : float
+            The simulation time, s (on the simulation's steps).
+        truth : mapping of str to float
+            The true value of each channel at that time.
+
+        Returns
+        -------
+        dict of str to float
+            The measured value of each channel whose sensor samples at ``time_sec``.
+
+        Raises
+        ------
+        ValueError
+            A time that is not a simulation step.
+        """
         step = round(time_sec * SIM_RATE_HZ)
         if abs(step - time_sec * SIM_RATE_HZ) > 1e-6:
             raise ValueError(f"time_sec={time_sec!r} is not a simulation step (a multiple of 1/{SIM_RATE_HZ} s)")
@@ -231,7 +327,18 @@ GRADES: Mapping[str, SensorSuite] = MappingProxyType({"research": RESEARCH, "pro
 
 
 def grade(name: str) -> SensorSuite:
-    """The sensor suite of a grade (:data:`GRADES`); an unknown name raises ``ValueError``."""
+    """The sensor suite of a grade (:data:`GRADES`); an unknown name raises ``ValueError``.
+
+    Parameters
+    ----------
+    name : str
+        ``"research"`` or ``"production"``.
+
+    Returns
+    -------
+    SensorSuite
+        The grade's suite.
+    """
     try:
         return GRADES[name]
     except (KeyError, TypeError):
@@ -241,7 +348,22 @@ def grade(name: str) -> SensorSuite:
 def checked_times(measurements: pd.DataFrame, channels) -> tuple[np.ndarray, np.ndarray]:
     """A measurement frame's sample times and their simulation steps (1/120 s), after the
     checks every estimator makes first: a DataFrame indexed by ``time_sec``, holding
-    ``channels``, strictly increasing, on the simulation's steps; ValueError otherwise."""
+    ``channels``, strictly increasing, on the simulation's steps; ValueError otherwise.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measurements, indexed by ``time_sec``.
+    channels : iterable of str
+        The columns the estimator needs.
+
+    Returns
+    -------
+    times : numpy.ndarray
+        The sample times, s.
+    steps : numpy.ndarray
+        The same as whole simulation steps (int64).
+    """
     if not isinstance(measurements, pd.DataFrame) or measurements.index.name != TIME_INDEX:
         raise ValueError(f"measurements must be a DataFrame indexed by {TIME_INDEX} (pyicing.identify.sensors)")
     missing = [c for c in channels if c not in measurements.columns]

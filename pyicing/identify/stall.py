@@ -59,7 +59,15 @@ PROPERTIES["identify/tail-identifiable"] = ("tail_identifiable", "")
 
 @dataclass(frozen=True)
 class Interval:
-    """A prediction and its interval (``lo`` <= ``est`` <= ``hi``), in its field's unit."""
+    """A prediction and its interval (``lo`` <= ``est`` <= ``hi``), in its field's unit.
+
+    Parameters
+    ----------
+    est : float
+        The prediction at the estimate.
+    lo, hi : float
+        The interval's low and high ends.
+    """
 
     est: float
     lo: float
@@ -70,13 +78,27 @@ class Interval:
 class StallPrediction:
     """The stall predictions from an identification (module docstring).
 
-    ``wing_severity``, ``tail_severity``: the estimate and its 95 % interval;
-    ``wing_alpha_stall_deg``: the iced wing's stall angle of attack, deg;
-    ``tail_alpha_stall_deg``: the iced tail's stall angle of its own angle of attack, deg
-    (either sign); ``stall_speed_kcas``: the 1 g stall speed at flight idle, flaps as
-    given, KCAS; ``wing_identifiable``, ``tail_identifiable``: the surface's sigma at most
-    :data:`~pyicing.identify.kalman.MAX_IDENTIFIABLE_SIGMA`; the loading, altitude and
-    flaps the stall speed is for."""
+    Parameters
+    ----------
+    wing_severity, tail_severity : Interval
+        The estimate and its 95 % interval.
+    wing_alpha_stall_deg : Interval
+        The iced wing's stall angle of attack, deg.
+    tail_alpha_stall_deg : Interval
+        The iced tail's stall angle of its own angle of attack, deg (either sign).
+    stall_speed_kcas : Interval or None
+        The 1 g stall speed at flight idle, flaps as given, KCAS (None: not computed).
+    wing_identifiable, tail_identifiable : bool
+        The surface's sigma is at most :data:`~pyicing.identify.kalman.MAX_IDENTIFIABLE_SIGMA`.
+    weight_lbs : float
+        The gross weight the stall speed is for, lb.
+    cg_fraction : float
+        The CG it is for, fraction of the mean aerodynamic chord.
+    altitude_ft : float
+        The altitude it is for, ft.
+    flaps_norm : float
+        The flap lever it is for, 0 (up) .. 1.
+    """
 
     wing_severity: Interval
     tail_severity: Interval
@@ -92,7 +114,13 @@ class StallPrediction:
 
     def properties(self) -> dict[str, float]:
         """The display's properties (:data:`PROPERTIES`) and their values (the stall speed's
-        left out when it was not computed)."""
+        left out when it was not computed).
+
+        Returns
+        -------
+        dict of str to float
+            Each property's name and value (the identifiable flags as 1.0 or 0.0).
+        """
         out = {}
         for name, (field, bound) in PROPERTIES.items():
             value = getattr(self, field)
@@ -102,12 +130,32 @@ class StallPrediction:
         return out
 
     def as_dict(self) -> dict:
+        """The predictions as a plain dict.
+
+        Returns
+        -------
+        dict
+            Each field's name and value, an :class:`Interval` as a dict of ``est``, ``lo``, ``hi``.
+        """
         return asdict(self)
 
 
 def stall_angles_deg(wing_severity: float, tail_severity: float) -> tuple[float, float]:
     """The XML's iced wing and tail stall angles, deg, at these severities (read back from
-    JSBSim after one evaluation of the model with that ice)."""
+    JSBSim after one evaluation of the model with that ice).
+
+    Parameters
+    ----------
+    wing_severity, tail_severity : float
+        The wing's and the tail's severity, 0 .. 1.
+
+    Returns
+    -------
+    wing_deg : float
+        The wing's stall angle of attack, deg.
+    tail_deg : float
+        The tail's stall angle of its own angle of attack, deg.
+    """
     model = C208B()
     Icing(wing=wing_severity, tail=tail_severity).apply(model)
     model.evaluate()
@@ -181,7 +229,20 @@ def predict_stall(
 
 def publish(model: C208B, prediction: StallPrediction) -> None:
     """Write ``prediction``'s display properties into ``model``, each through its one write
-    check; none is written unless the model declares them all (UnknownPropertyError)."""
+    check; none is written unless the model declares them all (UnknownPropertyError).
+
+    Parameters
+    ----------
+    model : pyicing.jsbsim.model.C208B
+        The model to write into; it must declare every property of :data:`PROPERTIES`.
+    prediction : StallPrediction
+        The predictions written (:meth:`StallPrediction.properties`).
+
+    Raises
+    ------
+    UnknownPropertyError
+        The model does not declare some of the properties; nothing is written.
+    """
     values = prediction.properties()
     missing = [name for name in values if not model.has(name)]
     if missing:

@@ -48,7 +48,20 @@ MAX_SEED = 2**31 - 1  # FGWinds takes an int
 
 @dataclass(frozen=True)
 class Level:
-    """A turbulence intensity: the severity index above 2000 ft and the 20 ft wind below."""
+    """A turbulence intensity: the severity index above 2000 ft and the 20 ft wind below.
+
+    Parameters
+    ----------
+    name : str
+        The level's name (a key of :data:`LEVELS`).
+    severity : int
+        The index of MIL-F-8785C's probability-of-exceedance curve, JSBSim's
+        ``atmosphere/turbulence/milspec/severity`` (0: off).
+    windspeed_at_20ft_fps : float
+        The wind at 20 ft AGL, ft/s, that sets the intensity at low altitude.
+    probability_of_exceedance : float
+        The curve's probability of exceedance (0 for none).
+    """
 
     name: str
     severity: int
@@ -67,7 +80,20 @@ LEVELS: dict[str, Level] = {
 
 @dataclass(frozen=True)
 class Turbulence:
-    """Turbulence of a run: a level of :data:`LEVELS` and the seed of its random numbers."""
+    """Turbulence of a run: a level of :data:`LEVELS` and the seed of its random numbers.
+
+    Parameters
+    ----------
+    level : str, optional
+        ``"none"`` (default), ``"light"``, ``"moderate"`` or ``"severe"``.
+    seed : int, optional
+        The seed of FGWinds' random numbers, a whole number in [0, :data:`MAX_SEED`].
+
+    Raises
+    ------
+    ValueError
+        An unknown level, or a seed that is not a whole number in its range.
+    """
 
     level: str = "none"
     seed: int = 0
@@ -84,7 +110,14 @@ class Turbulence:
 
     def properties(self) -> dict[str, float]:
         """The JSBSim inputs that set this turbulence (none for calm air: JSBSim's default,
-        Milspec with severity 0, is off)."""
+        Milspec with severity 0, is off).
+
+        Returns
+        -------
+        dict of str to float
+            Property name and value: the turbulence type, the severity index, the 20 ft wind
+            (ft/s) and the random seed; empty for calm air.
+        """
         if self.is_calm:
             return {}
         level = LEVELS[self.level]
@@ -96,6 +129,14 @@ class Turbulence:
         }
 
     def as_dict(self) -> dict:
+        """The turbulence as a plain dict, with its level's reference values.
+
+        Returns
+        -------
+        dict
+            ``level``, ``seed``, ``model`` (the JSBSim model in words), ``severity_index``,
+            ``windspeed_at_20ft_fps`` and ``probability_of_exceedance``.
+        """
         level = LEVELS[self.level]
         return {
             "level": self.level,
