@@ -87,7 +87,31 @@ RESULT_COLUMNS = tuple(c.name for c in COLUMNS)
 
 @dataclass(frozen=True)
 class IdentifyPoint:
-    """One flight of the study: its settings, its true ice and the experiment's seed."""
+    """One flight of the study: its settings, its true ice and the experiment's seed.
+
+    Validated when made.
+
+    Parameters
+    ----------
+    turbulence : str
+        The turbulence level, one of :data:`TURBULENCE_LEVELS`.
+    sensor_grade : str
+        The sensor grade, one of :data:`SENSOR_GRADES`.
+    maneuver : str
+        The maneuver shape, one of :data:`MANEUVERS`.
+    case : int
+        The case's index (>= 0): its true ice and seed are the same at every setting.
+    wing, tail : float
+        The true wing and tail severities, 0 .. 1.
+    seed : int
+        The experiment's seed (>= 0): the turbulence's and the sensors'.
+
+    Raises
+    ------
+    ValueError
+        A setting not among its choices, a case or seed that is not a whole number >= 0, or
+        a severity outside [0, 1].
+    """
 
     turbulence: str
     sensor_grade: str
@@ -139,7 +163,20 @@ def _whole(name: str, value, low: int, high: int | None = None) -> int:
 def true_distributions(cases: int, seed: int = DEFAULT_SEED) -> list[tuple[float, float, int]]:
     """Case ``i``'s (wing, tail, experiment seed): the severities uniform on [0, 1]^2 and the
     experiment's seed, both from ``seed`` (a case's values do not depend on how many cases
-    are drawn, so a larger study keeps the smaller one's cases)."""
+    are drawn, so a larger study keeps the smaller one's cases).
+
+    Parameters
+    ----------
+    cases : int
+        How many cases to draw (>= 1).
+    seed : int, optional
+        The study's seed, a whole number in [0, :data:`MAX_SEED`].
+
+    Returns
+    -------
+    list of tuple
+        Per case, (wing severity, tail severity, experiment seed).
+    """
     cases = _whole("cases", cases, 1)
     seed = _whole("seed", seed, 0, MAX_SEED)
     out = []
@@ -160,7 +197,26 @@ def study_grid(
     seed: int = DEFAULT_SEED,
 ) -> list[IdentifyPoint]:
     """Turbulence x sensor grade x maneuver x ``cases`` true distributions (case fastest);
-    every value is checked before any point is made."""
+    every value is checked before any point is made.
+
+    Parameters
+    ----------
+    cases : int, optional
+        How many true distributions per setting (default :data:`DEFAULT_CASES`).
+    turbulence : sequence of str, optional
+        The turbulence levels (default all of :data:`TURBULENCE_LEVELS`), none repeated.
+    sensor_grades : sequence of str, optional
+        The sensor grades (default all of :data:`SENSOR_GRADES`), none repeated.
+    maneuvers : sequence of str, optional
+        The maneuver shapes (default all of :data:`MANEUVERS`), none repeated.
+    seed : int, optional
+        The seed of the true distributions (:func:`true_distributions`).
+
+    Returns
+    -------
+    list of IdentifyPoint
+        The points, the case varying fastest, then the maneuver, the grade, the level.
+    """
     levels = _choices("turbulence level", turbulence, TURBULENCE_LEVELS)
     grades = _choices("sensor grade", sensor_grades, SENSOR_GRADES)
     shapes = _choices("maneuver", maneuvers, MANEUVERS)
@@ -176,7 +232,23 @@ def study_grid(
 
 def parameters(amplitude_deg: float = DEFAULT_AMPLITUDE_DEG, method: str = "auto", seed: int = DEFAULT_SEED) -> dict:
     """The study-wide parameters (they key the store): every maneuver's amplitude, the
-    estimator's method, the seed of the true distributions."""
+    estimator's method, the seed of the true distributions.
+
+    Parameters
+    ----------
+    amplitude_deg : float, optional
+        Every maneuver's elevator amplitude, deg (trailing edge down positive; default the
+        :class:`~pyicing.identify.maneuver.Maneuver` default's).
+    method : str, optional
+        The estimator, one of :data:`~pyicing.identify.maneuver.METHODS` (default ``"auto"``).
+    seed : int, optional
+        The seed of the true distributions, a whole number in [0, :data:`MAX_SEED`].
+
+    Returns
+    -------
+    dict
+        ``amplitude_deg``, ``method`` and ``seed``, checked.
+    """
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
     amplitude = finite("amplitude_deg", amplitude_deg)
@@ -187,13 +259,43 @@ def parameters(amplitude_deg: float = DEFAULT_AMPLITUDE_DEG, method: str = "auto
 
 def maneuver_of(point: IdentifyPoint, params: dict) -> Maneuver:
     """The maneuver a point flies: its shape at the study's amplitude, the shape's default
-    duration, 10 s recorded."""
+    duration, 10 s recorded.
+
+    Parameters
+    ----------
+    point : IdentifyPoint
+        The point (its maneuver shape).
+    params : dict
+        The study's parameters (:func:`parameters`; its ``amplitude_deg``).
+
+    Returns
+    -------
+    pyicing.identify.maneuver.Maneuver
+        The maneuver flown.
+    """
     return Maneuver(point.maneuver, params["amplitude_deg"])
 
 
 def identify_point(point: IdentifyPoint, params: dict, context=None) -> dict:
     """Fly and identify one point; never raises for a physical failure (no trim: ``failed``).
-    A bad ``params`` is refused (``ValueError``) before the flight, by the study's own check."""
+    A bad ``params`` is refused (``ValueError``) before the flight, by the study's own check.
+
+    Parameters
+    ----------
+    point : IdentifyPoint
+        The point to fly.
+    params : dict
+        The study's parameters (the keywords of :func:`parameters`).
+    context : object, optional
+        The runner's per-study context (unused: this study prepares none).
+
+    Returns
+    -------
+    dict
+        A row of the table, a value per column of :data:`RESULT_COLUMNS`: the truth, the
+        estimates, errors, sigmas and intervals, the location, the method and ``status`` (the
+        flight's envelope status, or ``"failed"`` with the reason in ``message``).
+    """
     params = parameters(**params)
     out = dict.fromkeys(RESULT_COLUMNS, math.nan)
     out.update(
@@ -263,7 +365,28 @@ def run_identify_study(
     **options,
 ) -> StudyRun:
     """Run (or resume) the study; ``options`` as :func:`~pyicing.studies.runner.run_study`
-    (``workers``, ``scheduler``, ``fresh``, ``progress``, ``max_new_points``)."""
+    (``workers``, ``scheduler``, ``fresh``, ``progress``, ``max_new_points``).
+
+    Parameters
+    ----------
+    points : sequence of IdentifyPoint
+        The points to compute (:func:`study_grid`).
+    out_dir : pathlib.Path
+        The store's directory (one file per point, and the table).
+    amplitude_deg : float, optional
+        Every maneuver's elevator amplitude, deg.
+    method : str, optional
+        The estimator, one of :data:`~pyicing.identify.maneuver.METHODS`.
+    seed : int, optional
+        The seed of the true distributions (it keys the store with the other two).
+    **options
+        Passed to :func:`~pyicing.studies.runner.run_study`.
+
+    Returns
+    -------
+    pyicing.studies.runner.StudyRun
+        The table (a row per point, :data:`RESULT_COLUMNS`) and what this run computed.
+    """
     params = parameters(amplitude_deg, method, seed)
     for p in points:
         if not isinstance(p, IdentifyPoint):

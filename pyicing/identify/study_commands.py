@@ -32,7 +32,15 @@ FIGURE_DPI = 150  # the command's figures (write_figures, from Python, defaults 
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """The study's options (shared by ``python -m pyicing.identify.study_commands`` and :func:`register`)."""
+    """The study's options (shared by ``python -m pyicing.identify.study_commands`` and :func:`register`).
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The parser the options are added to: the grid (``--cases``, ``--turbulence``,
+        ``--sensor-grades``, ``--maneuvers``), ``--amplitude-deg``, ``--method``, ``--seed``,
+        the store (``--out``, ``--fresh``), the workers and the figures' format and dpi.
+    """
     parser.add_argument("--cases", type=int, default=DEFAULT_CASES, help="true ice distributions per setting")
     parser.add_argument(
         "--turbulence", nargs="+", choices=TURBULENCE_LEVELS, default=list(TURBULENCE_LEVELS), help="levels"
@@ -64,7 +72,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def register(subparsers) -> None:
-    """Add ``identify-study`` to the ``pyicing`` command's subparsers."""
+    """Add ``identify-study`` to the ``pyicing`` command's subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The ``pyicing`` parser's subcommands; the parser added runs :func:`main_from_args`.
+    """
     p = subparsers.add_parser(
         "identify-study",
         help="accuracy of the ice identification against turbulence, sensor grade, maneuver and true ice",
@@ -75,7 +89,19 @@ def register(subparsers) -> None:
 
 
 def main_from_args(args: argparse.Namespace) -> int:
-    """Run the study the arguments ask for, print its summary, write its table and figures."""
+    """Run the study the arguments ask for, print its summary, write its table and figures.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The options of :func:`add_arguments`, parsed.
+
+    Returns
+    -------
+    int
+        The exit code: 0, or :data:`~pyicing.studies.commands.EXIT_INTERRUPTED` on Ctrl-C (the
+        points finished are kept).
+    """
     points = study_grid(
         args.cases,
         turbulence=args.turbulence,
@@ -107,6 +133,18 @@ def main_from_args(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """``python -m pyicing.identify.study_commands``: parse ``argv`` and run the study.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The command-line arguments (default None: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit code (:func:`main_from_args`).
+    """
     parser = argparse.ArgumentParser(prog="python -m pyicing.identify.study_commands", description=DESCRIPTION)
     add_arguments(parser)
     return main_from_args(parser.parse_args(argv))

@@ -31,7 +31,19 @@ LOCATION_TARGET_PCT = 95.0
 
 def plot_accuracy(stats: pd.DataFrame) -> Figure:
     """Error RMS per surface, location right and interval coverage per surface against the
-    turbulence level, a line per sensor grade and maneuver, the issue's targets dashed."""
+    turbulence level, a line per sensor grade and maneuver, the issue's targets dashed.
+
+    Parameters
+    ----------
+    stats : pandas.DataFrame
+        The study's statistics (:func:`pyicing.identify.study_summary.summary`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Five panels (wing and tail error RMS, location right, wing and tail interval coverage)
+        and a legend.
+    """
     fig = Figure(figsize=(12.0, 7.0), layout="constrained")
     axes = fig.subplots(2, 3).ravel()
     panels = (
@@ -76,7 +88,18 @@ def plot_accuracy(stats: pd.DataFrame) -> Figure:
 
 def plot_scatter(table: pd.DataFrame) -> Figure:
     """True against estimated severity: a row per sensor grade, a column per surface and
-    maneuver, coloured by turbulence level, the 95 % intervals as bars."""
+    maneuver, coloured by turbulence level, the 95 % intervals as bars.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The study's table, a row per point (failed points left out).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure, the location threshold dotted on each panel.
+    """
     flown = table[table["status"] != "failed"]
     grades = [g for g in SENSOR_GRADES if g in set(flown["sensor_grade"])]
     shapes = [m for m in MANEUVERS if m in set(flown["maneuver"])]
@@ -128,7 +151,24 @@ def plot_scatter(table: pd.DataFrame) -> Figure:
 
 
 def write_figures(table: pd.DataFrame, out_dir: Path, fmt: str = "png", dpi: float = DEFAULT_DPI) -> list[Path]:
-    """The accuracy and scatter figures into ``out_dir`` (provenance of the table in their metadata)."""
+    """The accuracy and scatter figures into ``out_dir`` (provenance of the table in their metadata).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The study's table (its ``attrs["provenance"]``, if any, goes into the figures).
+    out_dir : pathlib.Path
+        The directory written into (made if missing).
+    fmt : str, optional
+        The figure format: png (default), svg or pdf.
+    dpi : float, optional
+        The figures' resolution, dots per inch (default :data:`~pyicing.core.outputs.DEFAULT_DPI`).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written: the accuracy figure's, then the scatter's.
+    """
     out = check_output_dir(Path(out_dir), create=True)
     prov = table.attrs.get("provenance", {})
     return [
