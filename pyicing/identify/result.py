@@ -1,8 +1,8 @@
 """What an identification returns: severities with their uncertainty, where the ice is, how
 well the model fits, and where the result came from.
 
-Shared by every estimator of :mod:`pyicing.identify` (the maneuver-based one now; the
-recursive one, which updates the same result as the flight goes, is a later step).
+Shared by every estimator of :mod:`pyicing.identify`: the maneuver-based one, and the
+recursive one, which updates the same result as the flight goes.
 """
 
 from __future__ import annotations
