@@ -21,9 +21,23 @@ DEFAULT_RAMP = Ramp(onset_time_sec=30.0, transient_time_sec=60.0)  # the model's
 @dataclass(frozen=True)
 class Encounter(SimulatedFlight):
     """A flight with ice accreting in turbulence: ``measurements`` (for the estimator) and
-    ``truth`` (the flight's true signals, with the severities the aerodynamics saw)."""
+    ``truth`` (the flight's true signals, with the severities the aerodynamics saw).
+
+    Parameters
+    ----------
+    measurements, truth, icing, turbulence, sensors, seed
+        As :class:`~pyicing.identify.experiment.SimulatedFlight`.
+    """
 
     def truth_dict(self) -> dict:
+        """What was flown, for a result row.
+
+        Returns
+        -------
+        dict
+            The ice (with its ramp), the turbulence, the sensors' grade, the seed and the
+            envelope summary.
+        """
         return {"icing": self.icing.as_dict(), **self._flown()}
 
 
@@ -55,6 +69,10 @@ def simulate_encounter(
     elevator : ElevatorTable, optional
         Elevator (deg, added to the trim's) flown as well; default none: the controls held,
         the turbulence the only excitation.
+
+    Returns
+    -------
+    Encounter
     """
     duration = finite("duration_sec", duration_sec, positive=True)
     ice = Icing(wing=1.0, tail=1.0, ramp=DEFAULT_RAMP) if icing is None else icing

@@ -40,7 +40,24 @@ IDENTIFICATION_CONDITION = TrimRequest(
 @dataclass(frozen=True)
 class SimulatedFlight:
     """A simulated flight as an estimator is given it: ``measurements``, and beside them the
-    ``truth`` (the flight's true signals), the ice, the turbulence, the sensors and the seed."""
+    ``truth`` (the flight's true signals), the ice, the turbulence, the sensors and the seed.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        What the sensors read (:meth:`pyicing.identify.sensors.SensorSuite.measure`).
+    truth : pandas.DataFrame
+        The flight's true signals (:func:`pyicing.identify.flight.fly`), never given to an
+        estimator.
+    icing : Icing
+        The ice flown.
+    turbulence : Turbulence
+        The turbulence flown, with its JSBSim seed.
+    sensors : SensorSuite
+        The sensors that measured it.
+    seed : int
+        The seed the sensors' noise and the turbulence came from.
+    """
 
     measurements: pd.DataFrame
     truth: pd.DataFrame
@@ -60,14 +77,46 @@ class SimulatedFlight:
 
 @dataclass(frozen=True)
 class Experiment(SimulatedFlight):
-    """A flown maneuver: its ``measurements`` (for the estimator) and its ``truth``."""
+    """A flown maneuver: its ``measurements`` (for the estimator) and its ``truth``.
+
+    Parameters
+    ----------
+    measurements, truth, icing, turbulence, sensors, seed
+        As :class:`SimulatedFlight`.
+    """
 
     def truth_dict(self) -> dict:
+        """What was flown, for a result row.
+
+        Returns
+        -------
+        dict
+            The true wing and tail severities, the turbulence, the sensors' grade, the seed and
+            the envelope summary.
+        """
         return {"wing_severity": self.icing.wing, "tail_severity": self.icing.tail, **self._flown()}
 
 
 def seeds(seed: int) -> tuple[np.random.SeedSequence, int]:
-    """The sensors' seed sequence and the turbulence's JSBSim seed, both from ``seed``."""
+    """The sensors' seed sequence and the turbulence's JSBSim seed, both from ``seed``.
+
+    Parameters
+    ----------
+    seed : int
+        A whole number >= 0.
+
+    Returns
+    -------
+    sensors : numpy.random.SeedSequence
+        The sensors' stream.
+    turbulence : int
+        JSBSim's turbulence seed, below :data:`pyicing.identify.turbulence.MAX_SEED`.
+
+    Raises
+    ------
+    ValueError
+        ``seed`` is not a whole number >= 0.
+    """
     if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
         raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
     sensors, atmosphere = np.random.SeedSequence(int(seed)).spawn(2)
@@ -76,7 +125,19 @@ def seeds(seed: int) -> tuple[np.random.SeedSequence, int]:
 
 @dataclass(frozen=True)
 class FlightSetup:
-    """What an identification flight is flown and measured with (:func:`setup_flight`)."""
+    """What an identification flight is flown and measured with (:func:`setup_flight`).
+
+    Parameters
+    ----------
+    suite : SensorSuite
+        The sensors.
+    sensor_seed : numpy.random.SeedSequence
+        Their noise's and biases' stream.
+    air : Turbulence
+        The turbulence.
+    start : TrimResult
+        The trim flown from.
+    """
 
     suite: SensorSuite
     sensor_seed: np.random.SeedSequence
@@ -89,7 +150,27 @@ def setup_flight(
 ) -> FlightSetup:
     """The sensors (noiseless if ``noise`` is False), their seeds and the turbulence from
     ``seed``, each checked, then the trim with ``icing`` at ``condition``: the common start of
-    the maneuver experiment and the recursive estimator's encounter."""
+    the maneuver experiment and the recursive estimator's encounter.
+
+    Parameters
+    ----------
+    icing : Icing
+        The ice trimmed with.
+    sensor_grade : str or SensorSuite
+        ``research`` or ``production``, or a suite.
+    turbulence : str
+        ``none``, ``light``, ``moderate`` or ``severe``.
+    seed : int
+        The seed of the sensors and the turbulence (:func:`seeds`).
+    condition : TrimRequest
+        Where the airplane is trimmed.
+    noise : bool
+        False: the sensors without noise or bias.
+
+    Returns
+    -------
+    FlightSetup
+    """
     suite = sensor_grade if isinstance(sensor_grade, SensorSuite) else grade(sensor_grade)
     if not noise:
         suite = suite.noiseless()

@@ -82,7 +82,23 @@ FORCE_X, FORCE_Z, WEIGHT = "forces/fbx-total-lbs", "forces/fbz-total-lbs", P.WEI
 
 
 def check_rate(rate_hz: float) -> int:
-    """``rate_hz`` as the number of JSBSim steps between two samples; it must divide 120 Hz."""
+    """``rate_hz`` as the number of JSBSim steps between two samples; it must divide 120 Hz.
+
+    Parameters
+    ----------
+    rate_hz : float
+        A sample rate, Hz.
+
+    Returns
+    -------
+    int
+        JSBSim steps between two samples.
+
+    Raises
+    ------
+    ValueError
+        ``rate_hz`` is not a number dividing the simulation's rate.
+    """
     if isinstance(rate_hz, bool) or not isinstance(rate_hz, int | float) or not math.isfinite(rate_hz):
         raise ValueError(f"a sample rate must be a number of Hz, got {rate_hz!r}")
     every = SIM_RATE_HZ / rate_hz if rate_hz > 0 else math.inf

@@ -19,16 +19,55 @@ SAMPLE_EVERY = SAMPLE_EVERY_STEPS  # recorded and checked at 10 Hz (pyicing.jsbs
 
 
 def request(airspeed_kcas: float) -> TrimRequest:
-    """The Table 3 climb's trim request at ``airspeed_kcas``."""
+    """The Table 3 climb's trim request at ``airspeed_kcas``.
+
+    Parameters
+    ----------
+    airspeed_kcas : float
+        Calibrated airspeed, kn.
+
+    Returns
+    -------
+    TrimRequest
+        The paper's Table 3 condition (``conditions.condition("table3")``) at that airspeed.
+    """
     return conditions.condition("table3").with_(airspeed_kts=airspeed_kcas)
 
 
 def table3_airspeed_kcas() -> float:
+    """The Table 3 climb's calibrated airspeed.
+
+    Returns
+    -------
+    float
+        Kn, as :mod:`pyicing.paper.conditions` holds it.
+    """
     return conditions.condition("table3").airspeed_kts
 
 
 def trimmed(icing: Icing, airspeed_kcas: float, throttle: float, root: Path | None) -> tuple[C208B, TrimResult]:
-    """A fresh model with ``icing``, trimmed in the Table 3 climb at ``throttle``."""
+    """A fresh model with ``icing``, trimmed in the Table 3 climb at ``throttle``.
+
+    The fuel burn is off: the paper's climb cases hold the weight, and so do their studies.
+
+    Parameters
+    ----------
+    icing : Icing
+        The ice, set before the trim.
+    airspeed_kcas : float
+        Calibrated airspeed, kn.
+    throttle : float
+        The power lever held (0 .. 1); the trim finds the flight-path angle.
+    root : Path or None
+        The JSBSim root (None: pyicing's own).
+
+    Returns
+    -------
+    model : C208B
+        The model at its trim.
+    trim : TrimResult
+        The trim.
+    """
     model = C208B(root=root)
     icing.apply(model)
     model.set(P.FUEL_BURN_ENABLED, 0)  # the paper's climb cases hold the weight, and so do their studies
@@ -68,8 +107,31 @@ def record(model: C208B, props: Sequence, duration_sec: float, every: int = SAMP
 
 
 def fly_climb(icing: Icing, airspeed_kcas: float, throttle: float, duration_sec: float, root: Path | None):
-    """Trim iced at ``throttle`` and fly the climb with the climb pilot: the trim, the time
-    histories the metrics need, and the envelope monitor."""
+    """Trim iced at ``throttle`` and fly the climb with the climb pilot holding the airspeed.
+
+    Parameters
+    ----------
+    icing : Icing
+        The ice, from the start (no ramp unless ``icing`` has one).
+    airspeed_kcas : float
+        Calibrated airspeed trimmed and held, kn.
+    throttle : float
+        The power lever (0 .. 1).
+    duration_sec : float
+        Seconds flown.
+    root : Path or None
+        The JSBSim root (None: pyicing's own).
+
+    Returns
+    -------
+    trim : TrimResult
+        The iced trim flown from.
+    data : dict of str to numpy.ndarray
+        ``time``, ``altitude_ft``, ``roc_fps``, ``alpha_deg``, ``wing_margin`` and
+        ``tail_margin`` (deg), sampled at 10 Hz and at the end.
+    monitor : EnvelopeMonitor
+        The envelope through the flight.
+    """
     model, t = trimmed(icing, airspeed_kcas, throttle, root)
     model.set(P.CLIMB_PILOT_ENGAGE, 1.0)
     model.set(P.CLIMB_PILOT_TARGET, airspeed_kcas)
@@ -92,7 +154,23 @@ def clean_reference(airspeed_kcas: float, duration_sec: float, root: str | None)
 
 
 def references(airspeeds: Sequence[float], duration_sec: float, root: Path | None) -> dict:
-    """:func:`clean_reference` per airspeed; a failing trim maps to its message."""
+    """:func:`clean_reference` per airspeed; a failing trim maps to its message.
+
+    Parameters
+    ----------
+    airspeeds : sequence of float
+        Calibrated airspeeds, kn (each once).
+    duration_sec : float
+        Seconds of the clean climb (0: the trim alone).
+    root : Path or None
+        The JSBSim root (None: pyicing's own).
+
+    Returns
+    -------
+    dict
+        Airspeed to (clean trim, final altitude ft), or to the error's message (at most
+        500 characters) where the clean trim fails.
+    """
     out: dict = {}
     for v in sorted(set(airspeeds)):
         try:
@@ -103,7 +181,20 @@ def references(airspeeds: Sequence[float], duration_sec: float, root: Path | Non
 
 
 def new_row(columns: Sequence[str], **fields) -> dict:
-    """A result row: NaN everywhere but the given fields, status ok until told otherwise."""
+    """A result row: NaN everywhere but the given fields, status ok until told otherwise.
+
+    Parameters
+    ----------
+    columns : sequence of str
+        The row's columns.
+    **fields
+        Values set (they may add columns).
+
+    Returns
+    -------
+    dict
+        The row, with ``status`` "ok" and an empty ``message``.
+    """
     out: dict = dict.fromkeys(columns, float("nan"))
     out.update(status="ok", message="", **fields)
     return out
