@@ -43,7 +43,34 @@ _WINGSPAN_FT = 52.16  # Cessna 208 public specification (52 ft 1.9 in)
 
 @dataclass(frozen=True)
 class Geometry:
-    """Reference geometry and mass data; each value's source is in the XML and docs."""
+    """Reference geometry and mass data; each value's source is in the XML and docs.
+
+    Parameters
+    ----------
+    wing_area_ft2 : float
+        Wing reference area S, ft^2 (paper, Eq. 18).
+    wingspan_ft : float
+        Wingspan b, ft (the Cessna 208's public specification).
+    htail_area_ft2 : float
+        Horizontal tail area S_H, ft^2 (paper, Eq. 18).
+    qbar_ratio_tail : float
+        Tail-to-freestream dynamic pressure ratio eta_H (paper, Eq. 18).
+    tail_arm_ft : float
+        Tail arm l_H, ft: the aerodynamic reference point (0.25 cbar) to the horizontal
+        tail's quarter chord, an estimate from the 208B's public dimensions; Iyy follows
+        from it (see the module docstring).
+    aero_reference_fraction : float
+        Aerodynamic reference point, fraction of the reference chord (its quarter chord).
+    downwash_gradient : float
+        Downwash gradient deps/dalpha from lifting-line theory, 2 CLalpha_WF / (pi AR),
+        with the paper's CLalpha_WF (Eq. 19).
+    cm0_wf : float
+        Wing-fuselage pitching moment coefficient at zero lift (cm_ac of the NACA
+        230-series sections, Abbott & von Doenhoff).
+    wing_incidence_deg : float
+        Wing incidence i_W to the fuselage reference line, deg (paper, Eq. 19): the
+        wing-fuselage lift is CL0 + CLalpha_WF (alpha + i_W).
+    """
 
     wing_area_ft2: float = _BUILDUP.wing_area_ft2  # paper, Eq. (18)
     wingspan_ft: float = _WINGSPAN_FT
@@ -87,7 +114,41 @@ class Geometry:
 
 @dataclass(frozen=True)
 class ImpliedDerivatives:
-    """Nondimensional derivatives one Appendix matrix implies (per rad, hats on q, alphadot)."""
+    """Nondimensional derivatives one Appendix matrix implies (per rad, hats on q, alphadot).
+
+    Parameters
+    ----------
+    condition : str
+        Name of the Appendix condition ("FC1" or "FC2").
+    Iyy_slugft2 : float
+        Pitch inertia, slug ft^2, from ``Iyy = m * Z_de * l_H / M_de``.
+    CLde : float
+        Lift due to elevator, per rad.
+    CLq_h : float
+        Tail lift due to pitch rate (nondimensional q), from the pitch damping M'_q.
+    a_h : float
+        Tail lift slope on its own area, per rad.
+    elevator_effectiveness : float
+        tau_e = dalpha_H / ddelta_e.
+    CLalpha : float
+        Airplane lift slope, per rad.
+    CLalpha_wf : float
+        Wing-fuselage lift slope (the airplane's less the tail's), per rad.
+    CLq_wf : float
+        Wing-fuselage lift due to pitch rate (the airplane's less the tail's).
+    Cmalpha_ref : float
+        Pitching moment slope about the aerodynamic reference point, per rad.
+    Cmalpha_wf : float
+        Wing-fuselage pitching moment slope about the reference point, per rad.
+    CDalpha : float
+        Drag slope, per rad.
+    CDde : float
+        Drag due to elevator, per rad.
+    CL1 : float
+        Trim lift coefficient (level 1 g flight: weight over qS).
+    CD1_from_Xu : float
+        Trim drag coefficient implied by X_u (with the thrust speed exponent).
+    """
 
     condition: str
     Iyy_slugft2: float
@@ -108,6 +169,26 @@ class ImpliedDerivatives:
 
 @dataclass(frozen=True)
 class FlightCondition:
+    """One Appendix linear model with the flight condition it was taken at.
+
+    Parameters
+    ----------
+    name : str
+        Name of the condition ("FC1" or "FC2").
+    true_airspeed_fps : float
+        True airspeed, ft/s.
+    altitude_ft : float
+        Altitude, ft (ISA density is taken at it).
+    weight_lbs : float
+        Weight, lb.
+    cg_fraction : float
+        Centre of gravity, fraction of the reference chord.
+    A : numpy.ndarray
+        The Appendix state matrix.
+    B : numpy.ndarray
+        The Appendix input matrix.
+    """
+
     name: str
     true_airspeed_fps: float
     altitude_ft: float
@@ -130,6 +211,14 @@ class FlightCondition:
 
 
 def appendix_conditions() -> tuple[FlightCondition, FlightCondition]:
+    """The paper's two Appendix models as flight conditions.
+
+    Returns
+    -------
+    tuple of FlightCondition
+        FC1 and FC2, their airspeed converted from true knots to ft/s and their A and B
+        matrices read from the paper data.
+    """
     ref = paper()
     out = []
     for key in ("fc1", "fc2"):
@@ -151,9 +240,20 @@ def appendix_conditions() -> tuple[FlightCondition, FlightCondition]:
 def implied_derivatives(fc: FlightCondition, geo: Geometry, thrust_speed_exponent: float) -> ImpliedDerivatives:
     """Invert the stability-axis formulas for one Appendix model.
 
-    ``thrust_speed_exponent`` k is -(V/T) dT/dV of the powerplant at this condition
-    (k = 1 for constant thrust power, 0 for constant thrust); it enters only the
-    drag implied by X_u.
+    Parameters
+    ----------
+    fc : FlightCondition
+        The Appendix model and its condition.
+    geo : Geometry
+        Reference geometry (areas, chord, tail arm, downwash gradient).
+    thrust_speed_exponent : float
+        k = -(V/T) dT/dV of the powerplant at this condition (k = 1 for constant thrust
+        power, 0 for constant thrust); it enters only the drag implied by X_u.
+
+    Returns
+    -------
+    ImpliedDerivatives
+        The nondimensional derivatives, inertia and tail lift slope the matrices imply.
     """
     A, B = fc.A, fc.B
     U = fc.true_airspeed_fps
@@ -220,7 +320,45 @@ def implied_derivatives(fc: FlightCondition, geo: Geometry, thrust_speed_exponen
 @dataclass(frozen=True)
 class AdoptedModel:
     """The longitudinal numbers written into ``c208b.xml`` (per rad; q and alphadot
-    nondimensionalised with cbar/(2V)); moments about the aerodynamic reference point."""
+    nondimensionalised with cbar/(2V)); moments about the aerodynamic reference point.
+
+    Parameters
+    ----------
+    geometry : Geometry
+        The reference geometry the numbers were derived with.
+    implied : tuple of ImpliedDerivatives
+        What FC1 and FC2 each imply; the adopted values are their means.
+    Iyy_slugft2 : float
+        Pitch inertia, slug ft^2.
+    a_h : float
+        Tail lift slope on its own area, per rad.
+    elevator_effectiveness : float
+        tau_e = dalpha_H / ddelta_e.
+    CLalpha_wf, CLalpha_h : float
+        Wing-fuselage and tail lift slopes (wing-referenced), per rad.
+    CLq_wf, CLq_h : float
+        Wing-fuselage and tail lift due to pitch rate.
+    CLadot_h : float
+        Tail lift due to alphadot (downwash lag).
+    CLde_h : float
+        Tail lift due to elevator, per rad.
+    Cmalpha_wf : float
+        Wing-fuselage pitching moment slope about the reference point, per rad.
+    induced_drag_factor : float
+        K of the induced drag K CL_WF^2 on the wing-fuselage lift.
+    CD0 : float
+        Zero-lift drag coefficient adopted (fitted to the phugoid damping).
+    CD0_from_Xu : tuple of float
+        Zero-lift drag each of FC1 and FC2 implies through X_u (not adopted).
+    CDde_h : float
+        Drag due to elevator, per rad.
+    CL0_wf : float
+        Wing-fuselage lift at zero body alpha.
+    CL0_h : float
+        Tail lift (wing-referenced) at zero body alpha.
+    tail_setting_rad : float
+        i_H - eps0, rad.
+    """
 
     geometry: Geometry
     implied: tuple[ImpliedDerivatives, ImpliedDerivatives]
@@ -248,7 +386,18 @@ class AdoptedModel:
         return self.CL0_wf - self.CLalpha_wf * math.radians(self.geometry.wing_incidence_deg)
 
     def cm_tail(self, cl_tail: float) -> float:
-        """Pitching moment about the reference point of a tail lift coefficient."""
+        """Pitching moment about the reference point of a tail lift coefficient.
+
+        Parameters
+        ----------
+        cl_tail : float
+            Tail lift coefficient, wing-referenced.
+
+        Returns
+        -------
+        float
+            Cm_H = -(l_H/c) CL_H.
+        """
         return -self.geometry.tail_arm_chords * cl_tail
 
 
@@ -270,7 +419,19 @@ ADOPTED_CD0 = 0.036
 class TrimAnchor:
     """A trim of the paper that fixes the model's zero-angle lift and tail setting: at
     ``alpha_deg`` with the elevator faired, lift is ``CL`` and the moment about the CG
-    (at ``cg_fraction``) vanishes. Thrust's share of the lift is neglected."""
+    (at ``cg_fraction``) vanishes. Thrust's share of the lift is neglected.
+
+    Parameters
+    ----------
+    name : str
+        Name of the trim ("table3" or "fc1").
+    alpha_deg : float
+        Angle of attack of the trim, deg.
+    CL : float
+        Lift coefficient of the trim.
+    cg_fraction : float
+        Centre of gravity, fraction of the reference chord.
+    """
 
     name: str
     alpha_deg: float
@@ -280,7 +441,14 @@ class TrimAnchor:
 
 def table3_anchor() -> TrimAnchor:
     """Table 3: alpha = 4.66 deg climbing at gamma = theta - alpha = 0.82 deg, 8704 lb,
-    0.340 cbar, 113 KCAS at 15,000 ft (calibrated taken as equivalent, 0.4 % in qbar)."""
+    0.340 cbar, 113 KCAS at 15,000 ft (calibrated taken as equivalent, 0.4 % in qbar).
+
+    Returns
+    -------
+    TrimAnchor
+        Table 3's angle of attack, CG, and its lift coefficient W cos(gamma) / (qbar S)
+        at sea-level density.
+    """
     ref = paper().table3
     qbar = 0.5 * RHO_SL_SLUG_FT3 * (ref.airspeed_kts * KTS_TO_FPS) ** 2
     gamma = math.radians(ref.theta_deg - ref.alpha_deg)
@@ -290,7 +458,13 @@ def table3_anchor() -> TrimAnchor:
 
 def fc1_anchor() -> TrimAnchor:
     """Table 2 / FC1: alpha = 5.14 deg in level flight at 7591 lb, 0.291 cbar (the
-    alternative; the paper's three trims do not share one lift curve, README "Choices")."""
+    alternative; the paper's three trims do not share one lift curve, README "Choices").
+
+    Returns
+    -------
+    TrimAnchor
+        FC1's angle of attack, CG, and its level-flight lift coefficient W / (qbar S).
+    """
     fc1, _ = appendix_conditions()
     return TrimAnchor(
         "fc1", paper().fc1.alpha_deg, fc1.weight_lbs / (fc1.qbar_psf * Geometry().wing_area_ft2), fc1.cg_fraction
@@ -308,6 +482,23 @@ def adopt(
     The zero-angle terms are fixed by a trim of the paper (``anchor``, by default
     Table 3's, the condition of every climb case), with the elevator faired there (a
     choice: the paper gives no trim elevator) and Cm0_WF of the NACA 230 sections.
+
+    Parameters
+    ----------
+    geo : Geometry or None
+        Reference geometry; None for ``Geometry()``.
+    thrust_speed_exponent : tuple of float
+        -(V/T) dT/dV at FC1 and FC2 (see ``implied_derivatives``); by default the values
+        measured on the JSBSim engine.
+    cd0 : float
+        Zero-lift drag coefficient to adopt.
+    anchor : TrimAnchor or None
+        The trim fixing the zero-angle lift and tail setting; None for Table 3's.
+
+    Returns
+    -------
+    AdoptedModel
+        The adopted derivatives, inertia and zero-angle terms.
     """
     geo = geo or Geometry()
     anchor = anchor or table3_anchor()
@@ -375,6 +566,25 @@ class MassModel:
     them (about 197-205 in for 29-40 % MAC). All items lie on the waterline of the
     aerodynamic reference point (vertical offsets are neglected, as the paper's linear
     model has no drag or thrust pitching-moment terms).
+
+    Parameters
+    ----------
+    lemac_in : float
+        Station of the reference chord's leading edge, in.
+    empty_weight_lbs : float
+        Empty weight, lb (a 208B cargo airplane's basic empty weight plus a pilot).
+    empty_cg_in : float
+        Station of the empty airplane's CG, in (an estimate: engine forward of the wing).
+    fuel_lbs : float
+        Fuel weight, lb (two wing tanks).
+    fuel_station_in : float
+        Station of the wing tanks, in (near the wing's quarter chord, an estimate).
+    fuel_lateral_station_in : float
+        Each tank's centroid, in, either side of the centreline (an estimate).
+    roll_radius_of_gyration : float
+        Nondimensional radius of gyration in roll (Roskam, Airplane Design Part V).
+    yaw_inertia_ratio : float
+        Izz / (Ixx + Iyy), of Roskam's Cessna 182 data.
     """
 
     lemac_in: float = 177.6
@@ -393,10 +603,39 @@ class MassModel:
     yaw_inertia_ratio: float = 1967.0 / (948.0 + 1346.0)
 
     def cg_station_in(self, cg_fraction: float, chord_ft: float) -> float:
+        """Station of a CG given as a fraction of the reference chord.
+
+        Parameters
+        ----------
+        cg_fraction : float
+            Centre of gravity, fraction of the reference chord.
+        chord_ft : float
+            Reference chord, ft.
+
+        Returns
+        -------
+        float
+            The CG's station, in.
+        """
         return self.lemac_in + cg_fraction * chord_ft * 12.0
 
     def payload(self, weight_lbs: float, cg_fraction: float, chord_ft: float) -> tuple[float, float]:
-        """Payload weight and station that give the airplane ``weight_lbs`` at ``cg_fraction``."""
+        """Payload weight and station that give the airplane ``weight_lbs`` at ``cg_fraction``.
+
+        Parameters
+        ----------
+        weight_lbs : float
+            Gross weight wanted, lb.
+        cg_fraction : float
+            Centre of gravity wanted, fraction of the reference chord.
+        chord_ft : float
+            Reference chord, ft.
+
+        Returns
+        -------
+        tuple of float
+            Payload weight, lb (gross less empty and fuel), and its station, in.
+        """
         w = weight_lbs - self.empty_weight_lbs - self.fuel_lbs
         moment = (
             weight_lbs * self.cg_station_in(cg_fraction, chord_ft)
@@ -409,7 +648,22 @@ class MassModel:
 def empty_inertias(model: AdoptedModel, mass: MassModel | None = None) -> dict[str, float]:
     """Empty-airplane inertias (slug ft^2, about the empty CG) that make the total at FC1's
     loading (7591 lb, 0.291 cbar) equal the targets: Iyy from the Appendix (see
-    ``implied_derivatives``), Ixx from the roll radius of gyration, Izz from the yaw ratio."""
+    ``implied_derivatives``), Ixx from the roll radius of gyration, Izz from the yaw ratio.
+
+    Parameters
+    ----------
+    model : AdoptedModel
+        The adopted model (its pitch inertia and geometry).
+    mass : MassModel or None
+        The mass items; None for ``MassModel()``.
+
+    Returns
+    -------
+    dict of str to float
+        ``ixx``, ``iyy``, ``izz``: the empty airplane's inertias, slug ft^2;
+        ``payload_weight_fc1`` (lb) and ``payload_station_fc1`` (in): FC1's payload;
+        ``total_ixx``, ``total_iyy``, ``total_izz``: the totals at FC1's loading, slug ft^2.
+    """
     mass = mass or MassModel()
     geo = model.geometry
     fc1, _ = appendix_conditions()

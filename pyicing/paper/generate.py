@@ -58,7 +58,19 @@ TABLE1_DERIVATIVES = tuple(n for n in F_ICE_NAMES if n != DRAG)
 class Surface:
     """The numbers and names that differ between the iced surfaces; the rest of a
     surface's channel is the template. ``delta_alpha_stall_source`` is the source of
-    ``delta_alpha_stall_deg``, written next to it in the XML."""
+    ``delta_alpha_stall_deg``, written next to it in the XML.
+
+    Parameters
+    ----------
+    name : str
+        The property folder, ``icing/<name>/``.
+    title : str
+        The component's name in the channel's name and banner.
+    delta_alpha_stall_deg : float
+        Reduction of the stall angle of attack with full ice, deg.
+    delta_alpha_stall_source : str
+        The source of ``delta_alpha_stall_deg``, written next to it in the XML.
+    """
 
     name: str  # the property folder, icing/<name>/
     title: str  # the component's name in the channel's name and banner
@@ -96,8 +108,19 @@ def _number(value: float) -> str:
 
 
 def icing_system_text(paper: Paper | None = None) -> str:
-    """The text of ``systems/c208b-icing.xml``, from the templates, :data:`SURFACES` and
-    ``paper.table1`` (default: the package's ``paper_reference.toml``, :func:`pyicing.paper.numbers.paper`)."""
+    """The text of ``systems/c208b-icing.xml``, from the templates, :data:`SURFACES` and ``paper.table1``.
+
+    Parameters
+    ----------
+    paper : Paper or None
+        Paper data whose ``table1`` (the f_ice factors) is written; None for the package's
+        ``paper_reference.toml`` (:func:`pyicing.paper.numbers.paper`).
+
+    Returns
+    -------
+    str
+        The XML text of the icing system.
+    """
     f_ice = (published() if paper is None else paper).table1.as_dict()
     factor = _template("factor.xml")
     properties = _template("surface-properties.xml")
@@ -129,7 +152,15 @@ TRIM_SCRIPTS = ("c208b-table3-60s", "c208b-table3-doublet", "c208b-icing-encount
 
 
 def trim_point_files() -> dict[Path, str]:
-    """The reset files of :data:`TRIM_POINTS` and the scripts of :data:`TRIM_SCRIPTS`."""
+    """The reset files of :data:`TRIM_POINTS` and the scripts of :data:`TRIM_SCRIPTS`.
+
+    Each trim point is trimmed on the package's model; the scripts get Table 3's trim.
+
+    Returns
+    -------
+    dict of pathlib.Path to str
+        Each file's text, keyed by its path below the JSBSim root.
+    """
     from ..flight.trim import trim
     from ..jsbsim.model import C208B
     from . import conditions
@@ -173,7 +204,13 @@ def _producers(paper: Paper | None) -> list[tuple[tuple[Path, ...], Callable[[],
 
 
 def generated_paths() -> list[Path]:
-    """Every generated file, as a path below the JSBSim root (nothing is computed)."""
+    """Every generated file, as a path below the JSBSim root (nothing is computed).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The paths, in generation order (the icing system first).
+    """
     return [p for paths, _ in _producers(None) for p in paths]
 
 
@@ -191,10 +228,27 @@ def _select(only: Iterable[str | Path] | None) -> set[Path] | None:
 def generated_files(
     root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Paper | None = None
 ) -> dict[Path, str]:
-    """The text of every generated file (or of those in ``only``), keyed by its path below
-    the JSBSim root. ``root`` is checked to be a directory; the texts do not depend on it
-    (the cases are trimmed on the package's model). ``paper`` replaces the package's
-    paper data (its ``table1``) for the icing system."""
+    """The text of every generated file (or of those in ``only``), keyed by its path below the JSBSim root.
+
+    The texts do not depend on ``root`` (the cases are trimmed on the package's model).
+
+    Parameters
+    ----------
+    root : pathlib.Path or str or None
+        The JSBSim root; None for the package's own (:func:`pyicing.core.paths.jsbsim_root`).
+        It is checked to be a directory (ValueError if not).
+    only : iterable of str or pathlib.Path, or str or pathlib.Path, or None
+        Generated files to restrict to, as paths below the JSBSim root (only their
+        generators run); None for all. A path that is not generated is a ValueError.
+    paper : Paper or None
+        Paper data replacing the package's (its ``table1``) for the icing system; None
+        for the package's ``paper_reference.toml``.
+
+    Returns
+    -------
+    dict of pathlib.Path to str
+        Each file's text, keyed by its path below the JSBSim root, in generation order.
+    """
     _root(root)
     wanted = _select(only)
     out: dict[Path, str] = {}
@@ -223,12 +277,29 @@ def _last_place(token: str) -> float:
 
 
 def trim_text_difference(committed: str, generated: str, agreement: float = TRIM_AGREEMENT) -> str | None:
-    """Where two texts of a file that holds a trim differ beyond what the trim means, or
-    None if they agree: the same text between the numbers, and each number within
-    ``agreement`` (:data:`pyicing.flight.trim.TRIM_AGREEMENT`) of the other, plus one unit in the
-    last place of the coarser (two roundings of values within ``agreement`` differ by up to
-    that: a comment's ``0.0581`` against ``0.0582``). The trim's last bits differ between
-    machines, so such files are compared as numbers, never as text to the bit."""
+    """Where two texts of a file that holds a trim differ beyond what the trim means, or None if they agree.
+
+    They agree with the same text between the numbers, and each number within
+    ``agreement`` of the other, plus one unit in the last place of the coarser (two
+    roundings of values within ``agreement`` differ by up to that: a comment's ``0.0581``
+    against ``0.0582``). The trim's last bits differ between machines, so such files are
+    compared as numbers, never as text to the bit.
+
+    Parameters
+    ----------
+    committed : str
+        The file's text as it is.
+    generated : str
+        The text the generator writes.
+    agreement : float
+        Allowed difference of two numbers (before the last-place unit);
+        :data:`pyicing.flight.trim.TRIM_AGREEMENT` by default.
+
+    Returns
+    -------
+    str or None
+        The first difference (its line and what differs), or None if the texts agree.
+    """
     a_parts, b_parts = _NUMBER.split(committed), _NUMBER.split(generated)
     if a_parts != b_parts:
         lines = zip(committed.splitlines(), generated.splitlines(), strict=False)
@@ -274,18 +345,53 @@ def _is_current(rel: Path, path: Path, text: str) -> bool:
 def stale_files(
     root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Paper | None = None
 ) -> list[Path]:
-    """The generated files below ``root`` (default: the package's JSBSim root) that are
-    missing or differ from what the generator writes, as relative paths in
-    generation order. ``only`` restricts the check to those files (and their generators).
+    """The generated files below ``root`` that are missing or differ from what the generator writes.
+
     A file holding a trim is current when its numbers agree within the trim's precision
-    (:func:`trim_text_difference`), the icing system when it is the same to the byte."""
+    (:func:`trim_text_difference`), the icing system when it is the same to the byte.
+
+    Parameters
+    ----------
+    root : pathlib.Path or str or None
+        The JSBSim root; None for the package's own (:func:`pyicing.core.paths.jsbsim_root`).
+        It is checked to be a directory (ValueError if not).
+    only : iterable of str or pathlib.Path, or str or pathlib.Path, or None
+        Generated files to restrict to, as paths below the JSBSim root (only their
+        generators run); None for all. A path that is not generated is a ValueError.
+    paper : Paper or None
+        Paper data replacing the package's (its ``table1``) for the icing system; None
+        for the package's ``paper_reference.toml``.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The stale files, as paths relative to the root, in generation order.
+    """
     return list(stale_file_reasons(root, only, paper))
 
 
 def stale_file_reasons(
     root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Paper | None = None
 ) -> dict[Path, str]:
-    """:func:`stale_files` with the reason each is stale (missing, or its first difference)."""
+    """:func:`stale_files` with the reason each is stale (missing, or its first difference).
+
+    Parameters
+    ----------
+    root : pathlib.Path or str or None
+        The JSBSim root; None for the package's own (:func:`pyicing.core.paths.jsbsim_root`).
+        It is checked to be a directory (ValueError if not).
+    only : iterable of str or pathlib.Path, or str or pathlib.Path, or None
+        Generated files to restrict to, as paths below the JSBSim root (only their
+        generators run); None for all. A path that is not generated is a ValueError.
+    paper : Paper or None
+        Paper data replacing the package's (its ``table1``) for the icing system; None
+        for the package's ``paper_reference.toml``.
+
+    Returns
+    -------
+    dict of pathlib.Path to str
+        Each stale file (relative to the root, in generation order) and why it is stale.
+    """
     base = _root(root)
     reasons = {}
     for rel, text in generated_files(base, only, paper).items():
@@ -309,10 +415,30 @@ def _check_writable(base: Path, rel: Path) -> None:
 def write_files(
     root: Path | str | None = None, only: Iterable[str | Path] | None = None, paper: Paper | None = None
 ) -> list[Path]:
-    """Write the stale generated files below ``root`` (each to a temporary name, then
-    moved into place) and return them; current files are left untouched. Each generator
+    """Write the stale generated files below ``root`` and return them; current files are left untouched.
+
+    Each file is written to a temporary name, then moved into place. Each generator
     writes before the next runs, so the cases are trimmed on the icing system just written
-    when ``root`` is the package's JSBSim root."""
+    when ``root`` is the package's JSBSim root. Every generated path is checked to be
+    writable (:class:`OutputError` if not) before anything is written.
+
+    Parameters
+    ----------
+    root : pathlib.Path or str or None
+        The JSBSim root; None for the package's own (:func:`pyicing.core.paths.jsbsim_root`).
+        It is checked to be a directory (ValueError if not).
+    only : iterable of str or pathlib.Path, or str or pathlib.Path, or None
+        Generated files to restrict to, as paths below the JSBSim root (only their
+        generators run); None for all. A path that is not generated is a ValueError.
+    paper : Paper or None
+        Paper data replacing the package's (its ``table1``) for the icing system; None
+        for the package's ``paper_reference.toml``.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written, relative to the root, in generation order.
+    """
     base = _root(root)
     wanted = _select(only)
     for rel in generated_paths():
@@ -347,7 +473,13 @@ def _cmd_generate(args: argparse.Namespace) -> int:
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add ``pyicing generate`` to the command line's subparsers."""
+    """Add ``pyicing generate`` to the command line's subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subparsers of the ``pyicing`` parser.
+    """
     p = subparsers.add_parser(
         "generate",
         help="write the generated model files (icing system, case scripts and reset files), or check them",

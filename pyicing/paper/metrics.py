@@ -15,7 +15,20 @@ FINAL_AFTER_SEC = 690.0
 
 def initial_rate_of_climb_fpm(time_sec, rate_of_climb_fps) -> float:
     """Mean rate of climb over :data:`INITIAL_WINDOW_SEC`; a run that ends before the
-    window closes gives the mean over its last second (a shortened run, for checks)."""
+    window closes gives the mean over its last second (a shortened run, for checks).
+
+    Parameters
+    ----------
+    time_sec : array_like
+        Time of each sample, s.
+    rate_of_climb_fps : array_like
+        Rate of climb of each sample, ft/s.
+
+    Returns
+    -------
+    float
+        The mean rate of climb, ft/min.
+    """
     t = np.asarray(time_sec, dtype=float)
     roc = np.asarray(rate_of_climb_fps, dtype=float)
     lo, hi = INITIAL_WINDOW_SEC
@@ -26,7 +39,20 @@ def initial_rate_of_climb_fpm(time_sec, rate_of_climb_fps) -> float:
 
 
 def final_rate_of_climb_fpm(time_sec, rate_of_climb_fps) -> float:
-    """Mean rate of climb from :data:`FINAL_AFTER_SEC` to the end (NaN for a shorter run)."""
+    """Mean rate of climb from :data:`FINAL_AFTER_SEC` to the end (NaN for a shorter run).
+
+    Parameters
+    ----------
+    time_sec : array_like
+        Time of each sample, s.
+    rate_of_climb_fps : array_like
+        Rate of climb of each sample, ft/s.
+
+    Returns
+    -------
+    float
+        The mean rate of climb, ft/min; NaN if the run ends before :data:`FINAL_AFTER_SEC`.
+    """
     t = np.asarray(time_sec, dtype=float)
     roc = np.asarray(rate_of_climb_fps, dtype=float)
     after = t >= FINAL_AFTER_SEC - 1e-9

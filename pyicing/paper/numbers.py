@@ -36,7 +36,31 @@ class AppendixModel:
     x = [u ft/s, alpha rad, q rad/s, theta rad], u = [delta_e rad, delta_T]).
 
     ``alpha_deg``, ``theta_deg`` and ``qbar_psf`` are Table 2's for FC1; the paper
-    prints none for FC2 (``None``)."""
+    prints none for FC2 (``None``).
+
+    Parameters
+    ----------
+    label : str
+        The condition's name and source, for reports.
+    airspeed_true_kts : float
+        True airspeed, kn.
+    altitude_ft : float
+        Altitude, ft.
+    weight_lbs : float
+        Weight, lb (for FC2 not stated by the paper, taken equal to FC1's).
+    cg_fraction_mac : float
+        Centre of gravity, fraction of the mean aerodynamic chord (for FC2 taken equal to FC1's).
+    A : tuple of tuple of float
+        The state matrix as printed (restored signs), 4 x 4.
+    B : tuple of tuple of float
+        The input matrix as printed, 4 x 2 (columns delta_e and delta_T).
+    alpha_deg : float or None
+        Trim angle of attack, deg (Table 2, FC1 only).
+    theta_deg : float or None
+        Trim pitch attitude, deg, as printed (Table 2, FC1 only).
+    qbar_psf : float or None
+        Dynamic pressure, lbf/ft^2, as printed (Table 2, FC1 only).
+    """
 
     label: str
     airspeed_true_kts: float
@@ -50,17 +74,51 @@ class AppendixModel:
     qbar_psf: float | None = None
 
     def a_matrix(self) -> np.ndarray:
-        """``A`` as a fresh float array."""
+        """``A`` as a fresh float array.
+
+        Returns
+        -------
+        numpy.ndarray
+            The state matrix, 4 x 4.
+        """
         return np.array(self.A, dtype=float)
 
     def b_matrix(self) -> np.ndarray:
-        """``B`` as a fresh float array."""
+        """``B`` as a fresh float array.
+
+        Returns
+        -------
+        numpy.ndarray
+            The input matrix, 4 x 2 (columns delta_e and delta_T).
+        """
         return np.array(self.B, dtype=float)
 
 
 @dataclass(frozen=True)
 class Table3:
-    """Table 3: the climb trim of cases 1-4 (airspeed read as calibrated, see docs)."""
+    """Table 3: the climb trim of cases 1-4 (airspeed read as calibrated, see docs).
+
+    Parameters
+    ----------
+    label : str
+        The table's name, for reports.
+    airspeed_kts : float
+        Airspeed, kn (read as calibrated: docs/results.md, choice 1).
+    altitude_ft : float
+        Altitude, ft.
+    weight_lbs : float
+        Weight, lb.
+    cg_fraction_mac : float
+        Centre of gravity, fraction of the mean aerodynamic chord.
+    alpha_deg : float
+        Trim angle of attack, deg.
+    theta_deg : float
+        Trim pitch attitude, deg.
+    qbar_psf : float
+        Dynamic pressure as printed, lbf/ft^2 (inconsistent with the airspeed, see the TOML).
+    rate_of_climb_fpm : float
+        The clean initial rate of climb, ft/min (Section VI, case 1).
+    """
 
     label: str
     airspeed_kts: float
@@ -75,7 +133,19 @@ class Table3:
 
 @dataclass(frozen=True)
 class IcingFactors:
-    """Table 1's icing factor f_ice of each derivative, and Section VI's drag factor."""
+    """Table 1's icing factor f_ice of each derivative, and Section VI's drag factor.
+
+    An iced derivative is (1 + eta f_ice) times the clean one (Eq. 1, 16, 17).
+
+    Parameters
+    ----------
+    CZ0, CZalpha, CZq, CZde : float
+        f_ice of the Z-force derivatives: at zero angle, of alpha, of pitch rate, of elevator.
+    Cm0, Cmalpha, Cmq, Cmde : float
+        f_ice of the pitching moment derivatives, likewise.
+    CD : float
+        Section VI's fractional increase of total drag of the fully iced airplane.
+    """
 
     CZ0: float
     CZalpha: float
@@ -88,17 +158,45 @@ class IcingFactors:
     CD: float
 
     def as_dict(self) -> dict[str, float]:
-        """Every factor by derivative name, the drag factor ``CD`` included."""
+        """Every factor by derivative name, the drag factor ``CD`` included.
+
+        Returns
+        -------
+        dict of str to float
+            The factors, keyed by field name, in Table 1's order and ``CD`` last.
+        """
         return dataclasses.asdict(self)
 
     def derivatives(self) -> dict[str, float]:
-        """The derivative factors of Table 1 (without the drag factor)."""
+        """The derivative factors of Table 1 (without the drag factor).
+
+        Returns
+        -------
+        dict of str to float
+            The factors, keyed by derivative name, ``CD`` left out.
+        """
         return {k: v for k, v in self.as_dict().items() if k != "CD"}
 
 
 @dataclass(frozen=True)
 class Modes:
-    """Eq. (11)-(12): the FC1 short period and phugoid as printed."""
+    """Eq. (11)-(12): the FC1 short period and phugoid as printed.
+
+    Parameters
+    ----------
+    short_period_real, short_period_imag : float
+        Real and imaginary parts of the short-period eigenvalue, rad/s.
+    short_period_wn_rad_sec : float
+        Short-period natural frequency, rad/s.
+    short_period_zeta : float
+        Short-period damping ratio.
+    phugoid_real, phugoid_imag : float
+        Real and imaginary parts of the phugoid eigenvalue, rad/s.
+    phugoid_wn_rad_sec : float
+        Phugoid natural frequency, rad/s.
+    phugoid_zeta : float
+        Phugoid damping ratio.
+    """
 
     short_period_real: float
     short_period_imag: float
@@ -112,7 +210,27 @@ class Modes:
 
 @dataclass(frozen=True)
 class Buildup:
-    """Eq. (18)-(21): the component buildup that splits the ice between wing and tail."""
+    """Eq. (18)-(21): the component buildup that splits the ice between wing and tail.
+
+    Parameters
+    ----------
+    wing_area_ft2 : float
+        Wing reference area, ft^2.
+    htail_area_ft2 : float
+        Horizontal tail area, ft^2.
+    qbar_ratio_tail : float
+        Tail-to-freestream dynamic pressure ratio eta_H.
+    wing_incidence_deg : float
+        Wing incidence, deg.
+    CL0_wf : float
+        Wing-fuselage lift coefficient at zero wing angle.
+    CLalpha_wf_per_rad : float
+        Wing-fuselage lift slope, per rad.
+    tail_to_wing_lift_ratio : float
+        The tail's lift relative to the wing's.
+    CD0_wing_share, CD0_htail_share : float
+        The wing's and the horizontal tail's shares of the zero-lift drag.
+    """
 
     wing_area_ft2: float
     htail_area_ft2: float
@@ -129,7 +247,37 @@ class Buildup:
 class ClimbCase:
     """Section VI's published effects of ice on the Table 3 climb (cases 1 and 2).
 
-    The fields after ``final_climb_rate_after_sec`` are printed for case 1 only."""
+    The fields after ``final_climb_rate_after_sec`` are printed for case 1 only.
+
+    Parameters
+    ----------
+    label : str
+        The case's name, for reports.
+    wing_severity, tail_severity : float
+        Ice severity eta of the wing and of the tail (0 clean, 1 fully iced).
+    alpha_increase_deg : float
+        Increase of the trim angle of attack with ice, deg.
+    drag_increase : float
+        Increase of the drag coefficient with ice.
+    initial_climb_rate_clean_fpm, initial_climb_rate_iced_fpm : float
+        Initial rate of climb, clean and iced, ft/min.
+    altitude_at_700s_iced_ft : float
+        Altitude the iced airplane reaches at 700 s, ft.
+    altitude_shortfall_ft : float
+        How far below the clean airplane that is, ft.
+    altitude_at_700s_clean_ft : float
+        The clean airplane's altitude at 700 s, ft (derived: the iced altitude plus the shortfall).
+    final_climb_rate_below_fpm : float
+        The bound the clean and iced rates of climb converge below, ft/min.
+    final_climb_rate_after_sec : float
+        The time after which they are below it, s.
+    iced_trim_alpha_deg : float or None
+        The iced trim angle of attack, deg (case 1 only).
+    max_elevator_change_deg : float or None
+        Maximum change in elevator deflection, deg (case 1 only, Fig. 5).
+    drag_increase_at_20_percent : float or None
+        Drag coefficient increase of the 20 % iced case (case 1 only, the Conclusions).
+    """
 
     label: str
     wing_severity: float
@@ -150,7 +298,27 @@ class ClimbCase:
 
 @dataclass(frozen=True)
 class OvershootCase:
-    """Section VI case 3: the fully iced airplane, a nose-up elevator overshoot."""
+    """Section VI case 3: the fully iced airplane, a nose-up elevator overshoot.
+
+    Parameters
+    ----------
+    label : str
+        The case's name, for reports.
+    elevator_overshoot_deg : float
+        The elevator overshoot, deg (negative: nose up).
+    overshoot_duration_sec : float
+        How long the overshoot is held, s.
+    iced_theta_peak_deg : float
+        Peak pitch attitude of the iced airplane, deg.
+    iced_alpha_peak_deg : float
+        Peak angle of attack of the iced airplane, deg.
+    iced_alpha_peak_over_trim : float
+        That peak over the iced trim angle of attack (a ratio).
+    drag_peak_above_nominal_iced : float
+        Peak drag coefficient above the iced airplane with nominal inputs.
+    drag_peak_above_clean : float
+        Peak drag coefficient above the nominal clean airplane.
+    """
 
     label: str
     elevator_overshoot_deg: float
@@ -164,7 +332,23 @@ class OvershootCase:
 
 @dataclass(frozen=True)
 class Verification:
-    """Fig. 4: the FC1 elevator singlet, simulation against flight test."""
+    """Fig. 4: the FC1 elevator singlet, simulation against flight test.
+
+    Parameters
+    ----------
+    label : str
+        The figure's name, for reports.
+    max_airspeed_difference_percent : float
+        Greatest airspeed difference, percent.
+    max_alpha_difference_percent : float
+        Greatest angle-of-attack difference, percent.
+    altitude_difference_percent : float
+        Greatest altitude difference, percent.
+    altitude_difference_time_sec : float
+        When it occurs, s.
+    ct_minus_cd_offset : float
+        Constant offset of CT - CD from the drag polar's CD0.
+    """
 
     label: str
     max_airspeed_difference_percent: float
@@ -176,7 +360,27 @@ class Verification:
 
 @dataclass(frozen=True)
 class Paper:
-    """Every published number the project uses, one field per TOML table."""
+    """Every published number the project uses, one field per TOML table.
+
+    Parameters
+    ----------
+    fc1, fc2 : AppendixModel
+        The Appendix's two flight conditions and linear models.
+    table3 : Table3
+        The climb trim of cases 1-4.
+    table1 : IcingFactors
+        Table 1's icing factors and Section VI's drag factor.
+    modes_fc1 : Modes
+        Eq. (11)-(12)'s modes at FC1.
+    buildup : Buildup
+        Eq. (18)-(21)'s component buildup.
+    case1, case2 : ClimbCase
+        Section VI's fully iced and distributed icing climbs.
+    case3 : OvershootCase
+        Section VI's elevator overshoot of the fully iced airplane.
+    verification : Verification
+        Fig. 4's singlet, simulation against flight test.
+    """
 
     fc1: AppendixModel
     fc2: AppendixModel
@@ -190,14 +394,36 @@ class Paper:
     verification: Verification
 
     def appendix(self, condition: str) -> AppendixModel:
-        """The Appendix model of ``condition`` ('FC1' or 'FC2', any case)."""
+        """The Appendix model of ``condition`` ('FC1' or 'FC2', any case).
+
+        Parameters
+        ----------
+        condition : str
+            'FC1' or 'FC2', in any case (anything else is a ValueError).
+
+        Returns
+        -------
+        AppendixModel
+            ``fc1`` or ``fc2``.
+        """
         key = condition.lower()
         if key not in ("fc1", "fc2"):
             raise ValueError(f"condition must be FC1 or FC2, got {condition!r}")
         return getattr(self, key)
 
     def case(self, name: str) -> ClimbCase | OvershootCase:
-        """A published case by its TOML name ('case1', 'case2' or 'case3')."""
+        """A published case by its TOML name ('case1', 'case2' or 'case3').
+
+        Parameters
+        ----------
+        name : str
+            'case1', 'case2' or 'case3' (anything else is a ValueError).
+
+        Returns
+        -------
+        ClimbCase or OvershootCase
+            The case's published numbers.
+        """
         if name not in ("case1", "case2", "case3"):
             raise ValueError(f"the paper publishes case1, case2 and case3, not {name!r}")
         return getattr(self, name)
@@ -239,7 +465,24 @@ def _build(cls, name: str, table: dict):
 
 
 def parse_paper(text: str) -> Paper:
-    """A :class:`Paper` from the TOML ``text`` (every table and key checked)."""
+    """A :class:`Paper` from the TOML ``text`` (every table and key checked).
+
+    Parameters
+    ----------
+    text : str
+        TOML text with one table per field of :class:`Paper`.
+
+    Returns
+    -------
+    Paper
+        The numbers, typed and frozen (matrices as tuples of tuples).
+
+    Raises
+    ------
+    ValueError
+        If a table is missing or unknown, a key is missing or unknown, or a value is not
+        of its field's type (a finite number, a string or a matrix of numbers).
+    """
     tables = tomllib.loads(text)
     types = {f.name: f.type for f in dataclasses.fields(Paper)}
     if set(tables) != set(types):
@@ -249,7 +492,13 @@ def parse_paper(text: str) -> Paper:
 
 
 def reference_text() -> str:
-    """The TOML text of the paper's numbers, as shipped with the package."""
+    """The TOML text of the paper's numbers, as shipped with the package.
+
+    Returns
+    -------
+    str
+        The text of ``pyicing/data/paper_reference.toml``.
+    """
     return resources.files("pyicing").joinpath("data/paper_reference.toml").read_text(encoding="utf-8")
 
 

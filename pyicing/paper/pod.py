@@ -43,7 +43,31 @@ _MU_REF_SLUG_FT_S = 3.737e-7  # viscosity of air at 518.67 R (sea-level ISA)
 @dataclass(frozen=True)
 class PodDrag:
     """The buildup's terms (drag areas D/q in ft²) and its zero-lift drag coefficient on the
-    wing area."""
+    wing area.
+
+    Parameters
+    ----------
+    reynolds : float
+        Reynolds number on the pod's length.
+    mach : float
+        Mach number.
+    skin_friction : float
+        The pod's turbulent flat-plate skin friction coefficient.
+    form_factor : float
+        The pod's form factor (of its fineness, on the equal-area diameter).
+    wetted_area_ft2 : float
+        The pod's wetted area (bottom and sides), ft².
+    pod_ft2 : float
+        The pod's friction drag area (with its form and interference factors), ft².
+    covered_belly_ft2 : float
+        Friction drag area of the fuselage belly the pod covers (subtracted), ft².
+    base_ft2 : float
+        Drag area of the pod's blunt aft end, ft².
+    total_ft2 : float
+        Pod less belly plus base, with the leakage allowance, ft².
+    delta_cd0 : float
+        ``total_ft2`` on the wing area: the zero-lift drag coefficient the pod adds.
+    """
 
     reynolds: float
     mach: float
@@ -58,23 +82,73 @@ class PodDrag:
 
 
 def skin_friction(reynolds: float, mach: float) -> float:
-    """Turbulent flat-plate skin friction (Raymer Eq. 12.27)."""
+    """Turbulent flat-plate skin friction (Raymer Eq. 12.27).
+
+    Parameters
+    ----------
+    reynolds : float
+        Reynolds number on the component's length.
+    mach : float
+        Mach number.
+
+    Returns
+    -------
+    float
+        The skin friction coefficient on the wetted area.
+    """
     return 0.455 / (math.log10(reynolds) ** 2.58 * (1.0 + 0.144 * mach * mach) ** 0.65)
 
 
 def body_form_factor(length_ft: float, diameter_ft: float) -> float:
-    """Form factor of a fuselage-like body of that fineness (Raymer Eq. 12.31)."""
+    """Form factor of a fuselage-like body of that fineness (Raymer Eq. 12.31).
+
+    Parameters
+    ----------
+    length_ft : float
+        The body's length, ft.
+    diameter_ft : float
+        Its (equivalent) diameter, ft.
+
+    Returns
+    -------
+    float
+        The form factor, 1 + 60/f^3 + f/400 of the fineness f = length / diameter.
+    """
     f = length_ft / diameter_ft
     return 1.0 + 60.0 / f**3 + f / 400.0
 
 
 def base_drag_coefficient(mach: float) -> float:
-    """Subsonic base drag coefficient on the base area (Raymer Eq. 12.39)."""
+    """Subsonic base drag coefficient on the base area (Raymer Eq. 12.39).
+
+    Parameters
+    ----------
+    mach : float
+        Mach number.
+
+    Returns
+    -------
+    float
+        The base drag coefficient.
+    """
     return 0.139 + 0.419 * (mach - 0.161) ** 2
 
 
 def pod_drag(altitude_ft: float = CONDITION_ALTITUDE_FT, ktas: float = CONDITION_KTAS) -> PodDrag:
-    """The pod's drag buildup at an ISA altitude and true airspeed."""
+    """The pod's drag buildup at an ISA altitude and true airspeed.
+
+    Parameters
+    ----------
+    altitude_ft : float
+        ISA altitude, ft (by default the maximum-cruise condition's).
+    ktas : float
+        True airspeed, kn (by default the maximum-cruise condition's).
+
+    Returns
+    -------
+    PodDrag
+        The buildup's terms and the zero-lift drag coefficient on the wing area.
+    """
     rho, speed_of_sound = isa_troposphere(altitude_ft)
     temperature_r = T_SL_R - LAPSE_R_PER_FT * altitude_ft
     mu = (

@@ -12,8 +12,20 @@ CONDITIONS = ("FC1", "FC2")
 
 
 def paper_linear_model(condition: str) -> control.StateSpace:
-    """Appendix model of the paper at ``condition`` ('FC1' or 'FC2'), its signals named
-    as :func:`pyicing.flight.linearize.linearize` names them."""
+    """Appendix model of the paper at ``condition``, its signals named as ``linearize`` names them.
+
+    The names are those of :func:`pyicing.flight.linearize.linearize`.
+
+    Parameters
+    ----------
+    condition : str
+        'FC1' or 'FC2' (anything else is a ValueError).
+
+    Returns
+    -------
+    control.StateSpace
+        The Appendix A and B, every state an output (C the identity, D zero).
+    """
     if condition not in CONDITIONS:
         raise ValueError(f"condition must be one of {CONDITIONS}, got {condition!r}")
     ref = paper().appendix(condition)

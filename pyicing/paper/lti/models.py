@@ -28,7 +28,43 @@ CHORD_FT = Geometry().chord_ft
 
 @dataclass(frozen=True)
 class LinearCondition:
-    """A trim point and its continuous stability-axis model, x = [u, alpha, q, theta]."""
+    """A trim point and its continuous stability-axis model, x = [u, alpha, q, theta].
+
+    Parameters
+    ----------
+    name : str
+        Name of the condition ("table3" or "FC1").
+    true_airspeed_fps : float
+        True airspeed at the trim, ft/s.
+    qbar_psf : float
+        Dynamic pressure at the trim, lbf/ft^2.
+    mass_slug : float
+        Mass, slug.
+    iyy_slugft2 : float
+        Pitch inertia, slug ft^2 (NaN where not known: FC1 as published).
+    alpha1_rad : float
+        Trim angle of attack, rad.
+    gamma1_rad : float
+        Trim flight path angle, rad.
+    elevator1_rad : float
+        Trim elevator, rad.
+    CL1 : float
+        Trim lift coefficient.
+    CD1 : float
+        Trim drag coefficient (NaN where not known).
+    sigma : float
+        Density ratio, for calibrated airspeed.
+    a : numpy.ndarray
+        The continuous state matrix (4 x 4, alpha-dot decoupled).
+    b : numpy.ndarray
+        The continuous input matrix: the elevator's column (per rad), and at Table 3 the
+        power lever's (per unit lever).
+    derivatives : dict of str to float
+        Dimensional derivatives (per rad, ft, s) before the alpha-dot decoupling, for
+        icing (empty for FC1).
+    nondimensional : dict of str to float
+        The nondimensional coefficients they were computed from (empty for FC1).
+    """
 
     name: str
     true_airspeed_fps: float
@@ -87,9 +123,21 @@ def _assemble(d: dict[str, float], u: float, gamma: float) -> tuple[np.ndarray, 
 
 
 def thrust_per_lever_lbs(condition: str = "table3") -> float:
-    """dT/d(power lever) of the JSBSim model's powerplant at the trim of ``condition``,
-    by a central difference of +/- 0.01 read from JSBSim. The paper's thrust model is
-    a table lookup it does not publish; this is the same derivative of ours."""
+    """dT/d(power lever) of the JSBSim model's powerplant at the trim of ``condition``.
+
+    A central difference of +/- 0.01 of lever read from JSBSim. The paper's thrust model
+    is a table lookup it does not publish; this is the same derivative of ours.
+
+    Parameters
+    ----------
+    condition : str
+        Name of a condition of :mod:`pyicing.paper.conditions`, trimmed on the model.
+
+    Returns
+    -------
+    float
+        Thrust per unit of power lever, lbf.
+    """
     model = C208B()
     point = trim(model, conditions.condition(condition))
     thrust = []
@@ -108,7 +156,23 @@ def table3_condition(
     loading (c208b.xml's mass model; the paper does not state it). The second input is
     the power lever: ``thrust_per_lever`` lb per unit lever (by default measured on the
     model, :func:`thrust_per_lever_lbs`), along the body axis through the CG (the
-    model's thrust line), so X_T = dT cos(alpha)/m, Z_T = -dT sin(alpha)/m, M_T = 0."""
+    model's thrust line), so X_T = dT cos(alpha)/m, Z_T = -dT sin(alpha)/m, M_T = 0.
+
+    Parameters
+    ----------
+    adopted : AdoptedModel or None
+        The adopted derivatives; None for :func:`pyicing.paper.derivation.adopt`'s.
+    iyy_slugft2 : float
+        The model's pitch inertia at Table 3's loading, slug ft^2.
+    thrust_per_lever : float or None
+        Thrust per unit of power lever, lbf; None to measure it on the model
+        (:func:`thrust_per_lever_lbs`).
+
+    Returns
+    -------
+    LinearCondition
+        Table 3's trim and its model, inputs elevator and power lever.
+    """
     m_model = adopted or adopt()
     ref = paper().table3
     rho, _ = isa_troposphere(ref.altitude_ft)
@@ -156,7 +220,15 @@ def table3_condition(
 
 
 def fc1_condition() -> LinearCondition:
-    """The Appendix model at FC1 as published (for the verification singlet)."""
+    """The Appendix model at FC1 as published (for the verification singlet).
+
+    Returns
+    -------
+    LinearCondition
+        FC1's trim and the Appendix matrices (the elevator column of B only); its pitch
+        inertia and drag are NaN, its path angle and trim elevator zero, and it has no
+        derivatives (it cannot be iced by :func:`iced_model`).
+    """
     ref = paper().fc1
     rho, _ = isa_troposphere(ref.altitude_ft)
     u = ref.airspeed_true_kts * KTS_TO_FPS
@@ -191,6 +263,26 @@ def iced_model(cond: LinearCondition, icing: Icing, tail_share: float = PAPER_TA
     changes at the trim point. Returns (A, B, bias, eta, lift change) with bias added to
     x-dot.
 
+    Parameters
+    ----------
+    cond : LinearCondition
+        The clean condition, with its dimensional and nondimensional derivatives.
+    icing : Icing
+        The wing and tail severities.
+    tail_share : float
+        Share of the tail in the effective severity eta = (1 - share) wing + share tail.
+    drag_force : bool
+        Whether the drag increase also enters as a constant force (see below).
+
+    Returns
+    -------
+    tuple
+        ``(A, B, bias, eta, lift change)``: the iced state and input matrices, the
+        constant term added to x-dot (in the state's units per s), the effective severity,
+        and the change of the lift coefficient at the trim point.
+
+    Notes
+    -----
     The +15 % drag enters X_u, X_de and the CD output. ``drag_force=True`` also applies
     it as a constant force, as an energy-consistent model must; by default it is not, as
     in a perturbation model built the paper's way, which "does not see a constant drag

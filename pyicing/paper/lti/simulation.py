@@ -20,7 +20,24 @@ from .models import CHORD_FT, DRAG_INCREASE, F_ICE, PAPER_TAIL_SHARE, LinearCond
 
 
 def discretize(a: np.ndarray, b: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
-    """Eq. (14)-(15): Phi = e^(A h) and Gamma = (int_0^h e^(A t) dt) B."""
+    """Eq. (14)-(15): Phi = e^(A h) and Gamma = (int_0^h e^(A t) dt) B.
+
+    Both come from one matrix exponential of the augmented matrix [[A, B], [0, 0]].
+
+    Parameters
+    ----------
+    a : numpy.ndarray
+        Continuous state matrix, n x n.
+    b : numpy.ndarray
+        Continuous input matrix, n x m.
+    h : float
+        Time step, s.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Phi (n x n) and Gamma (n x m).
+    """
     n, m = a.shape[0], b.shape[1]
     augmented = np.zeros((n + m, n + m))
     augmented[:n, :n] = a
@@ -30,7 +47,14 @@ def discretize(a: np.ndarray, b: np.ndarray, h: float) -> tuple[np.ndarray, np.n
 
 
 def climb_pilot_gains() -> dict[str, float]:
-    """The climb pilot's gains as the JSBSim model declares them (one home: the pilot XML)."""
+    """The climb pilot's gains as the JSBSim model declares them (one home: the pilot XML).
+
+    Returns
+    -------
+    dict of str to float
+        ``kp`` (deg per kt), ``ki`` (deg per kt s), ``kd`` (deg per kt/s) and
+        ``authority_deg`` (deg), read from the model's declared inputs.
+    """
     declared = model_interface(jsbsim_root() / "aircraft" / AIRCRAFT_NAME / f"{AIRCRAFT_NAME}.xml").declared_inputs
     return {
         "kp": declared["pilot/climb/kp-deg_per_kt"],
@@ -57,10 +81,51 @@ def simulate(
 ) -> pd.DataFrame:
     """March the discretized model (Eq. 13) through ``case``'s pilot inputs.
 
-    ``trim_forces=False`` applies Eq. (16)-(17) to the derivatives only, as the paper
-    states them: the iced airplane then feels no change until it is perturbed.
-    ``drag_force=True`` adds the drag increase as a constant force (see ``iced_model``).
-    The climb pilot's gains default to those of the JSBSim pilot (systems/c208b-pilot.xml).
+    The climb pilot (a PID on the calibrated-airspeed deviation, its integral frozen while
+    the command is at its authority) flies from ``case.climb_pilot_start_sec`` when the case
+    has one. The altitude is the condition's altitude (Table 3's or FC1's) plus the
+    integrated rate of climb.
+
+    Parameters
+    ----------
+    cond : LinearCondition
+        The clean linear model and its trim.
+    case : Case
+        The case flown: its pilot inputs, climb pilot and duration.
+    icing : Icing or None
+        The icing applied; None for the case's own.
+    dt_s : float
+        Time step of the discretization, s.
+    output_every : int
+        Keep one step in this many in the output.
+    kp, ki, kd : float or None
+        The climb pilot's gains (deg per kt, deg per kt s, deg per kt/s); None for those of
+        the JSBSim pilot (systems/c208b-pilot.xml, :func:`climb_pilot_gains`).
+    authority_deg : float or None
+        The climb pilot's elevator authority, deg; None for the JSBSim pilot's.
+    tail_share : float
+        Share of the tail in the effective severity (see ``iced_model``).
+    trim_forces : bool
+        False applies Eq. (16)-(17) to the derivatives only, as the paper states them: the
+        iced airplane then feels no change until it is perturbed.
+    drag_force : bool
+        True adds the drag increase as a constant force (see ``iced_model``).
+    end_time_sec : float or None
+        Stop at this time, s, if before the case's end; None to fly the whole case.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per kept step: ``time_sec``, ``altitude_ft``, ``true_airspeed_kts``,
+        ``calibrated_airspeed_kts``, ``alpha_deg``, ``q_rad_sec``, ``theta_deg``,
+        ``gamma_deg``, ``rate_of_climb_fps``, ``pilot_elevator_deg``,
+        ``pilot_power_lever_norm``, and ``CL``, ``CD`` when the condition has its
+        nondimensional derivatives.
+
+    Raises
+    ------
+    ValueError
+        If the case moves the power lever and the model has no power-lever input (FC1).
     """
     gains = climb_pilot_gains()
     kp = gains["kp"] if kp is None else kp
@@ -144,6 +209,24 @@ def simulate_open_loop(a: np.ndarray, b: np.ndarray, inputs: np.ndarray, dt_s: f
     """States of x_(k+1) = Phi x_k + Gamma u_k from x_0 = 0 for a known input history
     (``inputs``: steps x m); returns (steps + 1) x n.
 
+    Parameters
+    ----------
+    a : numpy.ndarray
+        Continuous state matrix, n x n.
+    b : numpy.ndarray
+        Continuous input matrix, n x m.
+    inputs : numpy.ndarray
+        The input history, steps x m (row k is u_k).
+    dt_s : float
+        Time step, s.
+
+    Returns
+    -------
+    numpy.ndarray
+        The states x_0 ... x_steps, (steps + 1) x n.
+
+    Notes
+    -----
     In modal coordinates, Phi = V diag(lambda) V^-1: each mode is the first-order
     recursion z_(k+1) = lambda z_k + (V^-1 Gamma u)_k, run by scipy's lfilter in compiled
     code (complex for an oscillatory mode; of a conjugate pair only one is run, the pair
