@@ -8,7 +8,19 @@ from .rows import Row
 
 
 def rows(results: dict) -> list[Row]:
-    """Case 3's peaks, iced and clean, against the paper's."""
+    """Case 3's peaks, iced and clean, against the paper's.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    list of Row
+        The pitch attitude, angle-of-attack and drag peaks of case 3.
+    """
     c3 = paper().case3
     js, lt = results["jsbsim"], results["lti"]
     j3, l3 = js["case3-iced"], lt["case3-iced"]

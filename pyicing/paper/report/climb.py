@@ -24,7 +24,20 @@ def _final_window_text() -> str:
 
 def rows(results: dict) -> list[Row]:
     """Every row of cases 1-2, in the report's order (a quick run leaves out the end of
-    the climb)."""
+    the climb).
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    list of Row
+        The clean climb's, the airspeed holds', the elevator changes', each iced case's
+        and the 20 % iced trim's rows.
+    """
     ref = paper()
     js, lt = results["jsbsim"], results["lti"]
     clean_js, clean_lti = js["case1-clean"], lt["case1-clean"]

@@ -15,7 +15,13 @@ from .writers import check_out_dir, summary_text, write_report
 
 
 def register(subparsers) -> None:
-    """Add ``reproduce`` to the ``pyicing`` command's subparsers."""
+    """Add ``reproduce`` to the ``pyicing`` command's subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subparsers of the ``pyicing`` parser.
+    """
     p = subparsers.add_parser(
         "reproduce",
         help="run the paper's cases in JSBSim and the LTI reference; write a report",
@@ -30,7 +36,18 @@ def register(subparsers) -> None:
 
 
 def reproduce(args: argparse.Namespace) -> int:
-    """Run everything, write the report into ``args.out`` and print its summary and path."""
+    """Run everything, write the report into ``args.out`` and print its summary and path.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``out``, ``quick``, ``figure_format`` and ``dpi``.
+
+    Returns
+    -------
+    int
+        The exit status, 0.
+    """
     out = check_out_dir(Path(args.out))  # before any computation: a bad --out fails at once
     start = time.perf_counter()
 

@@ -38,13 +38,43 @@ what it costs the JSBSim model.
 
 def climb_cost_fpm(delta_cd: float, cond: lti.LinearCondition) -> float:
     """Rate of climb a drag-coefficient increase costs at ``cond`` (its speed, dynamic
-    pressure and weight): dCD qbar S V / W."""
+    pressure and weight): dCD qbar S V / W.
+
+    Parameters
+    ----------
+    delta_cd : float
+        The drag coefficient increase.
+    cond : LinearCondition
+        The condition: its true airspeed, dynamic pressure and mass.
+
+    Returns
+    -------
+    float
+        The rate of climb lost, ft/min.
+    """
     weight = cond.mass_slug * G_FTPS2
     return delta_cd * cond.qbar_psf * lti.WING_AREA_FT2 * cond.true_airspeed_fps / weight * FPS_TO_FPM
 
 
 def cost_row(results: dict, case_key: str, label: str) -> Row:
-    """The climb ``case_key``'s drag increase costs: the paper's at Table 3, each model's own."""
+    """The climb ``case_key``'s drag increase costs: the paper's at Table 3, each model's own.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+    case_key : str
+        "case1" or "case2".
+    label : str
+        The case's label in the row's quantity ("case 1").
+
+    Returns
+    -------
+    Row
+        The paper's drag increase costed at Table 3, JSBSim's (dD V / W at the iced and
+        clean trims) and the LTI's (its CD change at the end of the run).
+    """
     c, clean_js, clean_lti, ij, il = case_runs(results, case_key)
     table3 = results["table3_condition"]
     return Row(
@@ -66,7 +96,21 @@ def cost_row(results: dict, case_key: str, label: str) -> Row:
 
 
 def energy_balance_rows(results: dict) -> list[Row]:
-    """How closely each JSBSim climb spends the excess power (T cos(alpha) - D) V / W."""
+    """How closely each JSBSim climb spends the excess power (T cos(alpha) - D) V / W.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    list of Row
+        One per climb of :data:`ENERGY_BALANCE_CASES`: the largest difference between the
+        climb and acceleration used and the excess power, over the largest excess power
+        (:data:`ENERGY_BALANCE_EDGE` samples left out at each end).
+    """
     rows = []
     for name in ENERGY_BALANCE_CASES:
         d = results["jsbsim"][name]

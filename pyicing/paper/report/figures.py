@@ -51,7 +51,17 @@ _TEXT = {
 
 @dataclass(frozen=True)
 class Panel:
-    """One time history: its y label and how to read it from a run (None: not in the run)."""
+    """One time history: its y label and how to read it from a run (None: not in the run).
+
+    Parameters
+    ----------
+    key : str
+        The panel's name in :data:`PANELS`.
+    ylabel : str
+        The y axis label, with its unit.
+    read : callable
+        Takes a run's DataFrame and returns the plotted values, or None if the run lacks them.
+    """
 
     key: str
     ylabel: str

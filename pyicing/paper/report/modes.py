@@ -10,7 +10,20 @@ MODES = (("short_period", "short period"), ("phugoid", "phugoid"))
 
 
 def fc1_rows(results: dict) -> list[Row]:
-    """FC1's natural frequencies, damping and eigenvalues against Eq. (11)-(12)."""
+    """FC1's natural frequencies, damping and eigenvalues against Eq. (11)-(12).
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    list of Row
+        For the short period and the phugoid: natural frequency, damping ratio and the
+        eigenvalue's real and imaginary parts (JSBSim's and the LTI's modes).
+    """
     printed = paper().modes_fc1
     m_js, m_lti = results["modes"]["FC1"], results["lti_modes"]["FC1"]
     rows = []
@@ -53,7 +66,20 @@ def fc1_rows(results: dict) -> list[Row]:
 
 
 def fc2_rows(results: dict) -> list[Row]:
-    """FC2's modes against the eigenvalues of the Appendix FC2 model (the paper prints none)."""
+    """FC2's modes against the eigenvalues of the Appendix FC2 model (the paper prints none).
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    list of Row
+        For the short period and the phugoid: natural frequency and damping ratio of the
+        JSBSim model, the paper column holding the Appendix model's.
+    """
     appendix_fc2 = longitudinal_modes(paper().fc2.a_matrix())
     rows = []
     for key, label in MODES:

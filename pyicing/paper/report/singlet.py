@@ -21,7 +21,19 @@ NRMS_BOUND_U = 0.15
 
 
 def nrms_rows(results: dict) -> list[Row]:
-    """NRMS difference of each state's change, JSBSim against the LTI (small perturbation)."""
+    """NRMS difference of each state's change, JSBSim against the LTI (small perturbation).
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    list of Row
+        One per signal of :data:`NRMS_SIGNALS`, over its horizon (JSBSim column).
+    """
     s_js, s_lti = results["jsbsim"]["fc1-singlet"], results["lti"]["fc1-singlet"]
     rows = []
     for col, horizon, label in NRMS_SIGNALS:
@@ -44,7 +56,20 @@ def nrms_rows(results: dict) -> list[Row]:
 
 def verification_rows(results: dict) -> list[Row]:
     """Fig. 4's simulation-against-flight-test figures. The flight test is not public, so
-    the JSBSim column holds the same measure of JSBSim against the LTI reference."""
+    the JSBSim column holds the same measure of JSBSim against the LTI reference.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    list of Row
+        The trim alpha, the largest airspeed and angle-of-attack differences, the altitude
+        difference and the (CT - CD) offset (no model figure: it needs the flight test).
+    """
     ref = paper()
     published = ref.verification
     s_js, s_lti = results["jsbsim"]["fc1-singlet"], results["lti"]["fc1-singlet"]

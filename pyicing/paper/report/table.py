@@ -7,7 +7,19 @@ from .rows import Row
 
 
 def metrics(results: dict) -> list[Row]:
-    """The report's rows from :func:`pyicing.paper.report.run_all`'s ``results``."""
+    """The report's rows from :func:`pyicing.paper.report.run_all`'s ``results``.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    list of Row
+        Every section's rows, in the report's order.
+    """
     return (
         modes.fc1_rows(results)
         + singlet.nrms_rows(results)

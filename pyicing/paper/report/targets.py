@@ -25,7 +25,27 @@ SIDE_LABELS = MappingProxyType({"jsbsim": "JSBSim", "lti": "LTI"})
 
 @dataclass(frozen=True)
 class Target:
-    """A target of the reproduction: a report row's figure against a bound."""
+    """A target of the reproduction: a report row's figure against a bound.
+
+    Parameters
+    ----------
+    quantity : str
+        The row's label, as the report shows it.
+    side : str
+        "jsbsim" or "lti".
+    goal : str
+        The bound, with the paper's value where it has one.
+    met : bool
+        Whether the figure is within the bound.
+    value : float
+        The model's figure.
+    row_id : str
+        The judged row's identifier.
+    paper : float or None
+        The row's published value (None for a bound without one).
+    bound : str
+        The bound alone, e.g. "+/-15 %", "+/-0.15 deg", "< 5 kn".
+    """
 
     quantity: str  # the row's label, as the report shows it
     side: str  # "jsbsim" or "lti"
@@ -40,7 +60,26 @@ class Target:
 @dataclass(frozen=True)
 class Goal:
     """A bound on a row's figure: within a fraction or an amount of the paper's, or below
-    ``upper``, or above ``lower``."""
+    ``upper``, or above ``lower``.
+
+    The first of ``upper``, ``lower``, ``relative`` that is set is the bound, else
+    ``absolute``.
+
+    Parameters
+    ----------
+    row_id : str
+        The judged row's identifier.
+    side : str
+        The model judged, "jsbsim" or "lti".
+    relative : float or None
+        Within this fraction of the paper's value.
+    absolute : float or None
+        Within this amount of the paper's value, in the row's unit.
+    upper : float or None
+        Below this bound, in the row's unit.
+    lower : float or None
+        Above this bound, in the row's unit.
+    """
 
     row_id: str
     side: str
@@ -141,7 +180,18 @@ def _judge(g: Goal, row: Row, value: float) -> tuple[str, str, bool]:
 
 def targets(rows: list[Row]) -> list[Target]:
     """The reproduction's targets, each judged on the report's figure (rows a quick run
-    lacks are left out), in the order of :data:`GOALS`."""
+    lacks are left out), in the order of :data:`GOALS`.
+
+    Parameters
+    ----------
+    rows : list of Row
+        The report's rows (:func:`pyicing.paper.report.metrics`).
+
+    Returns
+    -------
+    list of Target
+        One per goal whose row and model figure are present.
+    """
     by_id = {r.row_id: r for r in rows}
     out = []
     for g in GOALS:
@@ -157,7 +207,17 @@ def targets(rows: list[Row]) -> list[Target]:
 @dataclass(frozen=True)
 class SummaryRow:
     """One judged row of the report's summary: the row, each model's target on it (None
-    where that model has none) and a line saying the bound, its source and, if missed, why."""
+    where that model has none) and a line saying the bound, its source and, if missed, why.
+
+    Parameters
+    ----------
+    row : Row
+        The judged row.
+    jsbsim, lti : Target or None
+        Each model's target on the row (None where that model has none).
+    why : str
+        The bound, its source and, if missed, why.
+    """
 
     row: Row
     jsbsim: Target | None
@@ -165,6 +225,18 @@ class SummaryRow:
     why: str
 
     def target(self, side: str) -> Target | None:
+        """The target of one model.
+
+        Parameters
+        ----------
+        side : str
+            "jsbsim" or "lti".
+
+        Returns
+        -------
+        Target or None
+            That model's target on the row, None if it has none.
+        """
         return getattr(self, side)
 
 

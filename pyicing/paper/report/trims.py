@@ -9,7 +9,26 @@ from .rows import Row, case_runs
 
 
 def case_rows(results: dict, case_key: str, label: str) -> list[Row]:
-    """Drag increase, trim alpha increase and (case 1) iced trim alpha of ``case_key``."""
+    """Drag increase, trim alpha increase and (case 1) iced trim alpha of ``case_key``.
+
+    JSBSim's figures are read at the trims (t = 0), the LTI's at the end of its runs.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+    case_key : str
+        "case1" or "case2".
+    label : str
+        The case's label in the rows' quantities ("case 1").
+
+    Returns
+    -------
+    list of Row
+        The drag increase (counts), the trim alpha increase (deg) and, where the paper
+        prints it, the iced trim alpha (deg).
+    """
     ref = paper()
     c, clean_js, clean_lti, ij, il = case_runs(results, case_key)
     rows = [
@@ -47,7 +66,20 @@ def case_rows(results: dict, case_key: str, label: str) -> list[Row]:
 
 
 def twenty_percent_row(results: dict) -> Row:
-    """The conclusions' comparison: the drag increase of the airplane 20 % iced."""
+    """The conclusions' comparison: the drag increase of the airplane 20 % iced.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+
+    Returns
+    -------
+    Row
+        The drag increase, counts: JSBSim's between its clean and 20 % iced trims, the
+        LTI's at the end of its runs.
+    """
     t20 = results["trim_20_percent"]
     lt = results["lti"]
     return Row(

@@ -20,7 +20,18 @@ CSV_GROUPS = ("jsbsim", "lti")  # the runs written as CSVs, as <case>-<group>.cs
 
 def check_out_dir(out_dir: Path | str) -> Path:
     """The report's folder, checked and made before any computation (a bad ``--out``
-    fails at once, not after the cases)."""
+    fails at once, not after the cases).
+
+    Parameters
+    ----------
+    out_dir : pathlib.Path or str
+        The output folder, made if missing.
+
+    Returns
+    -------
+    pathlib.Path
+        The checked folder.
+    """
     return check_output_dir(out_dir, create=True)
 
 
@@ -49,7 +60,21 @@ def _minus(value: float | None, paper: float | None) -> float | None:
 def summary_lines(rows: list[Row], judged: list[Target]) -> list[str]:
     """The verdict, then one table row per judged row: the paper's value, each model's,
     their differences from the paper, whether each model's target is met, and the bound
-    with its source (and, if missed, why)."""
+    with its source (and, if missed, why).
+
+    Parameters
+    ----------
+    rows : list of Row
+        The report's rows (:func:`pyicing.paper.report.metrics`).
+    judged : list of Target
+        :func:`pyicing.paper.report.targets` of ``rows``.
+
+    Returns
+    -------
+    list of str
+        Markdown lines: the verdict (with the count of targets a quick run leaves
+        unjudged), a blank line, the table's header and one line per judged row.
+    """
     verdict_line = f"**{verdict(judged)}.**"
     left_out = len(GOALS) - len(judged)
     if left_out:
@@ -91,7 +116,25 @@ def summary_text(rows: list[Row], judged: list[Target]) -> str:
 
 def report_text(results: dict, rows: list[Row], judged: list[Target], figure_format: str = "png") -> str:
     """report.md: the verdict and the summary of the targets first; then every row, the
-    figures, drag against climb and the notes."""
+    figures, drag against climb and the notes.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+    rows : list of Row
+        The report's rows (:func:`pyicing.paper.report.metrics`).
+    judged : list of Target
+        :func:`pyicing.paper.report.targets` of ``rows``.
+    figure_format : str
+        The figures' file format (png, svg or pdf), for their links.
+
+    Returns
+    -------
+    str
+        The Markdown text of report.md.
+    """
     quick = f" **Quick run: cases cut at {QUICK_END_SEC:.0f} s.**" if results["quick"] else ""
     lines = [
         "# pyicing reproduce",
@@ -129,6 +172,18 @@ def report_text(results: dict, rows: list[Row], judged: list[Target], figure_for
 def write_report(results: dict, out_dir: Path | str, figure_format: str = "png", dpi: float = DEFAULT_DPI) -> Path:
     """Write the CSVs, the figures (as ``figure_format``, png, svg or pdf, at ``dpi``) and
     report.md of ``results`` into ``out_dir``.
+
+    Parameters
+    ----------
+    results : dict
+        :func:`pyicing.paper.report.run_all`'s results (the runs by case under
+        ``"jsbsim"`` and ``"lti"``, the modes, ``"quick"``, ...).
+    out_dir : pathlib.Path or str
+        The output folder, made if missing.
+    figure_format : str
+        The figures' file format: png, svg or pdf.
+    dpi : float
+        The figures' resolution, dots per inch.
 
     Returns
     -------
