@@ -12,7 +12,19 @@ from .published import poh
 
 
 def format_rows(rows: tuple[Row, ...]) -> str:
-    """The comparison as a text table."""
+    """The comparison as a text table.
+
+    Parameters
+    ----------
+    rows : tuple of Row
+        :func:`pyicing.performance.measure.measure`'s rows.
+
+    Returns
+    -------
+    str
+        One line per figure (label, unit, published, model, difference, difference in
+        percent, detail) under a header, then the conditions the figures are for.
+    """
     lines = [f"{'figure':<38}{'unit':>8}{'published':>11}{'model':>10}{'diff':>9}{'diff %':>8}  detail"]
     for r in rows:
         f = r.figure
@@ -30,7 +42,20 @@ def format_rows(rows: tuple[Row, ...]) -> str:
 
 
 def rows_document(rows: tuple[Row, ...]) -> dict:
-    """The comparison as a JSON-ready document (units in the key names where they vary)."""
+    """The comparison as a JSON-ready document (units in the key names where they vary).
+
+    Parameters
+    ----------
+    rows : tuple of Row
+        :func:`pyicing.performance.measure.measure`'s rows.
+
+    Returns
+    -------
+    dict
+        ``conditions`` (the POH conditions), ``figures`` (each figure published and
+        measured, with its difference, resolution, condition, source and detail) and
+        ``provenance``.
+    """
     return {
         "conditions": dataclasses.asdict(poh().conditions),
         "figures": [
@@ -63,7 +88,13 @@ def _cmd_performance(args: argparse.Namespace) -> int:
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add ``pyicing performance`` to the command line's subparsers."""
+    """Add ``pyicing performance`` to the command line's subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subparsers of the ``pyicing`` parser.
+    """
     p = subparsers.add_parser(
         "performance",
         help="measure the published performance (stall, climb, cruise, ceiling) on the model and compare",

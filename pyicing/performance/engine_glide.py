@@ -32,6 +32,11 @@ def best_glide_kcas(altitude_ft: float = GLIDE_ALTITUDE_FT) -> tuple[float, floa
     glide at flight idle with the propeller feathered (Table 3 loading), found on JSBSim
     trims (:func:`pyicing.flight.trim.trim` at power lever 0, flight path solved for).
 
+    Parameters
+    ----------
+    altitude_ft : float
+        Altitude of the trims, ft.
+
     Returns
     -------
     tuple of float

@@ -42,7 +42,25 @@ START = (INSTALLED_EFFICIENCY, THERMO_POWER_REF_HP)
 
 
 def measured(efficiency: float, p_ref_hp: float) -> dict[str, float]:
-    """The four figures on a fresh model with the two constants written."""
+    """The four figures on a fresh model with the two constants written.
+
+    The idle power fraction is written to follow ``p_ref_hp`` (the idle sea-level static
+    power over it).
+
+    Parameters
+    ----------
+    efficiency : float
+        ``powerplant/param/installed-efficiency``: governed thrust over the isolated
+        propeller table's.
+    p_ref_hp : float
+        ``powerplant/param/thermo-power-ref-hp``: the ITT-limited power at sea-level
+        static, shp.
+
+    Returns
+    -------
+    dict of str to float
+        The model's value of each figure of :data:`FIGURES` (ft/min, KTAS, ft).
+    """
     model = C208B()
     model.set("powerplant/param/installed-efficiency", efficiency)
     model.set("powerplant/param/thermo-power-ref-hp", p_ref_hp)
@@ -51,11 +69,24 @@ def measured(efficiency: float, p_ref_hp: float) -> dict[str, float]:
 
 
 def residuals(x: np.ndarray) -> np.ndarray:
+    """The fit's residuals: each figure's model minus published, over its weight.
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        The installed efficiency and the sea-level-static ITT-limited power (shp).
+
+    Returns
+    -------
+    numpy.ndarray
+        One residual per figure of :data:`FIGURES`, divided by its :data:`WEIGHTS`.
+    """
     values = measured(float(x[0]), float(x[1]))
     return np.array([(values[k] - poh().figure(k).value) / WEIGHTS[k] for k in FIGURES])
 
 
 def main() -> None:
+    """Fit the two constants from :data:`START` and print them and each figure's residual."""
     # The searches inside each measurement resolve 0.01 kn and 1 ft: steps of 0.3 % keep the
     # finite differences well above that.
     fit = least_squares(residuals, START, diff_step=3e-3, x_scale=(0.05, 50.0), bounds=((0.7, 700.0), (1.0, 1200.0)))

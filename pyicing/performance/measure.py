@@ -80,7 +80,21 @@ class StallSpeed:
     """The slowest wings-level trim at flight idle, and what limited it: ``"wing stall"``
     (the wing's stall margin reached zero) or ``"trim limit"`` (the trim failed first, at
     the elevator stop or the tail stall; at every loading and ice tried, down to 0.10 cbar
-    fully iced, the wing stalls first)."""
+    fully iced, the wing stalls first).
+
+    Parameters
+    ----------
+    calibrated_airspeed_kts : float
+        The stall speed, KCAS.
+    limited_by : str
+        ``"wing stall"`` or ``"trim limit"``.
+    stall_margin_deg : float
+        The wing's stall margin at that trim, deg.
+    flaps_deg : float
+        The flap position, deg.
+    trim : TrimResult
+        The slowest trim.
+    """
 
     calibrated_airspeed_kts: float
     limited_by: str
@@ -91,7 +105,17 @@ class StallSpeed:
 
 @dataclass(frozen=True)
 class Climb:
-    """The best rate of climb over airspeed at full power, and the trim that gives it."""
+    """The best rate of climb over airspeed at full power, and the trim that gives it.
+
+    Parameters
+    ----------
+    rate_of_climb_fpm : float
+        The best rate of climb, ft/min.
+    calibrated_airspeed_kts : float
+        The speed that gives it, KCAS.
+    trim : TrimResult
+        The trim there.
+    """
 
     rate_of_climb_fpm: float
     calibrated_airspeed_kts: float
@@ -100,7 +124,21 @@ class Climb:
 
 @dataclass(frozen=True)
 class Cruise:
-    """The fastest level trim at ``power_hp``: shaft power, its torque, and the trim."""
+    """The fastest level trim at ``power_hp``: shaft power, its torque, and the trim.
+
+    Parameters
+    ----------
+    true_airspeed_kts : float
+        The speed, KTAS.
+    power_hp : float
+        The shaft power there, shp.
+    torque_lbft : float
+        The engine torque there, ft-lbf.
+    power_fraction : float
+        The cruise power over the ITT-limited power asked (1: full power).
+    trim : TrimResult
+        The level trim.
+    """
 
     true_airspeed_kts: float
     power_hp: float
@@ -111,7 +149,17 @@ class Cruise:
 
 @dataclass(frozen=True)
 class Ceiling:
-    """The altitude at which the best rate of climb is ``rate_of_climb_fpm``."""
+    """The altitude at which the best rate of climb is ``rate_of_climb_fpm``.
+
+    Parameters
+    ----------
+    altitude_ft : float
+        The ceiling, ft.
+    rate_of_climb_fpm : float
+        The best rate of climb there, ft/min.
+    climb : Climb
+        The best climb there.
+    """
 
     altitude_ft: float
     rate_of_climb_fpm: float
@@ -349,7 +397,21 @@ def cruise_power_hp(model: C208B, power_fraction: float | None = None) -> float:
     """Maximum cruise power at the model's current state (shp): the least of its maximum
     power (``powerplant/shaft-power-available-hp``: flat rating, torque limit, ITT limit)
     and ``power_fraction`` (default the TOML's ``cruise_power_fraction``) of its ITT-limited
-    power (``powerplant/thermo-power-hp``). Both are read from JSBSim."""
+    power (``powerplant/thermo-power-hp``). Both are read from JSBSim.
+
+    Parameters
+    ----------
+    model : C208B
+        The model, at the state the power is read at.
+    power_fraction : float or None
+        Cruise over ITT-limited power, above 0 and at most 1; None for the TOML's
+        ``cruise_power_fraction``.
+
+    Returns
+    -------
+    float
+        The maximum cruise power, shp.
+    """
     fraction = _power_fraction(power_fraction)
     return min(model.get(P.SHAFT_POWER_AVAILABLE), fraction * model.get("powerplant/thermo-power-hp"))
 
@@ -392,7 +454,23 @@ def max_level_speed(
     model: C208B, *, altitude_ft: float, weight_lbs: float | None = None, cg_fraction: float | None = None
 ) -> Cruise:
     """The fastest level trim at full power (the model's maximum level speed, not the POH's
-    maximum cruise: :func:`max_cruise_speed`)."""
+    maximum cruise: :func:`max_cruise_speed`).
+
+    Parameters
+    ----------
+    model : C208B
+        The model to trim.
+    altitude_ft : float
+        Altitude (ISA), ft.
+    weight_lbs, cg_fraction : float or None
+        Loading (lb, fraction of the MAC); default the POH's weight and the TOML's
+        performance CG.
+
+    Returns
+    -------
+    Cruise
+        True airspeed (within :data:`CRUISE_TOLERANCE_KTS`), shaft power, torque and trim.
+    """
     altitude_ft = _altitude(altitude_ft)
     weight_lbs, cg_fraction = _loading(model, weight_lbs, cg_fraction)
     _prepare(model)
@@ -408,6 +486,17 @@ def service_ceiling(
 ) -> Ceiling:
     """The altitude at which the best rate of climb (:func:`max_rate_of_climb`) is
     ``rate_of_climb_fpm`` (default the TOML's 100 ft/min).
+
+    Parameters
+    ----------
+    model : C208B
+        The model to trim.
+    rate_of_climb_fpm : float or None
+        The rate of climb that defines the ceiling, ft/min, 0 (the absolute ceiling) or
+        more; None for the TOML's ``service_ceiling_rate_fpm``.
+    weight_lbs, cg_fraction : float or None
+        Loading (lb, fraction of the MAC); default the POH's weight and the TOML's
+        performance CG.
 
     Returns
     -------
@@ -441,7 +530,17 @@ def service_ceiling(
 # --- the comparison -------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Row:
-    """One published figure beside the model's: ``difference`` is model minus published."""
+    """One published figure beside the model's: ``difference`` is model minus published.
+
+    Parameters
+    ----------
+    figure : PublishedFigure
+        The published figure.
+    model : float
+        The model's value, in the figure's unit.
+    detail : str
+        How the model's value was reached (the trim's speed, power, CD...).
+    """
 
     figure: PublishedFigure
     model: float
@@ -458,7 +557,20 @@ class Row:
 
 def measure_figure(key: str, model: C208B | None = None) -> Row:
     """The model's value of the published figure ``key`` (one of :data:`FIGURES`), on
-    ``model`` (default a fresh :class:`~pyicing.jsbsim.model.C208B`)."""
+    ``model`` (default a fresh :class:`~pyicing.jsbsim.model.C208B`).
+
+    Parameters
+    ----------
+    key : str
+        The figure's name, one of :data:`FIGURES` (another is a ValueError).
+    model : C208B or None
+        The model to measure on; None for a fresh one.
+
+    Returns
+    -------
+    Row
+        The published figure, the model's value and how it was reached.
+    """
     figure = poh().figure(key)
     model = model or C208B()
     if key in ("stall_flaps_up", "stall_flaps_full"):
@@ -493,6 +605,17 @@ def measure_figure(key: str, model: C208B | None = None) -> Row:
 
 
 def measure(model: C208B | None = None) -> tuple[Row, ...]:
-    """Every published figure beside the model's (:data:`FIGURES`, about 2 s)."""
+    """Every published figure beside the model's (:data:`FIGURES`, about 2 s).
+
+    Parameters
+    ----------
+    model : C208B or None
+        The model to measure on (each figure in turn); None for a fresh one.
+
+    Returns
+    -------
+    tuple of Row
+        One per figure, in the order of :data:`FIGURES`.
+    """
     model = model or C208B()
     return tuple(measure_figure(key, model) for key in FIGURES)

@@ -87,7 +87,18 @@ def windmill_ct_min(j: float) -> float:
     Without profile drag that is the Betz point, v = -V/3, CT_d = -(pi/9) J^2; the blade
     drag, rising with the mean lift coefficient, moves the minimum slightly inside it.
     Cp(CT_d) is unimodal on [Betz, 0]: a ternary search finds the minimum, and Cp is
-    monotonic between it and 0."""
+    monotonic between it and 0.
+
+    Parameters
+    ----------
+    j : float
+        Advance ratio J = V/(nD).
+
+    Returns
+    -------
+    float
+        The disk thrust coefficient CT_d (negative) where the shaft power coefficient is least.
+    """
     lo, hi = -math.pi / 9.0 * j * j, 0.0
     for _ in range(200):
         a, b = lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0
@@ -99,7 +110,28 @@ def windmill_ct_min(j: float) -> float:
 
 
 def thrust_coefficient(j: float, cp: float) -> float:
-    """Net CT at advance ratio j and power coefficient cp (model above)."""
+    """Net CT at advance ratio j and power coefficient cp (model above).
+
+    Below the least windmill power the value is held at that point's CT, and at J = 0
+    below the profile power at CT = 0 (the module's comment, (d)).
+
+    Parameters
+    ----------
+    j : float
+        Advance ratio J = V/(nD).
+    cp : float
+        Power coefficient Cp = P/(rho n^3 D^5).
+
+    Returns
+    -------
+    float
+        The net thrust coefficient CT = T/(rho n^2 D^4).
+
+    Raises
+    ------
+    ValueError
+        If ``cp`` needs a disk thrust coefficient outside the bisection's bracket.
+    """
     lo, hi = 0.0, 1.0  # disk thrust coefficient bracket (CT of 1 is far beyond use)
     if _power_and_net_thrust(lo, j)[0] > cp:  # below the profile power at zero disk thrust
         if j == 0.0:
@@ -121,5 +153,18 @@ def thrust_coefficient(j: float, cp: float) -> float:
 
 
 def froude_efficiency(ct: float, j: float) -> float:
-    """Ideal actuator-disk efficiency for net CT > 0 at J > 0."""
+    """Ideal actuator-disk efficiency for net CT > 0 at J > 0.
+
+    Parameters
+    ----------
+    ct : float
+        Net thrust coefficient, above 0.
+    j : float
+        Advance ratio, above 0.
+
+    Returns
+    -------
+    float
+        The Froude efficiency, 2 / (1 + sqrt(1 + 8 CT / (pi J^2))).
+    """
     return 2.0 / (1.0 + math.sqrt(1.0 + 8.0 * ct / (math.pi * j * j)))

@@ -80,7 +80,19 @@ from .propeller_model import froude_efficiency, thrust_coefficient
 
 
 def isa(alt_ft: float) -> dict:
-    """ISA troposphere: theta, delta, sigma, density, speed of sound."""
+    """ISA troposphere: theta, delta, sigma, density, speed of sound.
+
+    Parameters
+    ----------
+    alt_ft : float
+        Pressure altitude, ft (troposphere).
+
+    Returns
+    -------
+    dict
+        ``theta``, ``delta``, ``sigma`` (temperature, pressure and density ratios),
+        ``rho`` (density, slug/ft^3) and ``a_fps`` (speed of sound, ft/s).
+    """
     theta = (T_SL_R - LAPSE_R_PER_FT * alt_ft) / T_SL_R
     delta = theta**ISA_EXPONENT
     temp_r = T_SL_R * theta
@@ -94,12 +106,33 @@ def isa(alt_ft: float) -> dict:
 
 
 def thermo_lapse(delta: float, theta: float, mach: float) -> float:
-    """Ratio P_thermo / P_ref (see the comment on P_thermo in powerplant_data.py)."""
+    """Ratio P_thermo / P_ref (see the comment on P_thermo in powerplant_data.py).
+
+    Parameters
+    ----------
+    delta : float
+        Pressure ratio.
+    theta : float
+        Temperature ratio.
+    mach : float
+        Mach number (the ram rise of total pressure and temperature).
+
+    Returns
+    -------
+    float
+        delta / sqrt(theta) (1 + 0.2 M^2)^3.
+    """
     return delta / math.sqrt(theta) * (1.0 + 0.2 * mach * mach) ** 3
 
 
 def thermo_power_ref_hp() -> float:
-    """Sea-level-static thermodynamic power P_ref (fitted, 0.1 shp)."""
+    """Sea-level-static thermodynamic power P_ref (fitted, 0.1 shp).
+
+    Returns
+    -------
+    float
+        P_ref, shp (:data:`pyicing.performance.powerplant_data.THERMO_POWER_REF_HP`).
+    """
     return THERMO_POWER_REF_HP
 
 
@@ -111,7 +144,26 @@ CT_DECIMALS = 5  # printed rounding of the CT table
 
 
 def bilinear(table_j: np.ndarray, table_cp: np.ndarray, ct: np.ndarray, j: float, cp: float) -> float:
-    """JSBSim's table lookup: bilinear, clamped at the edges."""
+    """JSBSim's table lookup: bilinear, clamped at the edges.
+
+    Parameters
+    ----------
+    table_j : numpy.ndarray
+        The table's row breakpoints (advance ratio), increasing.
+    table_cp : numpy.ndarray
+        The table's column breakpoints (power coefficient), increasing.
+    ct : numpy.ndarray
+        The table's values, rows J by columns Cp.
+    j : float
+        Advance ratio looked up.
+    cp : float
+        Power coefficient looked up.
+
+    Returns
+    -------
+    float
+        The interpolated thrust coefficient.
+    """
     j = min(max(j, table_j[0]), table_j[-1])
     cp = min(max(cp, table_cp[0]), table_cp[-1])
     r = min(max(int(np.searchsorted(table_j, j)), 1), len(table_j) - 1)
@@ -126,7 +178,22 @@ def bilinear(table_j: np.ndarray, table_cp: np.ndarray, ct: np.ndarray, j: float
 def reverse_thrust_factor(ct_printed: np.ndarray, p_ref: float, idle_fraction: float) -> float:
     """k = FM_rev^(2/3) such that the blend (1 - b) T_gov + b T_rev is zero at b = 0.5
     (BETA_ZERO_THRUST_NORM) static at sea-level ISA, flight idle, 1900 rpm, with T_gov
-    from the table as JSBSim reads it (printed values, bilinear)."""
+    from the table as JSBSim reads it (printed values, bilinear).
+
+    Parameters
+    ----------
+    ct_printed : numpy.ndarray
+        The CT table as printed in the XML (rounded to :data:`CT_DECIMALS`).
+    p_ref : float
+        Sea-level-static thermodynamic power P_ref, shp.
+    idle_fraction : float
+        Flight idle power over P_ref.
+
+    Returns
+    -------
+    float
+        The reverse-thrust factor k.
+    """
     n = PROP_RPM_MAX / 60.0
     d = PROP_DIAMETER_FT
     p_ft_lbf_s = idle_fraction * p_ref * 550.0
@@ -138,7 +205,15 @@ def reverse_thrust_factor(ct_printed: np.ndarray, p_ref: float, idle_fraction: f
 
 
 def compute_tables() -> dict:
-    """All arrays and constants of engine/pt6a-114a.xml (unrounded)."""
+    """All arrays and constants of engine/pt6a-114a.xml (unrounded).
+
+    Returns
+    -------
+    dict
+        ``lags_per_s`` (the actuators' break frequencies, 1/s, by property), ``J``, ``Cp``
+        and ``CT`` (the thrust coefficient table), ``torque_rpm`` and ``torque_limit_lbft``
+        (the torque limit table) and ``params`` (each ``powerplant/param/`` constant by name).
+    """
     ct = np.array([[thrust_coefficient(j, cp) for cp in CP_GRID] for j in J_GRID])
     p_ref = thermo_power_ref_hp()
     idle_fraction = round(IDLE_SL_HP / p_ref, 6)
@@ -199,7 +274,20 @@ def compute_tables() -> dict:
 
 
 def format_torque_table(tables: dict, indent: str = "          ") -> str:
-    """<tableData> of the torque limit versus propeller rpm."""
+    """<tableData> of the torque limit versus propeller rpm.
+
+    Parameters
+    ----------
+    tables : dict
+        :func:`compute_tables`'s result.
+    indent : str
+        Prefix of every line.
+
+    Returns
+    -------
+    str
+        The XML block, a source comment on each row.
+    """
     notes = [
         "TCDS A37CE: 1970 ft-lbf at reduced prop speed",
         "675 shp at 1800 rpm = 1969.5 ft-lbf",
@@ -213,7 +301,21 @@ def format_torque_table(tables: dict, indent: str = "          ") -> str:
 
 
 def format_ct_table(tables: dict, indent: str = "          ") -> str:
-    """<tableData> of CT(J rows, Cp columns), with a comment on every row."""
+    """<tableData> of CT(J rows, Cp columns), with a comment on every row.
+
+    Parameters
+    ----------
+    tables : dict
+        :func:`compute_tables`'s result.
+    indent : str
+        Prefix of every line.
+
+    Returns
+    -------
+    str
+        The XML block, CT rounded to :data:`CT_DECIMALS`, each row's comment giving its
+        true airspeed at 1900 and 1600 rpm.
+    """
     nd_1900 = PROP_RPM_MAX / 60.0 * PROP_DIAMETER_FT / FPS_PER_KT  # kt per unit J
     nd_1600 = PROP_RPM_MIN / 60.0 * PROP_DIAMETER_FT / FPS_PER_KT
     width = 9
@@ -236,7 +338,20 @@ def format_ct_table(tables: dict, indent: str = "          ") -> str:
 
 
 def format_params(tables: dict, indent: str = "  ") -> str:
-    """<property> declarations of the constants, as they appear in the XML."""
+    """<property> declarations of the constants, as they appear in the XML.
+
+    Parameters
+    ----------
+    tables : dict
+        :func:`compute_tables`'s result.
+    indent : str
+        Prefix of every line.
+
+    Returns
+    -------
+    str
+        One ``<property>`` line per constant of ``tables["params"]``.
+    """
     return "\n".join(
         f'{indent}<property value="{value!r}">powerplant/param/{name}</property>'
         for name, value in tables["params"].items()
@@ -244,7 +359,19 @@ def format_params(tables: dict, indent: str = "  ") -> str:
 
 
 def summary(tables: dict) -> str:
-    """Human-readable checks of the model (not part of the XML)."""
+    """Human-readable checks of the model (not part of the XML).
+
+    Parameters
+    ----------
+    tables : dict
+        :func:`compute_tables`'s result.
+
+    Returns
+    -------
+    str
+        The static thermodynamic power at a few ISA altitudes, the static figure of merit,
+        and CT, efficiency and its ratio to the Froude efficiency at a few (J, Cp) points.
+    """
     out = []
     p_ref = tables["params"]["thermo-power-ref-hp"]
     for alt in (0.0, 10000.0, paper().table3.altitude_ft, 20000.0, 25000.0):  # Table 3's among them
@@ -266,6 +393,7 @@ def summary(tables: dict) -> str:
 
 
 def main() -> None:
+    """Print the XML fragments (constants, torque limit, CT table) and the checks."""
     tables = compute_tables()
     print("<!-- powerplant/param constants -->")
     print(format_params(tables))

@@ -37,7 +37,27 @@ FIGURES = (
 @dataclass(frozen=True)
 class Conditions:
     """The conditions the published figures are for, and the choices made to measure them
-    (``pyicing/data/poh_reference.toml``, table ``conditions``, each key with its source)."""
+    (``pyicing/data/poh_reference.toml``, table ``conditions``, each key with its source).
+
+    Parameters
+    ----------
+    weight_lbs : float
+        The weight every figure is at, lb.
+    delta_t_isa_r : float
+        Temperature offset from ISA, deg R.
+    stall_cg_fraction_mac : float
+        The CG the stall speeds are measured at, fraction of the MAC (the forward end).
+    performance_cg_fraction_mac : float
+        The CG the climb, cruise and ceiling figures are measured at, fraction of the MAC.
+    propeller_rpm : float
+        The propeller speed of the climb and maximum-cruise figures, rpm.
+    max_climb_itt_c, max_cruise_itt_c : float
+        The engine's ITT limits in maximum climb and maximum cruise, deg C.
+    cruise_power_fraction : float
+        Maximum cruise power over the model's ITT-limited power (a choice, not published).
+    service_ceiling_rate_fpm : float
+        The maximum rate of climb that defines the service ceiling, ft/min.
+    """
 
     weight_lbs: float
     delta_t_isa_r: float
@@ -53,7 +73,25 @@ class Conditions:
 @dataclass(frozen=True)
 class PublishedFigure:
     """One published figure: its value and unit as printed, the condition it is published
-    for, its source, and the resolution it is printed to."""
+    for, its source, and the resolution it is printed to.
+
+    Parameters
+    ----------
+    key : str
+        The figure's name, one of :data:`FIGURES` (its TOML table).
+    label : str
+        The figure's description, for tables.
+    value : float
+        The published value, in ``unit``.
+    unit : str
+        Its unit as printed (KCAS, ft/min, KTAS, ft).
+    condition : str
+        The condition it is published for.
+    source : str
+        Where it is published.
+    resolution : float
+        The step it is printed to, in ``unit``.
+    """
 
     key: str
     label: str
@@ -66,13 +104,32 @@ class PublishedFigure:
 
 @dataclass(frozen=True)
 class POH:
-    """The published performance (:func:`poh`)."""
+    """The published performance (:func:`poh`).
+
+    Parameters
+    ----------
+    conditions : Conditions
+        The conditions the figures are for.
+    figures : tuple of PublishedFigure
+        The figures, in the order of :data:`FIGURES`.
+    """
 
     conditions: Conditions
     figures: tuple[PublishedFigure, ...]
 
     def figure(self, key: str) -> PublishedFigure:
-        """The published figure ``key`` (one of :data:`FIGURES`)."""
+        """The published figure ``key`` (one of :data:`FIGURES`).
+
+        Parameters
+        ----------
+        key : str
+            The figure's name (another is a ValueError).
+
+        Returns
+        -------
+        PublishedFigure
+            The figure.
+        """
         for f in self.figures:
             if f.key == key:
                 return f
@@ -96,7 +153,24 @@ def _checked(cls, name: str, table: dict, extra: dict | None = None):
 
 
 def parse_poh(text: str) -> POH:
-    """A :class:`POH` from the TOML ``text`` (every table and key checked)."""
+    """A :class:`POH` from the TOML ``text`` (every table and key checked).
+
+    Parameters
+    ----------
+    text : str
+        TOML text with a ``conditions`` table and one table per figure of :data:`FIGURES`.
+
+    Returns
+    -------
+    POH
+        The conditions and figures, frozen.
+
+    Raises
+    ------
+    ValueError
+        If a table or key is missing or unknown, or a value is not a finite number or a
+        string as its field asks.
+    """
     tables = tomllib.loads(text)
     expected = {"conditions", *FIGURES}
     if set(tables) != expected:
@@ -106,7 +180,13 @@ def parse_poh(text: str) -> POH:
 
 
 def reference_text() -> str:
-    """The TOML text of the published performance, as shipped with the package."""
+    """The TOML text of the published performance, as shipped with the package.
+
+    Returns
+    -------
+    str
+        The text of ``pyicing/data/poh_reference.toml``.
+    """
     return resources.files("pyicing").joinpath("data/poh_reference.toml").read_text(encoding="utf-8")
 
 
