@@ -2,17 +2,13 @@
 (issue 21; after python-control's control/tests/docstrings_test.py).
 
 Scope: each name of ``pyicing._EXPORTS`` that is a function or a class (``CASES``, a
-dict, has no signature), and every public function and class of the modules in
-``MODULES`` (``pyicing.flight.trim``, ``.icing``, ``.inputs``, ``.linearize``,
-``.modal``, ``.simulate``, ``.script_files``, ``pyicing.jsbsim.model``, ``.runs``,
-``.envelope``, ``.columns``, ``.properties``, ``pyicing.paper.conditions``, ``.cases``,
-``pyicing.core.checks``, ``.units``, ``.paths``, ``.outputs``, ``.provenance`` and
-``.errors``): a name not starting with ``_``, defined in the module itself (not imported
-into it). For a function, its signature; for a class,
-its constructor and each public method defined on it (a name not starting with ``_``;
-properties are attributes, read with no argument, and are not checked). An exception
-class that defines no ``__init__`` takes Python's own (the message): its parameters are
-not checked. Each object is also to have a one-line summary.
+dict, has no signature), and every public function and class of every module of the
+package (``MODULES``, found by walking ``pyicing``; ``pyicing.__main__`` aside): a name not
+starting with ``_``, defined in the module itself (not imported into it). For a function,
+its signature; for a class, its constructor and each public method defined on it (a name
+not starting with ``_``; properties are attributes, read with no argument, and are not
+checked). An exception class that defines no ``__init__`` takes Python's own (the
+message): its parameters are not checked. Each object is also to have a one-line summary.
 
 The convention is numpydoc's: a class's constructor is documented in the class
 docstring, so its ``Parameters`` section names the constructor's parameters, and for a
@@ -37,6 +33,7 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import pkgutil
 import warnings
 from collections.abc import Callable, Iterator
 
@@ -125,29 +122,13 @@ def _public_methods(cls: type) -> Iterator[tuple[str, Callable]]:
 
 
 # The modules whose every public definition is in scope, beside the namespace.
-MODULES = (
-    "pyicing.flight.trim",
-    "pyicing.flight.icing",
-    "pyicing.flight.inputs",
-    "pyicing.flight.linearize",
-    "pyicing.flight.modal",
-    "pyicing.flight.simulate",
-    "pyicing.flight.script_files",
-    "pyicing.jsbsim.model",
-    "pyicing.paper.conditions",
-    "pyicing.paper.cases",
-    "pyicing.jsbsim.runs",
-    "pyicing.jsbsim.recording",
-    "pyicing.jsbsim.envelope",
-    "pyicing.jsbsim.columns",
-    "pyicing.jsbsim.properties",
-    "pyicing.core.checks",
-    "pyicing.core.units",
-    "pyicing.core.paths",
-    "pyicing.core.outputs",
-    "pyicing.core.provenance",
-    "pyicing.core.errors",
-)
+def _package_modules() -> tuple[str, ...]:
+    """Every module of the package (``pyicing.__main__`` aside: importing it runs the CLI)."""
+    names = (info.name for info in pkgutil.walk_packages(pyicing.__path__, "pyicing."))
+    return tuple(name for name in names if not name.endswith(".__main__"))
+
+
+MODULES = _package_modules()
 
 
 def _module_definitions(module_name: str) -> Iterator[tuple[str, object]]:
@@ -202,6 +183,10 @@ def test_the_scope_is_the_namespace_and_the_modules():
     defined = {name for module in MODULES for name, _ in _module_definitions(module)}
     assert checked == (set(pyicing._EXPORTS) - {"CASES"}) | defined
     assert {"TrimResult", "Mode", "Case", "linearize_lateral", "fly_trim", "check_write"} <= checked
+    # Every room of the package is in scope: a module added anywhere is checked at once.
+    rooms = {name.split(".")[1] for name in MODULES if name.count(".") >= 2}
+    assert {"core", "jsbsim", "flight", "paper", "performance", "studies", "identify", "flightgear", "cli"} <= rooms
+    assert {"pyicing.paper.lti.models", "pyicing.paper.report.rows", "pyicing.jsbsim.recording"} <= set(MODULES)
     assert "C208B" not in {name for name, _ in _module_definitions("pyicing.flight.trim")}  # imported there
     # The methods are in scope too (a class is more than its constructor).
     names = {name for name, _, _ in public_objects()}

@@ -174,6 +174,15 @@ def step_response(altitude_ft: float, kcas: float, lead_s: float = 1.0, duration
 
 
 def hold_airspeed(model: C208B, kcas: float) -> None:
+    """Engage the climb pilot of ``systems/c208b-pilot.xml`` on ``kcas`` from now on.
+
+    Parameters
+    ----------
+    model : C208B
+        The model flown.
+    kcas : float
+        The calibrated airspeed held with the elevator, kn.
+    """
     model.set(P.CLIMB_PILOT_TARGET, kcas)
     model.set(P.CLIMB_PILOT_START, 0.0)
     model.set(P.CLIMB_PILOT_ENGAGE, 1)
@@ -256,6 +265,13 @@ def reverse_on_ground(
     The initial condition puts the CG the gear's height above the runway, wings level, at
     zero pitch; ``lead_s`` lets the gear settle before the lever moves from BETA 0
     (IDLE) to 1 (maximum reverse) in one frame; the blades then travel for 2 s.
+
+    Parameters
+    ----------
+    ground_speed_kts : float
+        The ground speed at the start, kn (default a landing roll's).
+    lead_s, duration_s : float
+        Seconds rolled before and after the lever moves.
 
     Returns
     -------
