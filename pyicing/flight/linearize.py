@@ -130,6 +130,20 @@ def _jacobian(
     return np.column_stack(columns)
 
 
+def _state_space(A: np.ndarray, B: np.ndarray, states, inputs, name: str) -> control.StateSpace:
+    # Every state is an output: the model a reader compares with the paper's (A, B).
+    return control.ss(
+        A,
+        B,
+        np.eye(len(states)),
+        np.zeros((len(states), len(inputs))),
+        states=list(states),
+        inputs=list(inputs),
+        outputs=list(states),
+        name=name,
+    )
+
+
 def linearize(model: C208B, trim: TrimResult) -> control.StateSpace:
     """Longitudinal small-perturbation model at ``trim`` in the paper's variables.
 
@@ -168,16 +182,7 @@ def linearize(model: C208B, trim: TrimResult) -> control.StateSpace:
         _longitudinal_derivatives,
         measured={"elevator": P.ELEVATOR_POS},
     )
-    return control.ss(
-        A,
-        B,
-        np.eye(4),
-        np.zeros((4, 2)),
-        states=list(LONGITUDINAL_STATES),
-        inputs=list(LONGITUDINAL_INPUTS),
-        outputs=list(LONGITUDINAL_STATES),
-        name="c208b_longitudinal",
-    )
+    return _state_space(A, B, LONGITUDINAL_STATES, LONGITUDINAL_INPUTS, "c208b_longitudinal")
 
 
 def linearize_lateral(model: C208B, trim: TrimResult) -> control.StateSpace:
@@ -215,13 +220,4 @@ def linearize_lateral(model: C208B, trim: TrimResult) -> control.StateSpace:
         _lateral_derivatives,
         measured={"aileron": P.AILERON_POS, "rudder": P.RUDDER_POS},
     )
-    return control.ss(
-        A,
-        B,
-        np.eye(4),
-        np.zeros((4, 2)),
-        states=list(LATERAL_STATES),
-        inputs=list(LATERAL_INPUTS),
-        outputs=list(LATERAL_STATES),
-        name="c208b_lateral",
-    )
+    return _state_space(A, B, LATERAL_STATES, LATERAL_INPUTS, "c208b_lateral")
