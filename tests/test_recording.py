@@ -81,7 +81,7 @@ def test_an_unknown_property_is_refused_before_any_step(trimmed):
 
 @pytest.mark.parametrize("every", [0, -1, 1.5, True, "2"])
 def test_a_bad_rate_is_refused(every):
-    with pytest.raises(ValueError, match="every n >= 1 steps"):
+    with pytest.raises(ValueError, match="must be a whole number >= 1"):
         Recorder({"t": P.SIM_TIME}, every=every)
 
 

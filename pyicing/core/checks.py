@@ -3,7 +3,8 @@
 Every function, class and command of pyicing checks its numbers here, before any work, so
 that a bad one gets the same one-line message everywhere: ``NAME must be a number``,
 ``must be finite``, ``must be > 0``, ``must be >= LOW``, ``must lie in [LOW, HIGH]``,
-each with the value given (``ValueError``). The option types give argparse the same
+each with the value given (``ValueError``); a count or a seed gets
+``NAME must be a whole number >= LOW`` (:func:`whole`). The option types give argparse the same
 (``argparse.ArgumentTypeError``; argparse names the option).
 """
 
@@ -57,6 +58,42 @@ def finite(
     if bounds is not None and not bounds[0] <= value <= bounds[1]:
         raise ValueError(f"{name} must lie in [{bounds[0]:g}, {bounds[1]:g}], got {value!r}")
     return value
+
+
+def whole(name: str, value, low: int = 0, high: int | None = None) -> int:
+    """``value`` as an int, if it is a whole number in ``[low, high]``: a count, a seed, a
+    number of steps (a bool or a float is refused, even 2.0: a count is typed as one).
+
+    Parameters
+    ----------
+    name : str
+        What the value is, for the message.
+    value : int
+        The value (a Python or numpy integer).
+    low : int, optional
+        The smallest allowed (default 0).
+    high : int, optional
+        The largest allowed (default: no limit).
+
+    Returns
+    -------
+    int
+        ``value``.
+
+    Raises
+    ------
+    ValueError
+        ``NAME must be a whole number >= LOW`` (or ``in [LOW, HIGH]``), with the value given.
+    """
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, numbers.Integral)
+        or value < low
+        or (high is not None and value > high)
+    ):
+        allowed = f">= {low}" if high is None else f"in [{low}, {high}]"
+        raise ValueError(f"{name} must be a whole number {allowed}, got {value!r}")
+    return int(value)
 
 
 def finite_values(name: str, values: Iterable) -> tuple[float, ...]:

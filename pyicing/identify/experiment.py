@@ -13,6 +13,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
+from ..core.checks import whole
 from ..flight.icing import Icing
 from ..flight.trim import TrimRequest, TrimResult, trim
 from ..jsbsim.model import C208B
@@ -117,9 +118,7 @@ def seeds(seed: int) -> tuple[np.random.SeedSequence, int]:
     ValueError
         ``seed`` is not a whole number >= 0.
     """
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
-    sensors, atmosphere = np.random.SeedSequence(int(seed)).spawn(2)
+    sensors, atmosphere = np.random.SeedSequence(whole("seed", seed)).spawn(2)
     return sensors, int(atmosphere.generate_state(1)[0]) % MAX_SEED
 
 

@@ -30,7 +30,7 @@ from types import MappingProxyType
 import numpy as np
 import pandas as pd
 
-from ..core.checks import finite
+from ..core.checks import finite, whole
 from ..jsbsim.columns import TIME_INDEX
 from .flight import SENSED_COLUMNS, SIM_RATE_HZ, check_rate
 
@@ -272,9 +272,7 @@ class SensorStream:
 
 
 def _seed(seed) -> int:
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ValueError(f"a seed must be a whole number >= 0, got {seed!r}")
-    return int(seed)
+    return whole("seed", seed)
 
 
 _DEG = math.pi / 180.0

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.checks import finite
+from ..core.checks import finite, whole
 from ..core.errors import TrimError
 from ..studies.runner import Study, StudyRun, run_study
 from ..studies.store import Column
@@ -129,9 +129,8 @@ class IdentifyPoint:
         ):
             if value not in allowed:
                 raise ValueError(f"{name} must be one of {', '.join(allowed)}, got {value!r}")
-        for name, value in (("case", self.case), ("seed", self.seed)):
-            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-                raise ValueError(f"{name} must be a whole number >= 0, got {value!r}")
+        whole("case", self.case)
+        whole("seed", self.seed)
         finite("wing severity", self.wing, bounds=(0.0, 1.0))
         finite("tail severity", self.tail, bounds=(0.0, 1.0))
 
@@ -152,14 +151,6 @@ def _choices(name: str, values: Sequence[str], allowed: tuple[str, ...]) -> tupl
     return values
 
 
-def _whole(name: str, value, low: int, high: int | None = None) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < low:
-        raise ValueError(f"{name} must be a whole number >= {low}, got {value!r}")
-    if high is not None and value > high:
-        raise ValueError(f"{name} must be at most {high}, got {value!r}")
-    return int(value)
-
-
 def true_distributions(cases: int, seed: int = DEFAULT_SEED) -> list[tuple[float, float, int]]:
     """Case ``i``'s (wing, tail, experiment seed): the severities uniform on [0, 1]^2 and the
     experiment's seed, both from ``seed`` (a case's values do not depend on how many cases
@@ -177,8 +168,8 @@ def true_distributions(cases: int, seed: int = DEFAULT_SEED) -> list[tuple[float
     list of tuple
         Per case, (wing severity, tail severity, experiment seed).
     """
-    cases = _whole("cases", cases, 1)
-    seed = _whole("seed", seed, 0, MAX_SEED)
+    cases = whole("cases", cases, 1)
+    seed = whole("seed", seed, 0, MAX_SEED)
     out = []
     for child in np.random.SeedSequence(seed).spawn(cases):
         rng = np.random.default_rng(child)
@@ -254,7 +245,7 @@ def parameters(amplitude_deg: float = DEFAULT_AMPLITUDE_DEG, method: str = "auto
     amplitude = finite("amplitude_deg", amplitude_deg)
     for shape in MANEUVERS:
         Maneuver(shape, amplitude)  # checks the amplitude against each shape
-    return {"amplitude_deg": amplitude, "method": method, "seed": _whole("seed", seed, 0, MAX_SEED)}
+    return {"amplitude_deg": amplitude, "method": method, "seed": whole("seed", seed, 0, MAX_SEED)}
 
 
 def maneuver_of(point: IdentifyPoint, params: dict) -> Maneuver:

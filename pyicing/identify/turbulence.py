@@ -36,6 +36,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..core.checks import whole
 from ..jsbsim import properties as P
 
 TURB_TYPE = P.TURB_TYPE.name
@@ -101,8 +102,7 @@ class Turbulence:
     def __post_init__(self) -> None:
         if self.level not in LEVELS:
             raise ValueError(f"turbulence must be one of {', '.join(LEVELS)}, got {self.level!r}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed <= MAX_SEED:
-            raise ValueError(f"turbulence seed must be a whole number in [0, {MAX_SEED}], got {self.seed!r}")
+        whole("turbulence seed", self.seed, 0, MAX_SEED)
 
     @property
     def is_calm(self) -> bool:

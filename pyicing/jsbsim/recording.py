@@ -17,6 +17,7 @@ import jsbsim
 import numpy as np
 import pandas as pd
 
+from ..core.checks import whole
 from ..core.errors import UnknownPropertyError
 
 Column = Callable[[jsbsim.FGFDMExec], float]
@@ -45,8 +46,7 @@ class Recorder:
     """
 
     def __init__(self, columns: Mapping[str, object], every: int = 1, final: bool = True) -> None:
-        if isinstance(every, bool) or not isinstance(every, int) or every < 1:
-            raise ValueError(f"a recorder samples every n >= 1 steps, got {every!r}")
+        whole("a recorder's every (steps between samples)", every, 1)
         self.columns = dict(columns)
         self.every = every
         self.final = final

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.checks import finite
+from ..core.checks import finite, whole
 from ..core.errors import TrimError
 from ..core.units import COUNTS_PER_UNIT_CD
 from ..flight.icing import Icing
@@ -75,9 +75,7 @@ class ClimbPoint:
 
 
 def _steps(name: str, value) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-        raise ValueError(f"{name} must be a whole number >= 1, got {value!r}")
-    return value
+    return whole(name, value, 1)
 
 
 def grid(wing_steps: int, tail_steps: int) -> list[ClimbPoint]:

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..core.checks import whole
 from ..core.outputs import check_output_dir, write_csv
 from ..core.provenance import provenance
 from .store import Column, Store, identity
@@ -173,9 +174,7 @@ class _DaskPool:
 def _check_workers(workers) -> int:
     if workers is None:
         return os.cpu_count() or 1
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ValueError(f"workers must be a whole number >= 1, got {workers!r}")
-    return workers
+    return whole("workers", workers, 1)
 
 
 def run_study(
