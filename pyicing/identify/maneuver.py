@@ -295,7 +295,7 @@ def identify_maneuver(
     kinematics : bool
         The equation error evaluates the model at the measured pitch attitude, bank,
         sideslip, roll and yaw rates (default True; False: wings level, no sideslip, zero
-        flight path, the estimator of commit f5d4a42); they move the inertial alpha-dot the
+        flight path, as the first estimator evaluated it); they move the inertial alpha-dot the
         pitch gust is reconstructed from (docs/identify-study.md).
     start : tuple of float
         First guess of (wing, tail) severity (default 0.5, 0.5).
