@@ -345,10 +345,18 @@ def format_identification(result: IdentificationResult, truth: dict | None = Non
         true = truth.get(f"{name}_severity")
         true_text = f"{true:>8.3f}" if true is not None else f"{'':>8}"
         interval = f"[{est.ci_low:.3f}, {est.ci_high:.3f}]"
-        lines.append(f"{name:<10}{true_text}{est.severity:>10.3f}{est.sigma:>9.3f}{interval:>18}")
+        # A surface the data do not inform shows no number (result.identifiable).
+        value = f"{est.severity:>10.3f}" if est.identifiable else f"{'-':>10}"
+        flag = "" if est.identifiable else "  not identifiable"
+        lines.append(f"{name:<10}{true_text}{value}{est.sigma:>9.3f}{interval:>18}{flag}")
     known = "wing_severity" in truth and "tail_severity" in truth
     true_location = locate(truth["wing_severity"], truth["tail_severity"], result.threshold) if known else None
-    certainty = "certain" if result.location_certain else "uncertain: an interval straddles the threshold"
+    if not (result.wing.identifiable and result.tail.identifiable):
+        certainty = "uncertain: a surface is not identifiable"
+    elif result.location_certain:
+        certainty = "certain"
+    else:
+        certainty = "uncertain: an interval straddles the threshold"
     lines.append(
         f"location (iced at >= {result.threshold:g}): {result.location} ({certainty})"
         + (f"; true: {true_location}" if true_location else "")

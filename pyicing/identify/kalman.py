@@ -24,10 +24,10 @@ import math
 import numpy as np
 
 from .equation_error import EQUATION_ERROR_CHANNELS
+from .result import MAX_IDENTIFIABLE_SIGMA, identifiable  # noqa: F401 (re-exported: the flag's limit)
 from .tuning import Tuning
 
 CHANNELS = EQUATION_ERROR_CHANNELS  # what the filter compares: nz, nx, pitch acceleration
-MAX_IDENTIFIABLE_SIGMA = 0.1  # above it a surface is flagged not identifiable (its 95 % interval wider than +/- 0.2)
 IDENTIFIABLE_WINDOW_SEC = 20.0  # the window of the information the flag is judged on
 
 
@@ -55,10 +55,10 @@ def informed(info: np.ndarray) -> tuple[list[int], tuple[float, float]]:
         joint = tuple(math.sqrt(v) if v > 0 else math.inf for v in np.diag(np.linalg.inv(info)))
     except np.linalg.LinAlgError:
         joint = (math.inf, math.inf)
-    if max(joint) <= MAX_IDENTIFIABLE_SIGMA:
+    if all(identifiable(s) for s in joint):
         return [0, 1], joint
     best = int(np.argmax(diagonal))
-    if alone[best] <= MAX_IDENTIFIABLE_SIGMA:
+    if identifiable(alone[best]):
         sigmas = list(alone)
         return [best], (sigmas[0], sigmas[1])
     return [], alone

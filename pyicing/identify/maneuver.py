@@ -43,6 +43,7 @@ from .flight import SIM_RATE_HZ
 from .output_error import OUTPUT_ERROR_CHANNELS, OutputError
 from .result import (
     LOCATION_THRESHOLD,
+    MAX_IDENTIFIABLE_SIGMA,
     Z_95,
     ChannelFit,
     IdentificationResult,
@@ -50,7 +51,7 @@ from .result import (
     flown_condition,
     locate,
 )
-from .sensors import checked_times
+from .sensors import checked_times, missing_samples
 
 MAX_RECORD_SEC = 10.0  # the maneuver-based estimator takes at most this much flight
 MIN_STEADY_SEC = 0.5  # steady flight before the input: the references are taken there
@@ -211,6 +212,18 @@ def _checked_measurements(measurements: pd.DataFrame, maneuver: Maneuver, channe
     for c in channels:
         if int(np.isfinite(measurements[c].to_numpy(dtype=float)).sum()) < 8:
             raise ValueError(f"channel {c} has fewer than 8 samples")
+    # A sample its sensor's rate has due and the record lacks (a dropout) is refused, never
+    # interpolated over: the fit would read the interpolation as the airplane's response.
+    lost = {c: t for c in channels if len(t := missing_samples(measurements, c, steps))}
+    if lost:
+        spans: dict[tuple, list[str]] = {}  # channels that lost the same samples named together
+        for c, t in lost.items():
+            spans.setdefault((len(t), float(t.min()), float(t.max())), []).append(c)
+        parts = [f"{', '.join(cs)}: {n} samples between {a:.3f} and {b:.3f} s" for (n, a, b), cs in spans.items()]
+        raise ValueError(
+            f"the measurements miss samples (NaN where a channel's rate has one): {'; '.join(parts)}: "
+            "fill or cut the record (the maneuver estimator does not interpolate over them)"
+        )
     return measurements
 
 
@@ -221,12 +234,17 @@ def _result(
     (vww, _), (_, vtw) = solution.covariance_white
     wing = SurfaceEstimate.of(solution.theta[0], vw, vww, threshold)
     tail = SurfaceEstimate.of(solution.theta[1], vt, vtw, threshold)
-    blind = [name for name, s in (("wing", wing), ("tail", tail)) if not math.isfinite(s.sigma)]
+    # The one rule (result.identifiable): a surface whose sigma is above MAX_IDENTIFIABLE_SIGMA
+    # is not identifiable, its number (often a bound the fit ran to) no estimate.
+    blind = [f"{name} (sigma {s.sigma:.3g})" for name, s in (("wing", wing), ("tail", tail)) if not s.identifiable]
     if blind:
-        message = f"not identifiable: {' and '.join(blind)} (the record carries no information on it); {message}"
+        message = (
+            f"not identifiable: {' and '.join(blind)}: above {MAX_IDENTIFIABLE_SIGMA:g}, the record does not "
+            f"inform it (too little excitation or too much noise); {message}"
+        )
     denominator = math.sqrt(max(vw, 0.0) * max(vt, 0.0))
-    correlation = cwt / denominator if denominator > 0 else 0.0
-    certain = all(
+    correlation = cwt / denominator if math.isfinite(denominator) and denominator > 0 else 0.0
+    certain = not blind and all(
         (s.severity - Z_95 * s.sigma >= threshold) or (s.severity + Z_95 * s.sigma < threshold) for s in (wing, tail)
     )
     fits = tuple(
@@ -243,7 +261,7 @@ def _result(
         wing=wing,
         tail=tail,
         correlation=float(correlation),
-        location=locate(wing.severity, tail.severity, threshold),
+        location=locate(wing.severity, tail.severity, threshold, wing.identifiable, tail.identifiable),
         location_certain=certain,
         threshold=threshold,
         method=method,

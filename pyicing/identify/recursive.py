@@ -43,9 +43,18 @@ from ..jsbsim.columns import TIME_INDEX
 from . import equations, solver
 from .flight import SIM_RATE_HZ
 from .gust import lag_step, lag_time_constant
-from .kalman import CHANNELS, IDENTIFIABLE_WINDOW_SEC, MAX_IDENTIFIABLE_SIGMA, Filter, informed
+from .kalman import CHANNELS, IDENTIFIABLE_WINDOW_SEC, Filter, informed
 from .recursive_record import Smoothed, checked
-from .result import LOCATION_THRESHOLD, Z_95, ChannelFit, IdentificationResult, SurfaceEstimate, flown_condition, locate
+from .result import (
+    LOCATION_THRESHOLD,
+    MAX_IDENTIFIABLE_SIGMA,
+    Z_95,
+    ChannelFit,
+    IdentificationResult,
+    SurfaceEstimate,
+    flown_condition,
+    locate,
+)
 from .tuning import Tuning
 
 METHOD = "recursive"
@@ -337,13 +346,15 @@ def _result(kf: Filter, threshold: float, evaluations: int, prov: dict) -> Ident
     vw, vt, cwt = float(kf.p[0, 0]), float(kf.p[1, 1]), float(kf.p[0, 1])
     # The filter has one covariance, already counted for the residuals' correlation: it is
     # reported as both the corrected and the plain one.
-    wing = SurfaceEstimate.of(float(kf.x[0]), vw, vw, threshold)
-    tail = SurfaceEstimate.of(float(kf.x[1]), vt, vt, threshold)
+    # The flags are the history's last (informed(), the one rule on the last window's
+    # information), so the result, the history and the stall display agree by construction.
+    free = informed(kf.info)[0]
+    wing = SurfaceEstimate.of(float(kf.x[0]), vw, vw, threshold, identified=0 in free)
+    tail = SurfaceEstimate.of(float(kf.x[1]), vt, vt, threshold, identified=1 in free)
     correlation = cwt / math.sqrt(vw * vt) if vw > 0 and vt > 0 else 0.0
     certain = all(
         (s.severity - Z_95 * s.sigma >= threshold) or (s.severity + Z_95 * s.sigma < threshold) for s in (wing, tail)
     )
-    free = informed(kf.info)[0]
     unidentified = [name for i, name in enumerate(("wing", "tail")) if i not in free]
     window = f"the last {IDENTIFIABLE_WINDOW_SEC:g} s"
     if unidentified:
@@ -362,7 +373,7 @@ def _result(kf: Filter, threshold: float, evaluations: int, prov: dict) -> Ident
         wing=wing,
         tail=tail,
         correlation=float(correlation),
-        location=locate(wing.severity, tail.severity, threshold),
+        location=locate(wing.severity, tail.severity, threshold, wing.identifiable, tail.identifiable),
         location_certain=certain and not unidentified,
         threshold=threshold,
         method=METHOD,

@@ -17,12 +17,49 @@ from typing import Any
 from ..flight.trim import TrimRequest
 
 LOCATION_THRESHOLD = 0.2  # a surface is iced at or above this severity (per surface)
-LOCATIONS = ("clean", "wing only", "tail only", "both")
+UNKNOWN = "unknown"  # the location when neither surface is identifiable
+# Where one surface is identifiable and the other not: what the first is, the other unknown.
+PARTIAL_LOCATIONS = (
+    "wing iced, tail unknown",
+    "wing clean, tail unknown",
+    "tail iced, wing unknown",
+    "tail clean, wing unknown",
+)
+LOCATIONS = ("clean", "wing only", "tail only", "both", *PARTIAL_LOCATIONS, UNKNOWN)
 CONFIDENCE = 0.95
 Z_95 = 1.959963984540054  # the two-sided 95 % point of the normal distribution
+# The one rule for "identifiable", every estimator's and the display's (identifiable()):
+# a sigma of 0.1 gives a 95 % interval of +/- 1.96 * 0.1 = +/- 0.2, as wide as the location
+# threshold itself; with a larger sigma the interval of a surface at the threshold reaches
+# from clean to well iced, and the number tells the pilot nothing the interval does not.
+MAX_IDENTIFIABLE_SIGMA = 0.1
 
 
-def locate(wing: float, tail: float, threshold: float = LOCATION_THRESHOLD) -> str:
+def identifiable(sigma: float) -> bool:
+    """Whether a surface whose estimate has this sigma is identifiable: the one rule of
+    every estimator (the maneuver's result sigma, the recursive estimator's information
+    sigma) and of the stall display.
+
+    Parameters
+    ----------
+    sigma : float
+        The severity's standard deviation (inf or NaN: no information).
+
+    Returns
+    -------
+    bool
+        True when ``sigma`` is finite and at most :data:`MAX_IDENTIFIABLE_SIGMA`.
+    """
+    return bool(math.isfinite(sigma) and sigma <= MAX_IDENTIFIABLE_SIGMA)
+
+
+def locate(
+    wing: float,
+    tail: float,
+    threshold: float = LOCATION_THRESHOLD,
+    wing_identifiable: bool = True,
+    tail_identifiable: bool = True,
+) -> str:
     """The location class of a pair of severities: each surface iced at or above ``threshold``.
 
     Parameters
@@ -31,13 +68,24 @@ def locate(wing: float, tail: float, threshold: float = LOCATION_THRESHOLD) -> s
         The wing's and the tail's severity, 0 .. 1.
     threshold : float, optional
         The severity at or above which a surface is iced (default :data:`LOCATION_THRESHOLD`).
+    wing_identifiable, tail_identifiable : bool, optional
+        Whether the data inform each surface (default True, a truth's location); a surface
+        they do not inform is unknown, whatever its number.
 
     Returns
     -------
     str
-        One of :data:`LOCATIONS`: ``"clean"``, ``"wing only"``, ``"tail only"`` or ``"both"``.
+        One of :data:`LOCATIONS`: ``"clean"``, ``"wing only"``, ``"tail only"`` or ``"both"``
+        with both surfaces identifiable; ``"wing iced, tail unknown"`` and the like with
+        one; :data:`UNKNOWN` with none.
     """
     iced_wing, iced_tail = wing >= threshold, tail >= threshold
+    if not (wing_identifiable or tail_identifiable):
+        return UNKNOWN
+    if not tail_identifiable:
+        return f"wing {'iced' if iced_wing else 'clean'}, tail unknown"
+    if not wing_identifiable:
+        return f"tail {'iced' if iced_tail else 'clean'}, wing unknown"
     if iced_wing and iced_tail:
         return "both"
     if iced_wing:
@@ -68,6 +116,9 @@ class SurfaceEstimate:
         The severity is at or above the location threshold.
     at_bound : bool
         The severity is 0 or 1, at a bound of its range.
+    identifiable : bool
+        The data inform the surface (:func:`identifiable`): without, its number is no
+        estimate and is not shown as one.
     """
 
     severity: float
@@ -77,9 +128,17 @@ class SurfaceEstimate:
     ci_high: float
     iced: bool
     at_bound: bool
+    identifiable: bool
 
     @classmethod
-    def of(cls, severity: float, variance: float, variance_white: float, threshold: float) -> SurfaceEstimate:
+    def of(
+        cls,
+        severity: float,
+        variance: float,
+        variance_white: float,
+        threshold: float,
+        identified: bool | None = None,
+    ) -> SurfaceEstimate:
         """The estimate of a severity and its variances, the interval and flags derived from them.
 
         Parameters
@@ -92,6 +151,10 @@ class SurfaceEstimate:
             Its plain Cramér-Rao variance.
         threshold : float
             The severity at or above which the surface is iced.
+        identified : bool, optional
+            The estimator's own verdict by :func:`identifiable` (the recursive estimator's, on
+            the information of its last window); default None: :func:`identifiable` of this
+            estimate's sigma.
 
         Returns
         -------
@@ -107,6 +170,7 @@ class SurfaceEstimate:
             ci_high=min(1.0, severity + Z_95 * sigma),
             iced=severity >= threshold,
             at_bound=severity in (0.0, 1.0),
+            identifiable=identifiable(sigma) if identified is None else bool(identified),
         )
 
 

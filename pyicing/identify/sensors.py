@@ -376,3 +376,38 @@ def checked_times(measurements: pd.DataFrame, channels) -> tuple[np.ndarray, np.
     if np.abs(steps - np.round(steps)).max() > 1e-6:
         raise ValueError(f"the measurements' times must lie on the simulation's 1/{SIM_RATE_HZ} s steps")
     return times, np.round(steps).astype(np.int64)
+
+
+def missing_samples(measurements: pd.DataFrame, channel: str, steps: np.ndarray) -> np.ndarray:
+    """The times at which ``channel``'s own rate has a sample due and the measurements hold
+    NaN (or no row): the samples a dropout lost. The rate is the smallest spacing of the
+    channel's finite samples, its phase that of its first one.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measurements, indexed by ``time_sec`` (:func:`checked_times`).
+    channel : str
+        The column to check.
+    steps : numpy.ndarray
+        The rows' times as whole simulation steps (:func:`checked_times`'s).
+
+    Returns
+    -------
+    numpy.ndarray
+        The missing samples' times, s (empty if none is missing).
+
+    Raises
+    ------
+    ValueError
+        A channel with infinite samples, or with fewer than two finite ones.
+    """
+    values = measurements[channel].to_numpy(dtype=float)
+    if np.isinf(values).any():
+        raise ValueError(f"channel {channel} has {int(np.isinf(values).sum())} infinite samples")
+    at = steps[np.isfinite(values)]
+    if len(at) < 2:
+        raise ValueError(f"channel {channel} has fewer than 2 samples")
+    every = int(np.diff(at).min())
+    due = np.arange(steps[0] + (at[0] - steps[0]) % every, steps[-1] + 1, every)
+    return due[~np.isin(due, at)] / SIM_RATE_HZ

@@ -21,7 +21,7 @@ of the three.
 the tail, ``identify/wing-alpha-stall-est-deg`` (``-lo-deg``, ``-hi-deg``), the tail's,
 ``identify/stall-speed-est-kcas`` (``-lo-kcas``, ``-hi-kcas``) and
 ``identify/wing-identifiable``, ``identify/tail-identifiable`` (1 or 0: the surface's sigma
-at most :data:`~pyicing.identify.kalman.MAX_IDENTIFIABLE_SIGMA`; a display shows no
+flag, :attr:`~pyicing.identify.result.SurfaceEstimate.identifiable`; a display shows no
 number for a 0). :func:`publish` writes them through the model's one write check, which
 needs them declared by the model (docs/identify.md, "Stall predictions").
 """
@@ -36,7 +36,6 @@ from ..flight.icing import Icing
 from ..flight.trim import TrimRequest
 from ..jsbsim.model import C208B
 from ..performance.measure import stall_speed
-from .kalman import MAX_IDENTIFIABLE_SIGMA
 from .result import IdentificationResult, flown_condition
 
 WING_ALPHA_STALL = "aero/wf/alpha-stall-rad"  # the XML's iced wing stall angle of attack (a function)
@@ -89,7 +88,8 @@ class StallPrediction:
     stall_speed_kcas : Interval or None
         The 1 g stall speed at flight idle, flaps as given, KCAS (None: not computed).
     wing_identifiable, tail_identifiable : bool
-        The surface's sigma is at most :data:`~pyicing.identify.kalman.MAX_IDENTIFIABLE_SIGMA`.
+        The result's flag (:attr:`~pyicing.identify.result.SurfaceEstimate.identifiable`, the
+        one rule of :func:`~pyicing.identify.result.identifiable`).
     weight_lbs : float
         The gross weight the stall speed is for, lb.
     cg_fraction : float
@@ -218,8 +218,10 @@ def predict_stall(
         wing_alpha_stall_deg=Interval(angles["est"][0], angles["hi"][0], angles["lo"][0]),
         tail_alpha_stall_deg=Interval(angles["est"][1], angles["hi"][1], angles["lo"][1]),
         stall_speed_kcas=speed,
-        wing_identifiable=w.sigma <= MAX_IDENTIFIABLE_SIGMA,
-        tail_identifiable=t.sigma <= MAX_IDENTIFIABLE_SIGMA,
+        # The result's own flags (result.identifiable, the one rule): the display agrees with
+        # the estimator by construction.
+        wing_identifiable=w.identifiable,
+        tail_identifiable=t.identifiable,
         weight_lbs=request.weight_lbs,
         cg_fraction=request.cg_fraction,
         altitude_ft=request.altitude_ft,
