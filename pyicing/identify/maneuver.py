@@ -334,7 +334,8 @@ def identify_maneuver(
     ------
     ValueError
         Before any work: measurements that span more than 10 s, lack a channel, or are
-        not on the simulation's time steps; an unknown method; a bad condition or maneuver.
+        not on the simulation's time steps, or miss samples where a channel's rate has one
+        (NaN: refused, never interpolated over); an unknown method; a bad condition or maneuver.
     TrimError
         The condition cannot be trimmed with some candidate ice.
     """
