@@ -329,6 +329,29 @@
     -->
 
     <!--
+      Model uncertainty (off-model experiments, docs/identify-method.md "Off-model
+      experiments"): a factor on each clean derivative below, 1 = no uncertainty (the
+      model as derived; a product with 1.0 is exact, so the default changes no output).
+      pyicing.identify.truth_model writes other values to fly a "truth" airplane that is
+      not the estimator's. k-CLalpha is the wing-fuselage lift slope (in its lift and in
+      the lift that sets the induced drag), k-Cmalpha both components' pitching moment due
+      to alpha, k-Cmq the tail's due to pitch rate, k-Cmde the elevator's, k-CD0 both
+      components' zero-lift drag; the lateral ones their derivative.
+    -->
+    <property value="1.0">aero/uncertainty/k-CLalpha</property>
+    <property value="1.0">aero/uncertainty/k-Cmalpha</property>
+    <property value="1.0">aero/uncertainty/k-Cmq</property>
+    <property value="1.0">aero/uncertainty/k-Cmde</property>
+    <property value="1.0">aero/uncertainty/k-CD0</property>
+    <property value="1.0">aero/uncertainty/k-CYbeta</property>
+    <property value="1.0">aero/uncertainty/k-Clbeta</property>
+    <property value="1.0">aero/uncertainty/k-Clp</property>
+    <property value="1.0">aero/uncertainty/k-Clr</property>
+    <property value="1.0">aero/uncertainty/k-Cnbeta</property>
+    <property value="1.0">aero/uncertainty/k-Cnp</property>
+    <property value="1.0">aero/uncertainty/k-Cnr</property>
+
+    <!--
       Stall. Clean wing: 13.5 deg body angle of attack (16.1 deg wing angle), which with the
       lift curve below gives CLmax = 0.07765 + 4.973 * (0.2356 + 0.04573) = 1.48, typical of NACA 230-series sections
       without flaps (section clmax about 1.5-1.6, Abbott and von Doenhoff); an engineering
@@ -401,6 +424,7 @@
           <value> 4.973 </value>
           <property>aero/wf/alpha-wing-rad</property>
           <property>icing/wing/k-CZalpha</property>
+          <property>aero/uncertainty/k-CLalpha</property>
         </product>
       </sum>
     </function>
@@ -495,6 +519,7 @@
           <property>aero/wf/alpha-wing-rad</property>
           <value> 4.973 </value>
           <property>icing/wing/k-CZalpha</property>
+          <property>aero/uncertainty/k-CLalpha</property>
         </product>
       </function>
       <function name="aero/coefficient/CLq_wf">
@@ -582,6 +607,7 @@
           <property>aero/qbar-area</property>
           <value> 0.03348 </value>
           <property>icing/wing/k-CD</property>
+          <property>aero/uncertainty/k-CD0</property>
         </product>
       </function>
       <function name="aero/coefficient/CD0_pod_wf">
@@ -633,6 +659,7 @@
           <property>aero/qbar-area</property>
           <value> 0.00252 </value>
           <property>icing/tail/k-CD</property>
+          <property>aero/uncertainty/k-CD0</property>
         </product>
       </function>
       <function name="aero/coefficient/CDde_ht">
@@ -677,6 +704,7 @@
           <property>aero/qbar-area</property>
           <property>aero/beta-rad</property>
           <value> -0.393 </value>
+          <property>aero/uncertainty/k-CYbeta</property>
         </product>
       </function>
       <function name="aero/coefficient/CYp">
@@ -715,6 +743,7 @@
           <property>metrics/bw-ft</property>
           <property>aero/beta-rad</property>
           <value> -0.0923 </value>
+          <property>aero/uncertainty/k-Clbeta</property>
         </product>
       </function>
       <function name="aero/coefficient/Clp">
@@ -725,6 +754,7 @@
           <property>aero/bi2vel</property>
           <property>velocities/p-aero-rad_sec</property>
           <value> -0.484 </value>
+          <property>aero/uncertainty/k-Clp</property>
         </product>
       </function>
       <function name="aero/coefficient/Clr">
@@ -735,6 +765,7 @@
           <property>aero/bi2vel</property>
           <property>velocities/r-aero-rad_sec</property>
           <value> 0.0798 </value>
+          <property>aero/uncertainty/k-Clr</property>
         </product>
       </function>
       <function name="aero/coefficient/Clda">
@@ -775,6 +806,7 @@
           <property>aero/wf/alpha-eff-rad</property>
           <value> -0.1154 </value>
           <property>icing/wing/k-Cmalpha</property>
+          <property>aero/uncertainty/k-Cmalpha</property>
         </product>
       </function>
       <function name="aero/coefficient/Cmflap_wf">
@@ -814,6 +846,7 @@
           <value> -4.107 </value>
           <property>icing/tail/k-Cmalpha</property>
           <property>aero/ht/stall-factor</property>
+          <property>aero/uncertainty/k-Cmalpha</property>
         </product>
       </function>
       <function name="aero/coefficient/Cmq_ht">
@@ -827,6 +860,7 @@
           <value> -4.107 </value>
           <property>icing/tail/k-Cmq</property>
           <property>aero/ht/stall-factor</property>
+          <property>aero/uncertainty/k-Cmq</property>
         </product>
       </function>
       <function name="aero/coefficient/Cmadot_ht">
@@ -852,6 +886,7 @@
           <value> -4.107 </value>
           <property>icing/tail/k-Cmde</property>
           <property>aero/ht/stall-factor</property>
+          <property>aero/uncertainty/k-Cmde</property>
         </product>
       </function>
     </axis>
@@ -864,6 +899,7 @@
           <property>metrics/bw-ft</property>
           <property>aero/beta-rad</property>
           <value> 0.0587 </value>
+          <property>aero/uncertainty/k-Cnbeta</property>
         </product>
       </function>
       <function name="aero/coefficient/Cnp">
@@ -874,6 +910,7 @@
           <property>aero/bi2vel</property>
           <property>velocities/p-aero-rad_sec</property>
           <value> -0.0278 </value>
+          <property>aero/uncertainty/k-Cnp</property>
         </product>
       </function>
       <function name="aero/coefficient/Cnr">
@@ -884,6 +921,7 @@
           <property>aero/bi2vel</property>
           <property>velocities/r-aero-rad_sec</property>
           <value> -0.0937 </value>
+          <property>aero/uncertainty/k-Cnr</property>
         </product>
       </function>
       <function name="aero/coefficient/Cnda">

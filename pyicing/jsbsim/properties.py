@@ -411,12 +411,36 @@ F_ICE_INPUTS: tuple[Prop, ...] = tuple(
     for k in ("CZ0", "CZalpha", "CZq", "CZde", "Cm0", "Cmalpha", "Cmq", "Cmde", "CD")
 )
 
+# --- model uncertainty (aircraft/c208b/c208b.xml): a factor on a clean derivative, 1 the
+# model as derived (pyicing.identify.truth_model flies others). 0.5 .. 1.5: five times the
+# largest stated spread (+/- 15 %, docs/identify-method.md "Off-model experiments"); beyond,
+# a derivative halved or half again is no longer this airplane.
+MODEL_UNCERTAINTY_DERIVATIVES = (
+    "CLalpha",
+    "Cmalpha",
+    "Cmq",
+    "Cmde",
+    "CD0",
+    "CYbeta",
+    "Clbeta",
+    "Clp",
+    "Clr",
+    "Cnbeta",
+    "Cnp",
+    "Cnr",
+)
+MODEL_UNCERTAINTY_INPUTS: tuple[Prop, ...] = tuple(
+    _input(f"aero/uncertainty/k-{k}", "-", f"model-uncertainty factor on the clean {k} (1: none)", 0.5, 1.5)
+    for k in MODEL_UNCERTAINTY_DERIVATIVES
+)
+
 CATALOG: tuple[Prop, ...] = (
     *(v for v in dict(globals()).values() if isinstance(v, Prop)),
     *TANK_CONTENTS,
     *IDENTIFY_DISPLAY,
     *ICING_INPUTS,
     *F_ICE_INPUTS,
+    *MODEL_UNCERTAINTY_INPUTS,
 )
 BY_NAME: dict[str, Prop] = {p.name: p for p in CATALOG}
 
