@@ -3,6 +3,7 @@
     python bench/identify.py [--cases 200] [--turbulence light moderate] [--workers 2]
                              [--sensor-grade research] [--maneuver 3-2-1-1] [--amplitude-deg -3]
                              [--method auto] [--evaluation-rate-hz HZ] [--unbiased]
+                             [--off-model] [--spread 1]
                              [--out out/bench-identify] [--fresh]
 
 For each turbulence level, ``--cases`` true ice distributions (wing, tail each uniform on
@@ -12,7 +13,10 @@ recorded, 15,000 ft, 125 KCAS) and identified with ``identify_maneuver`` (method
 Prints per level: the severity error RMS per surface (target <= 0.10 in light turbulence),
 the share of cases whose location (clean / wing only / tail only / both, threshold 0.2) is
 right (target >= 95 %), the share of errors within 2 sigma per surface, the method ``auto``
-kept, and the time per case. The issue's figures (docs/identify-study.md) are those of
+kept, and the time per case. ``--off-model`` flies, per case, a truth airplane drawn from
+the case's seed (pyicing.identify.truth_model, ``--spread`` times the stated spreads) and
+adds the rows with the model's uncertainty considered (pyicing.identify.model_error): the
+``*_inflated`` sigmas and the location they give. The issue's figures (docs/identify-study.md) are those of
 the default, the 3-2-1-1.
 
 Cases run on the generic resumable study runner (pyicing.studies.runner: a local
@@ -35,9 +39,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pyicing.identify import Maneuver, identify_maneuver, locate, simulate_experiment
+from pyicing.identify import Maneuver, identify_maneuver, locate, model_error, simulate_experiment
+from pyicing.identify.experiment import IDENTIFICATION_CONDITION
 from pyicing.identify.maneuver import SHAPES
+from pyicing.identify.result import identifiable
 from pyicing.identify.sensors import grade
+from pyicing.identify.truth_model import TruthModel
 from pyicing.identify.turbulence import LEVELS
 from pyicing.studies.runner import Study, run_study
 from pyicing.studies.store import Column
@@ -61,6 +68,9 @@ COLUMNS = (
     Column("estimator_sec", float),
     Column("record_sec", float),
     Column("message", str),
+    Column("wing_sigma_inflated", float),
+    Column("tail_sigma_inflated", float),
+    Column("location_inflated", str),
 )
 
 
@@ -92,6 +102,7 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         if parameters.get("unbiased")
         else parameters["sensor_grade"],
         seed=point.seed,
+        truth_model=TruthModel.draw(point.seed, parameters["spread"]) if parameters.get("off_model") else None,
     )
     estimating = time.process_time()  # the estimator alone, on its one core
     result = identify_maneuver(
@@ -100,6 +111,13 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         evaluation_rate_hz=parameters.get("evaluation_rate_hz"),
     )
     estimator_sec = time.process_time() - estimating
+    inflated = [result.wing.sigma, result.tail.sigma]
+    if parameters.get("off_model"):  # the model's uncertainty, considered at the estimate
+        uncertainty = model_error.ModelUncertainty.stated(parameters["spread"])
+        added = model_error.covariance(
+            experiment.measurements, result.severities, uncertainty, IDENTIFICATION_CONDITION
+        )
+        inflated = [float(np.sqrt(s * s + added[i, i])) for i, s in enumerate(inflated)]
     return {
         "case": float(point.case),
         "turbulence": point.turbulence,
@@ -119,6 +137,15 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         "estimator_sec": estimator_sec,
         "record_sec": float(maneuver.record_sec),
         "message": result.message,
+        "wing_sigma_inflated": inflated[0],
+        "tail_sigma_inflated": inflated[1],
+        "location_inflated": locate(
+            result.wing.severity,
+            result.tail.severity,
+            result.threshold,
+            identifiable(inflated[0]),
+            identifiable(inflated[1]),
+        ),
     }
 
 
@@ -148,6 +175,14 @@ def summary(table: pd.DataFrame) -> pd.DataFrame:
                 "location_right_pct": 100.0 * float((group["location"] == group["true_location"]).mean()),
                 "wing_within_2sigma_pct": 100.0 * float((wing_error.abs() <= 2 * group["wing_sigma"]).mean()),
                 "tail_within_2sigma_pct": 100.0 * float((tail_error.abs() <= 2 * group["tail_sigma"]).mean()),
+                # with the model's uncertainty considered (--off-model; otherwise as above)
+                "location_inflated_pct": 100.0 * float((group["location_inflated"] == group["true_location"]).mean()),
+                "wing_2sigma_inflated_pct": 100.0
+                * float((wing_error.abs() <= 2 * group["wing_sigma_inflated"]).mean()),
+                "tail_2sigma_inflated_pct": 100.0
+                * float((tail_error.abs() <= 2 * group["tail_sigma_inflated"]).mean()),
+                "wing_sigma_inflated_median": float(group["wing_sigma_inflated"].median()),
+                "tail_sigma_inflated_median": float(group["tail_sigma_inflated"].median()),
                 "output_error_pct": 100.0 * float((group["method"] == "output-error").mean()),
                 "not_converged": int((~group["converged"].astype(bool)).sum()),
                 "envelope_not_ok": int((group["status"] != "ok").sum()),
@@ -176,6 +211,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--amplitude-deg", type=float, default=Maneuver().amplitude_deg, help="input amplitude, deg (negative pulls)"
     )
+    parser.add_argument(
+        "--off-model", action="store_true", help="fly a truth airplane drawn per case (pyicing.identify.truth_model)"
+    )
+    parser.add_argument("--spread", type=float, default=1.0, help="scale of the truth model's spreads (default 1)")
     parser.add_argument("--seed", type=int, default=2024, help="seed of the true distributions (default 2024)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (default every core)")
     parser.add_argument("--out", type=Path, default=Path("out/bench-identify"), help="the study store")
@@ -188,6 +227,8 @@ def main(argv: list[str] | None = None) -> int:
         "method": args.method,
         "evaluation_rate_hz": args.evaluation_rate_hz,
         "unbiased": args.unbiased,
+        "off_model": args.off_model,
+        "spread": args.spread,
     }
     points = cases(args.cases, args.turbulence, args.seed)
     started = time.perf_counter()

@@ -12,8 +12,8 @@ from ..flight.icing import Icing, Ramp
 from ..flight.inputs import ElevatorTable
 from ..flight.trim import TrimRequest
 from .experiment import IDENTIFICATION_CONDITION, SimulatedFlight, setup_flight
-from .flight import fly
 from .sensors import SensorSuite
+from .truth_model import TruthModel, fly_and_measure
 
 DEFAULT_RAMP = Ramp(onset_time_sec=30.0, transient_time_sec=60.0)  # the model's encounter: full ice over 60 s
 
@@ -25,7 +25,7 @@ class Encounter(SimulatedFlight):
 
     Parameters
     ----------
-    measurements, truth, icing, turbulence, sensors, seed
+    measurements, truth, icing, turbulence, sensors, seed, truth_model
         As :class:`~pyicing.identify.experiment.SimulatedFlight`.
     """
 
@@ -51,6 +51,7 @@ def simulate_encounter(
     condition: TrimRequest = IDENTIFICATION_CONDITION,
     noise: bool = True,
     elevator: ElevatorTable | None = None,
+    truth_model: TruthModel | None = None,
 ) -> Encounter:
     """Trim the clean airplane (the ice's severity at t = 0, none before a ramp's onset),
     fly ``duration_sec`` with the controls held in ``turbulence`` while ``icing`` builds
@@ -64,7 +65,7 @@ def simulate_encounter(
     icing : Icing, optional
         Default: full ice on both surfaces along :data:`DEFAULT_RAMP` (onset 30 s, 60 s to
         full ice, as the model's encounter script).
-    turbulence, sensor_grade, seed, condition, noise
+    turbulence, sensor_grade, seed, condition, noise, truth_model
         As :func:`pyicing.identify.experiment.simulate_experiment`.
     elevator : ElevatorTable, optional
         Elevator (deg, added to the trim's) flown as well; default none: the controls held,
@@ -80,13 +81,12 @@ def simulate_encounter(
         raise ValueError(f"icing must be an Icing, got {ice!r}")
     if elevator is not None and not isinstance(elevator, ElevatorTable):
         raise ValueError(f"elevator must be an ElevatorTable or None, got {elevator!r}")
-    setup = setup_flight(ice, sensor_grade, turbulence, seed, condition, noise)
+    setup = setup_flight(ice, sensor_grade, turbulence, seed, condition, noise, truth_model)
     suite, air = setup.suite, setup.air
-    truth = fly(setup.start, elevator, duration, ice, rate_hz=suite.max_rate_hz, properties=air.properties() or None)
-    measurements = suite.measure(truth, setup.sensor_seed)
+    truth, measurements = fly_and_measure(setup, elevator, duration, ice, truth_model)
     measurements.attrs = {
         "condition": asdict(condition),
         "sensors": suite.as_dict(),
         "provenance": truth.attrs["provenance"]["parameters"].get("run"),
     }
-    return Encounter(measurements, truth, ice, air, suite, int(seed))
+    return Encounter(measurements, truth, ice, air, suite, int(seed), truth_model)

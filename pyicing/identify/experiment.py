@@ -18,9 +18,9 @@ from ..flight.icing import Icing
 from ..flight.trim import TrimRequest, TrimResult, trim
 from ..jsbsim.model import C208B
 from ..paper import conditions
-from .flight import fly
 from .maneuver import Maneuver
 from .sensors import SensorSuite, grade
+from .truth_model import TruthModel, fly_and_measure
 from .turbulence import MAX_SEED, Turbulence
 
 # Table 3's altitude and loading (the paper's icing cases) in level flight at 125 KCAS
@@ -58,6 +58,9 @@ class SimulatedFlight:
         The sensors that measured it.
     seed : int
         The seed the sensors' noise and the turbulence came from.
+    truth_model : TruthModel or None
+        What the flown airplane and sensors differed by from the estimator's model
+        (:mod:`pyicing.identify.truth_model`); None: none (an on-model flight).
     """
 
     measurements: pd.DataFrame
@@ -66,6 +69,7 @@ class SimulatedFlight:
     turbulence: Turbulence
     sensors: SensorSuite
     seed: int
+    truth_model: TruthModel | None = None
 
     def _flown(self) -> dict:
         return {
@@ -73,6 +77,7 @@ class SimulatedFlight:
             "sensors": self.sensors.name,
             "seed": self.seed,
             "envelope": self.truth.attrs.get("envelope"),
+            **({} if self.truth_model is None else {"truth_model": self.truth_model.as_dict()}),
         }
 
 
@@ -82,7 +87,7 @@ class Experiment(SimulatedFlight):
 
     Parameters
     ----------
-    measurements, truth, icing, turbulence, sensors, seed
+    measurements, truth, icing, turbulence, sensors, seed, truth_model
         As :class:`SimulatedFlight`.
     """
 
@@ -145,7 +150,13 @@ class FlightSetup:
 
 
 def setup_flight(
-    icing: Icing, sensor_grade: str | SensorSuite, turbulence: str, seed: int, condition: TrimRequest, noise: bool
+    icing: Icing,
+    sensor_grade: str | SensorSuite,
+    turbulence: str,
+    seed: int,
+    condition: TrimRequest,
+    noise: bool,
+    truth_model: TruthModel | None = None,
 ) -> FlightSetup:
     """The sensors (noiseless if ``noise`` is False), their seeds and the turbulence from
     ``seed``, each checked, then the trim with ``icing`` at ``condition``: the common start of
@@ -165,6 +176,9 @@ def setup_flight(
         Where the airplane is trimmed.
     noise : bool
         False: the sensors without noise or bias.
+    truth_model : TruthModel, optional
+        Trim the truth airplane: its properties written, its weight and CG
+        (:meth:`~pyicing.identify.truth_model.TruthModel.flown_condition`).
 
     Returns
     -------
@@ -177,9 +191,16 @@ def setup_flight(
     air = Turbulence(turbulence, turbulence_seed)
     if not isinstance(condition, TrimRequest):
         raise ValueError(f"condition must be a TrimRequest, got {condition!r}")
+    if truth_model is not None and not isinstance(truth_model, TruthModel):
+        raise ValueError(f"truth_model must be a TruthModel or None, got {truth_model!r}")
     model = C208B()
     icing.apply(model)
-    return FlightSetup(suite, sensor_seed, air, trim(model, condition))
+    flown = condition
+    if truth_model is not None:
+        for name, value in truth_model.properties().items():
+            model.set(name, value)
+        flown = truth_model.flown_condition(condition)
+    return FlightSetup(suite, sensor_seed, air, trim(model, flown))
 
 
 def simulate_experiment(
@@ -192,6 +213,7 @@ def simulate_experiment(
     seed: int = 0,
     condition: TrimRequest = IDENTIFICATION_CONDITION,
     noise: bool = True,
+    truth_model: TruthModel | None = None,
 ) -> Experiment:
     """Trim the airplane with the ice given, fly ``maneuver`` in ``turbulence``, measure it.
 
@@ -211,6 +233,9 @@ def simulate_experiment(
         Where the airplane is trimmed (default :data:`IDENTIFICATION_CONDITION`).
     noise : bool
         False: the sensors' rates without noise or bias (a noise-free experiment).
+    truth_model : TruthModel, optional
+        Fly an airplane that is not the estimator's (:mod:`pyicing.identify.truth_model`);
+        default None: the estimator's model, exactly.
 
     Returns
     -------
@@ -221,21 +246,13 @@ def simulate_experiment(
     flown = Maneuver() if maneuver is None else maneuver
     if not isinstance(flown, Maneuver):
         raise ValueError(f"maneuver must be a Maneuver, got {flown!r}")
-    setup = setup_flight(icing, sensor_grade, turbulence, seed, condition, noise)
+    setup = setup_flight(icing, sensor_grade, turbulence, seed, condition, noise, truth_model)
     suite, air = setup.suite, setup.air
-    truth = fly(
-        setup.start,
-        flown.elevator_table(),
-        flown.record_sec,
-        icing,
-        rate_hz=suite.max_rate_hz,
-        properties=air.properties() or None,
-    )
-    measurements = suite.measure(truth, setup.sensor_seed)
+    truth, measurements = fly_and_measure(setup, flown.elevator_table(), flown.record_sec, icing, truth_model)
     measurements.attrs = {
         "condition": asdict(condition),
         "maneuver": flown.as_dict(),
         "sensors": suite.as_dict(),
         "provenance": truth.attrs["provenance"]["parameters"].get("run"),
     }
-    return Experiment(measurements, truth, icing, air, suite, int(seed))
+    return Experiment(measurements, truth, icing, air, suite, int(seed), truth_model)

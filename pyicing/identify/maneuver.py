@@ -30,7 +30,7 @@ from ..core.checks import finite
 from ..core.provenance import provenance
 from ..flight.inputs import ElevatorTable
 from ..flight.trim import TrimRequest
-from . import solver
+from . import model_error, solver
 from .equation_error import (
     EE_KINEMATICS,
     EE_MEASURED,
@@ -40,6 +40,7 @@ from .equation_error import (
     check_evaluation_rate,
 )
 from .flight import SIM_RATE_HZ
+from .model_error import ModelUncertainty
 from .output_error import OUTPUT_ERROR_CHANNELS, OutputError
 from .result import (
     LOCATION_THRESHOLD,
@@ -290,6 +291,7 @@ def identify_maneuver(
     start: tuple[float, float] = (0.5, 0.5),
     threshold: float = LOCATION_THRESHOLD,
     evaluation_rate_hz: float | None = None,
+    model_uncertainty: ModelUncertainty | None = None,
 ) -> IdentificationResult:
     """Estimate the wing and tail ice severities from a maneuver's measurements.
 
@@ -323,6 +325,10 @@ def identify_maneuver(
         The rate the equation error evaluates the model at: a divisor of the pitch-rate
         gyro's rate (default: every gyro sample). Lower is faster and a little less
         accurate (docs/identify-accuracy.md, "Speed").
+    model_uncertainty : ModelUncertainty, optional
+        The model's own uncertainty, considered in the kept estimate's covariance
+        (:mod:`pyicing.identify.model_error`; e.g. ``ModelUncertainty.stated()``); default
+        None: the record's information alone.
 
     Returns
     -------
@@ -372,6 +378,7 @@ def identify_maneuver(
             "start": list(first),
             "threshold": threshold,
             "evaluation_rate_hz": evaluation_rate_hz,
+            **({} if model_uncertainty is None else {"model_uncertainty": dict(model_uncertainty.sigmas)}),
             "condition": asdict(request),
             "maneuver": flown.as_dict(),
             "measurements": {
@@ -382,16 +389,22 @@ def identify_maneuver(
             },
         }
     )
+
+    def considered(s: solver.Solution) -> solver.Solution:  # the model's uncertainty, if given, added
+        return s if model_uncertainty is None else model_error.inflated(s, measurements, request, model_uncertainty)
+
     if method in ("equation-error", "auto"):
         ee = EquationError(measurements, request, pitch_gust, kinematics, evaluation_rate_hz)
         ee_solution = ee.solve(first, ee.considered(bias_rms(attrs)))
         if method == "equation-error":
-            return _result(ee_solution, method, EQUATION_ERROR_CHANNELS, threshold, ee_solution.message, prov)
+            return _result(
+                considered(ee_solution), method, EQUATION_ERROR_CHANNELS, threshold, ee_solution.message, prov
+            )
         first = ee_solution.theta
     oe = OutputError(measurements, request, flown.start_time_sec)
     oe_solution = solver.solve(oe.predict, oe.measured, first)
     if method == "output-error":
-        return _result(oe_solution, method, OUTPUT_ERROR_CHANNELS, threshold, oe_solution.message, prov)
+        return _result(considered(oe_solution), method, OUTPUT_ERROR_CHANNELS, threshold, oe_solution.message, prov)
     ee_result = _result(ee_solution, "equation-error", EQUATION_ERROR_CHANNELS, threshold, ee_solution.message, prov)
     oe_result = _result(oe_solution, "output-error", OUTPUT_ERROR_CHANNELS, threshold, oe_solution.message, prov)
     if _larger_sigma(oe_solution) <= _larger_sigma(ee_solution):
@@ -404,7 +417,7 @@ def identify_maneuver(
     )
     summary = {k: v for k, v in other.as_dict().items() if k != "provenance"}
     return _result(
-        oe_solution if chosen is oe_result else ee_solution,
+        considered(oe_solution if chosen is oe_result else ee_solution),
         chosen.method,
         OUTPUT_ERROR_CHANNELS if chosen is oe_result else EQUATION_ERROR_CHANNELS,
         threshold,

@@ -1,0 +1,198 @@
+"""The model's own uncertainty in the maneuver estimator's intervals (docs/identify-method.md,
+"Off-model experiments").
+
+The estimator fits the severities with the nominal model and the load sheet. What the real
+airplane differs by (:mod:`pyicing.identify.truth_model`'s spreads) moves the estimate, not
+the residuals' statistics, so the Cramér-Rao bound, colored or not, does not see it. It is
+*considered* (Schmidt's consider covariance, as the equation error considers the air-data
+biases): for each uncertain quantity the equation error's prediction at the estimate is
+recomputed with that quantity one sigma off, and its least-squares effect on the
+severities, M^-1 J' R^-1 (y_k - y), is added to the covariance as v v'. The sigma of a
+uniform spread of half-width a is a / sqrt(3). First order: the model is nearly affine in
+the severities and in these factors at a given state (the equation error evaluates the
+model at the measured states, so a factor's effect is its share of the forces there).
+
+What is considered: the longitudinal clean derivatives (CL_alpha, Cm_alpha, Cm_q, Cm_de,
+CD0), each nonzero Table 1 factor, the weight and the CG. The lateral derivatives are not:
+at a measured state they change the side force and the rolling and yawing moments, none of
+which the equation error compares (nz, nx and the pitch acceleration), so their effect is
+exactly zero. Nor are the sensors' latencies and positions: they are the installation's,
+which a real identification corrects for with its calibration, not an uncertainty of the
+model.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from types import MappingProxyType
+
+import numpy as np
+import pandas as pd
+
+from ..flight.trim import TrimRequest
+from ..paper.numbers import paper
+from . import solver
+from .equation_error import EquationError
+from .truth_model import LONGITUDINAL, SPREADS
+
+WEIGHT, CG = "weight", "cg"  # the loading's keys (the others are model properties)
+
+
+@dataclass(frozen=True)
+class ModelUncertainty:
+    """One sigma of each quantity the model is uncertain in, as a fraction of its value
+    (the CG's: of the reference chord).
+
+    Parameters
+    ----------
+    sigmas : mapping of str to float
+        A property (``aero/uncertainty/k-*`` or ``icing/f-ice/*``), :data:`WEIGHT` or :data:`CG`
+        to its sigma (>= 0).
+    """
+
+    sigmas: Mapping[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name, value in self.sigmas.items():
+            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
+                raise ValueError(f"the sigma of {name} must be a number >= 0, got {value!r}")
+        object.__setattr__(self, "sigmas", MappingProxyType(dict(self.sigmas)))
+
+    @classmethod
+    def stated(cls, spread: float = 1.0) -> ModelUncertainty:
+        """The uncertainty of :data:`pyicing.identify.truth_model.SPREADS` (uniform draws of
+        ``spread`` times their half-widths: a sigma of half-width / sqrt(3)).
+
+        Parameters
+        ----------
+        spread : float
+            Scale of the half-widths (default 1, as :meth:`TruthModel.draw
+            <pyicing.identify.truth_model.TruthModel.draw>`).
+
+        Returns
+        -------
+        ModelUncertainty
+        """
+        root3 = math.sqrt(3.0)
+        sigmas = {f"aero/uncertainty/k-{k}": spread * SPREADS[k] / root3 for k in LONGITUDINAL}
+        for name, value in paper().table1.as_dict().items():
+            if value != 0.0:  # a spread in proportion to zero is zero
+                sigmas[f"icing/f-ice/{name}"] = spread * SPREADS["ice"] / root3
+        sigmas[WEIGHT] = spread * SPREADS["weight"] / root3
+        sigmas[CG] = spread * SPREADS["cg"] / root3
+        return cls(sigmas)
+
+
+def _demeaned(x: np.ndarray) -> np.ndarray:
+    # The solver estimates a bias per channel: a constant change is absorbed by it.
+    return x - x.mean(axis=0)
+
+
+def contributions(
+    measurements: pd.DataFrame, theta, uncertainty: ModelUncertainty, condition: TrimRequest
+) -> dict[str, tuple[float, float]]:
+    """Each uncertain quantity's one-sigma effect on the (wing, tail) severities at ``theta``.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The maneuver's measurements (as :func:`pyicing.identify.identify_maneuver` takes them).
+    theta : sequence of float
+        The (wing, tail) estimate.
+    uncertainty : ModelUncertainty
+        The sigmas.
+    condition : TrimRequest
+        The load sheet's condition (the estimator's).
+
+    Returns
+    -------
+    dict of str to tuple of float
+        Quantity to (d wing, d tail), signed, for one sigma of it.
+    """
+    at = (float(theta[0]), float(theta[1]))
+    ee = EquationError(measurements, condition, pitch_gust=True, kinematics=True)
+    ee.update_gust(at)
+    y0 = ee.predict(at)
+    residuals = _demeaned(ee.measured - y0)
+    r = np.maximum((residuals * residuals).mean(axis=0), 1e-30)
+    columns = []
+    for i in range(2):  # forward differences, backward at the upper bound
+        step = solver.FD_STEP if at[i] + solver.FD_STEP <= 1.0 else -solver.FD_STEP
+        moved = list(at)
+        moved[i] += step
+        columns.append(_demeaned(ee.predict(tuple(moved)) - y0) / step)
+    j = np.stack(columns)  # (2, N, 3)
+    information = np.einsum("ink,jnk->ij", j / r, j)
+    inverse = np.linalg.pinv(information)
+    model = ee.model
+    weight, cg = condition.weight_lbs, condition.cg_fraction
+    out = {}
+    for name, sigma in uncertainty.sigmas.items():
+        if sigma == 0.0:
+            continue
+        if name in (WEIGHT, CG):
+            model.set_loading(weight * (1.0 + sigma) if name == WEIGHT else weight, cg + (sigma if name == CG else 0.0))
+        else:
+            nominal = model.get(name)
+            model.set(name, nominal * (1.0 + sigma))
+        ee._last = None  # the evaluation's cache is keyed on the severities, not the model
+        try:
+            change = _demeaned(ee.predict(at) - y0)
+        finally:
+            if name in (WEIGHT, CG):
+                model.set_loading(weight, cg)
+            else:
+                model.set(name, nominal)
+            ee._last = None
+        v = inverse @ np.einsum("ink,nk->i", j / r, change)
+        out[name] = (float(v[0]), float(v[1]))
+    return out
+
+
+def covariance(measurements: pd.DataFrame, theta, uncertainty: ModelUncertainty, condition: TrimRequest) -> np.ndarray:
+    """The (wing, tail) covariance the model's uncertainty adds at ``theta``: the sum of
+    v v' over :func:`contributions`.
+
+    Parameters
+    ----------
+    measurements, theta, uncertainty, condition
+        As :func:`contributions`.
+
+    Returns
+    -------
+    numpy.ndarray
+        2 x 2.
+    """
+    total = np.zeros((2, 2))
+    for v in contributions(measurements, theta, uncertainty, condition).values():
+        total += np.outer(v, v)
+    return total
+
+
+def inflated(
+    solution: solver.Solution, measurements: pd.DataFrame, condition: TrimRequest, uncertainty: ModelUncertainty
+) -> solver.Solution:
+    """``solution`` with the model's uncertainty (:func:`covariance` at its estimate) added to
+    its covariance (the white bound, the record's information alone, is kept).
+
+    Parameters
+    ----------
+    solution : pyicing.identify.solver.Solution
+        A maneuver estimator's solution.
+    measurements : pandas.DataFrame
+        Its measurements.
+    condition : TrimRequest
+        The condition it was fitted at (the load sheet's).
+    uncertainty : ModelUncertainty
+        The sigmas.
+
+    Returns
+    -------
+    pyicing.identify.solver.Solution
+    """
+    added = covariance(measurements, solution.theta, uncertainty, condition)
+    total = np.asarray(solution.covariance, dtype=float) + added
+    pair = ((float(total[0, 0]), float(total[0, 1])), (float(total[1, 0]), float(total[1, 1])))
+    return replace(solution, covariance=pair)
