@@ -33,6 +33,7 @@ import numpy as np
 import pandas as pd
 
 from ..core.checks import finite, whole
+from ..core.units import DENSITY_EXPONENT, G_FTPS2, KTS_TO_FPS, LAPSE_R_PER_FT, T_SL_R
 from ..flight.icing import Icing
 from ..flight.trim import TrimRequest
 from ..jsbsim.model import MAX_WEIGHT_LBS
@@ -40,8 +41,6 @@ from ..jsbsim.properties import MODEL_UNCERTAINTY_DERIVATIVES
 from ..paper.numbers import paper
 from .flight import SENSED_COLUMNS, SIM_RATE_HZ, fly
 
-G_FPS2 = 32.174  # standard gravity, ft/s^2 (the specific forces' unit, g)
-KTS_TO_FPS = 1.6878098571  # 1 kn in ft/s
 LONGITUDINAL = ("CLalpha", "Cmalpha", "Cmq", "Cmde", "CD0")
 LATERAL = tuple(k for k in MODEL_UNCERTAINTY_DERIVATIVES if k not in LONGITUDINAL)
 # The stated half-widths (uniform draws; a uniform of half-width a has a sigma of a / sqrt(3)):
@@ -256,7 +255,7 @@ def true_airspeed_fps(calibrated_kts: np.ndarray, altitude_ft: np.ndarray) -> np
     numpy.ndarray
         True airspeed, ft/s.
     """
-    density_ratio = (1.0 - 6.87559e-6 * np.asarray(altitude_ft, dtype=float)) ** 4.25588
+    density_ratio = (1.0 - LAPSE_R_PER_FT / T_SL_R * np.asarray(altitude_ft, dtype=float)) ** DENSITY_EXPONENT
     return np.asarray(calibrated_kts, dtype=float) * KTS_TO_FPS / np.sqrt(density_ratio)
 
 
@@ -298,8 +297,8 @@ def at_sensors(truth: pd.DataFrame, vane_ft, accelerometer_ft) -> pd.DataFrame:
     w_dot = np.gradient(w, t, axis=0) if len(t) > 2 else np.zeros_like(w)
     at = np.asarray([float(v) for v in accelerometer_ft])
     extra = np.cross(w_dot, at) + np.cross(w, np.cross(w, np.broadcast_to(at, w.shape)))
-    out["nx_g"] = truth["nx_g"].to_numpy() + extra[:, 0] / G_FPS2
-    out["nz_g"] = truth["nz_g"].to_numpy() - extra[:, 2] / G_FPS2
+    out["nx_g"] = truth["nx_g"].to_numpy() + extra[:, 0] / G_FTPS2
+    out["nz_g"] = truth["nz_g"].to_numpy() - extra[:, 2] / G_FTPS2
     return out
 
 
