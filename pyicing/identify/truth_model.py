@@ -33,13 +33,13 @@ import numpy as np
 import pandas as pd
 
 from ..core.checks import finite, whole
-from ..core.units import DENSITY_EXPONENT, G_FTPS2, KTS_TO_FPS, LAPSE_R_PER_FT, T_SL_R
 from ..flight.icing import Icing
 from ..flight.trim import TrimRequest
 from ..jsbsim.model import MAX_WEIGHT_LBS
 from ..jsbsim.properties import MODEL_UNCERTAINTY_DERIVATIVES
 from ..paper.numbers import paper
 from .flight import SENSED_COLUMNS, SIM_RATE_HZ, fly
+from .installation import MOVED, RATES, increments
 
 LONGITUDINAL = ("CLalpha", "Cmalpha", "Cmq", "Cmde", "CD0")
 LATERAL = tuple(k for k in MODEL_UNCERTAINTY_DERIVATIVES if k not in LONGITUDINAL)
@@ -240,35 +240,11 @@ class TruthModel:
         }
 
 
-def true_airspeed_fps(calibrated_kts: np.ndarray, altitude_ft: np.ndarray) -> np.ndarray:
-    """True airspeed from calibrated airspeed and altitude in the standard atmosphere, the
-    calibrated taken as equivalent (at 125 KCAS and 15,000 ft they differ by 0.3 %, which
-    moves the kinematic terms below by as much of themselves).
-
-    Parameters
-    ----------
-    calibrated_kts, altitude_ft : numpy.ndarray
-        Calibrated airspeed, kn, and pressure altitude, ft (troposphere).
-
-    Returns
-    -------
-    numpy.ndarray
-        True airspeed, ft/s.
-    """
-    density_ratio = (1.0 - LAPSE_R_PER_FT / T_SL_R * np.asarray(altitude_ft, dtype=float)) ** DENSITY_EXPONENT
-    return np.asarray(calibrated_kts, dtype=float) * KTS_TO_FPS / np.sqrt(density_ratio)
-
-
 def at_sensors(truth: pd.DataFrame, vane_ft, accelerometer_ft) -> pd.DataFrame:
-    """The flight's air data and specific forces where the sensors are, by rigid-body kinematics.
-
-    The local air velocity at r from the CG is V + omega x r: the vane reads
-    alpha + (p y - q x) / V and beta + (r x - p z) / V, the pitot V + (q z - r y) (its
-    u-component); an accelerometer at r senses the CG's specific force plus
-    omega-dot x r + omega x (omega x r), so nz (up) loses its z component and nx gains its
-    x component, over g. The angular accelerations are the central differences of the
-    recorded rates (second order; at 120 Hz within 0.1 % of the rate's derivative up to
-    3 Hz).
+    """The flight's air data and specific forces where the sensors are, by rigid-body kinematics
+    (:func:`pyicing.identify.installation.increments`). The angular accelerations are the
+    central differences of the recorded rates (second order; at 120 Hz within 0.1 % of the
+    rate's derivative up to 3 Hz).
 
     Parameters
     ----------
@@ -285,20 +261,18 @@ def at_sensors(truth: pd.DataFrame, vane_ft, accelerometer_ft) -> pd.DataFrame:
     """
     out = truth.copy()
     t = truth.index.to_numpy(dtype=float)
-    p, q, r = (truth[c].to_numpy(dtype=float) for c in ("p_rad_sec", "q_rad_sec", "r_rad_sec"))
-    speed = true_airspeed_fps(truth["calibrated_airspeed_kts"].to_numpy(), truth["altitude_ft"].to_numpy())
-    x, y, z = (float(v) for v in vane_ft)
-    out["alpha_deg"] = truth["alpha_deg"].to_numpy() + np.degrees((p * y - q * x) / speed)
-    out["beta_deg"] = truth["beta_deg"].to_numpy() + np.degrees((r * x - p * z) / speed)
-    # The pitot's increment in calibrated knots: true ft/s times the calibrated-to-true ratio.
-    ratio = truth["calibrated_airspeed_kts"].to_numpy() * KTS_TO_FPS / speed
-    out["calibrated_airspeed_kts"] = truth["calibrated_airspeed_kts"].to_numpy() + (q * z - r * y) * ratio / KTS_TO_FPS
-    w = np.stack([p, q, r], axis=1)
+    w = np.stack([truth[c].to_numpy(dtype=float) for c in RATES], axis=1)
     w_dot = np.gradient(w, t, axis=0) if len(t) > 2 else np.zeros_like(w)
-    at = np.asarray([float(v) for v in accelerometer_ft])
-    extra = np.cross(w_dot, at) + np.cross(w, np.cross(w, np.broadcast_to(at, w.shape)))
-    out["nx_g"] = truth["nx_g"].to_numpy() + extra[:, 0] / G_FTPS2
-    out["nz_g"] = truth["nz_g"].to_numpy() - extra[:, 2] / G_FTPS2
+    added = increments(
+        w,
+        w_dot,
+        truth["calibrated_airspeed_kts"].to_numpy(dtype=float),
+        truth["altitude_ft"].to_numpy(dtype=float),
+        vane_ft,
+        accelerometer_ft,
+    )
+    for channel in MOVED:
+        out[channel] = truth[channel].to_numpy(dtype=float) + added[channel]
     return out
 
 
