@@ -3,6 +3,7 @@
     python bench/identify.py [--cases 200] [--turbulence light moderate] [--workers 2]
                              [--sensor-grade research] [--maneuver 3-2-1-1] [--amplitude-deg -3]
                              [--method auto] [--evaluation-rate-hz HZ] [--unbiased]
+                             [--exact-condition]
                              [--out out/bench-identify] [--fresh]
 
 For each turbulence level, ``--cases`` true ice distributions (wing, tail each uniform on
@@ -13,7 +14,10 @@ Prints per level: the severity error RMS per surface (target <= 0.10 in light tu
 the share of cases whose location (clean / wing only / tail only / both, threshold 0.2) is
 right (target >= 95 %), the share of errors within 2 sigma per surface, the method ``auto``
 kept, and the time per case. The issue's figures (docs/identify-study.md) are those of
-the default, the 3-2-1-1.
+the default, the 3-2-1-1. The estimator is given the condition as the crew knows it (the
+altitude and airspeed measured before the input, the load sheet's weight and CG);
+``--exact-condition`` hands it the simulator's exact trim condition instead, the
+optimistic comparison of issue 22's finding 6.
 
 Cases run on the generic resumable study runner (pyicing.studies.runner: a local
 process pool, one file per case under ``--out``): an interrupted run resumes, a larger
@@ -96,6 +100,7 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
     estimating = time.process_time()  # the estimator alone, on its one core
     result = identify_maneuver(
         experiment.measurements,
+        condition=experiment.condition if parameters.get("exact_condition") else None,
         method=parameters["method"],
         evaluation_rate_hz=parameters.get("evaluation_rate_hz"),
     )
@@ -170,6 +175,11 @@ def main(argv: list[str] | None = None) -> int:
         "--unbiased", action="store_true", help="the grade's sensors without calibration biases (a perfect calibration)"
     )
     parser.add_argument(
+        "--exact-condition",
+        action="store_true",
+        help="hand the estimator the simulator's exact trim condition, not the measured one (finding 6's comparison)",
+    )
+    parser.add_argument(
         "--evaluation-rate-hz", type=float, help="the equation error's evaluation rate (default every gyro sample)"
     )
     parser.add_argument("--maneuver", choices=tuple(SHAPES), default=Maneuver().shape, help="input shape")
@@ -188,6 +198,7 @@ def main(argv: list[str] | None = None) -> int:
         "method": args.method,
         "evaluation_rate_hz": args.evaluation_rate_hz,
         "unbiased": args.unbiased,
+        "exact_condition": args.exact_condition,
     }
     points = cases(args.cases, args.turbulence, args.seed)
     started = time.perf_counter()

@@ -1,14 +1,16 @@
 """A simulated identification flight: the iced airplane trimmed, the maneuver flown in
 turbulence, the sensors read. What ``pyicing identify --true-...`` and the benchmark fly.
 
-The truth (the severities set, the true signals, the turbulence) stays in
-:class:`Experiment`; the measurements carry only what a crew would have: the flight
-condition they trimmed at, the maneuver they flew, the sensors' description.
+The truth (the severities set, the true signals, the turbulence, the exact condition
+trimmed at, the runs' provenance and seeds) stays in :class:`Experiment`; the measurements
+carry only what a crew would have (:func:`crew_attrs`): the flight condition as they know
+it (altitude and airspeed as measured before the input, weight and CG from the load
+sheet), the maneuver they flew, the sensors' description.
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -84,7 +86,12 @@ class Experiment(SimulatedFlight):
     ----------
     measurements, truth, icing, turbulence, sensors, seed
         As :class:`SimulatedFlight`.
+    condition : TrimRequest, optional
+        The exact condition trimmed at (the truth's; the measurements carry the crew's,
+        :func:`crew_condition`).
     """
+
+    condition: TrimRequest = IDENTIFICATION_CONDITION
 
     def truth_dict(self) -> dict:
         """What was flown, for a result row.
@@ -208,7 +215,8 @@ def simulate_experiment(
     seed : int
         Seeds the sensors' noise and biases and the turbulence (independent streams).
     condition : TrimRequest
-        Where the airplane is trimmed (default :data:`IDENTIFICATION_CONDITION`).
+        Where the airplane is trimmed (default :data:`IDENTIFICATION_CONDITION`): kept in the
+        :class:`Experiment`; the measurements' ``attrs`` carry the crew's (:func:`crew_attrs`).
     noise : bool
         False: the sensors' rates without noise or bias (a noise-free experiment).
 
@@ -232,10 +240,71 @@ def simulate_experiment(
         properties=air.properties() or None,
     )
     measurements = suite.measure(truth, setup.sensor_seed)
-    measurements.attrs = {
-        "condition": asdict(condition),
-        "maneuver": flown.as_dict(),
+    measurements.attrs = crew_attrs(measurements, flown, suite, condition)
+    return Experiment(measurements, truth, icing, air, suite, int(seed), condition=condition)
+
+
+def crew_condition(measurements: pd.DataFrame, maneuver: Maneuver, load_sheet: TrimRequest) -> TrimRequest:
+    """The flight condition as the crew knows it: the altitude and calibrated airspeed as
+    measured, averaged over the record's steady part before the input; the weight and CG
+    from the load sheet; the flight path flown (``load_sheet``'s target, level by default).
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measurements (``altitude_ft`` and ``calibrated_airspeed_kts``, NaN between samples).
+    maneuver : Maneuver
+        The maneuver flown: the samples before its ``start_time_sec`` are averaged.
+    load_sheet : TrimRequest
+        The weight, CG and flight-path target the crew has; its altitude and airspeed are not read.
+
+    Returns
+    -------
+    TrimRequest
+        The condition, its airspeed calibrated.
+
+    Raises
+    ------
+    ValueError
+        No finite altitude or airspeed sample before the input.
+    """
+    before = measurements.index.to_numpy(dtype=float) < maneuver.start_time_sec - 1e-9
+    means = {}
+    for channel in ("altitude_ft", "calibrated_airspeed_kts"):
+        values = measurements[channel].to_numpy(dtype=float)[before]
+        if not np.isfinite(values).any():
+            raise ValueError(f"no {channel} sample before the input at {maneuver.start_time_sec:g} s")
+        means[channel] = float(np.nanmean(values))
+    return replace(
+        load_sheet,
+        altitude_ft=means["altitude_ft"],
+        airspeed_kts=means["calibrated_airspeed_kts"],
+        airspeed_type="calibrated",
+    )
+
+
+def crew_attrs(measurements: pd.DataFrame, maneuver: Maneuver, suite: SensorSuite, load_sheet: TrimRequest) -> dict:
+    """What a record's ``attrs`` may carry to an estimator: what a crew has, nothing of the
+    truth run's provenance or seeds.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measurements (:func:`crew_condition` reads them).
+    maneuver : Maneuver
+        The maneuver flown.
+    suite : SensorSuite
+        The sensors' description (their grade's noise and bias RMS, not the draws).
+    load_sheet : TrimRequest
+        The weight and CG (and flight-path target) of the load sheet.
+
+    Returns
+    -------
+    dict
+        ``condition`` (:func:`crew_condition`, as a dict), ``maneuver``, ``sensors``.
+    """
+    return {
+        "condition": asdict(crew_condition(measurements, maneuver, load_sheet)),
+        "maneuver": maneuver.as_dict(),
         "sensors": suite.as_dict(),
-        "provenance": truth.attrs["provenance"]["parameters"].get("run"),
     }
-    return Experiment(measurements, truth, icing, air, suite, int(seed))
