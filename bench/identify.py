@@ -3,7 +3,7 @@
     python bench/identify.py [--cases 200] [--turbulence light moderate] [--workers 2]
                              [--sensor-grade research] [--maneuver 3-2-1-1] [--amplitude-deg -3]
                              [--method auto] [--evaluation-rate-hz HZ] [--unbiased]
-                             [--exact-condition]
+                             [--exact-condition] [--baseline]
                              [--out out/bench-identify] [--fresh]
 
 For each turbulence level, ``--cases`` true ice distributions (wing, tail each uniform on
@@ -17,7 +17,9 @@ kept, and the time per case. The issue's figures (docs/identify-study.md) are th
 the default, the 3-2-1-1. The estimator is given the condition as the crew knows it (the
 altitude and airspeed measured before the input, the load sheet's weight and CG);
 ``--exact-condition`` hands it the simulator's exact trim condition instead, the
-optimistic comparison of issue 22's finding 6.
+optimistic comparison of issue 22's finding 6. ``--baseline`` also flies the clean
+calibration segment (the same maneuver, clean, the same sensors and bias draws) and
+identifies the ice against its air-data biases (pyicing.identify.calibration).
 
 Cases run on the generic resumable study runner (pyicing.studies.runner: a local
 process pool, one file per case under ``--out``): an interrupted run resumes, a larger
@@ -96,6 +98,7 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         if parameters.get("unbiased")
         else parameters["sensor_grade"],
         seed=point.seed,
+        baseline=bool(parameters.get("baseline")),
     )
     estimating = time.process_time()  # the estimator alone, on its one core
     result = identify_maneuver(
@@ -103,6 +106,7 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         condition=experiment.condition if parameters.get("exact_condition") else None,
         method=parameters["method"],
         evaluation_rate_hz=parameters.get("evaluation_rate_hz"),
+        baseline=experiment.baseline,
     )
     estimator_sec = time.process_time() - estimating
     return {
@@ -180,6 +184,11 @@ def main(argv: list[str] | None = None) -> int:
         help="hand the estimator the simulator's exact trim condition, not the measured one (finding 6's comparison)",
     )
     parser.add_argument(
+        "--baseline",
+        action="store_true",
+        help="fly the clean calibration segment and identify against its air-data biases",
+    )
+    parser.add_argument(
         "--evaluation-rate-hz", type=float, help="the equation error's evaluation rate (default every gyro sample)"
     )
     parser.add_argument("--maneuver", choices=tuple(SHAPES), default=Maneuver().shape, help="input shape")
@@ -199,6 +208,7 @@ def main(argv: list[str] | None = None) -> int:
         "evaluation_rate_hz": args.evaluation_rate_hz,
         "unbiased": args.unbiased,
         "exact_condition": args.exact_condition,
+        "baseline": args.baseline,
     }
     points = cases(args.cases, args.turbulence, args.seed)
     started = time.perf_counter()

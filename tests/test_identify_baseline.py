@@ -14,8 +14,11 @@ import numpy as np
 import pytest
 
 from pyicing.identify import identify_maneuver, simulate_experiment
-from pyicing.identify.experiment import IDENTIFICATION_CONDITION, crew_condition
+from pyicing.identify.calibration import calibrate
+from pyicing.identify.equation_error import EquationError
+from pyicing.identify.experiment import IDENTIFICATION_CONDITION, crew_condition, seeds
 from pyicing.identify.maneuver import Maneuver
+from pyicing.identify.sensors import RESEARCH, Sensor, SensorSuite
 from pyicing.identify.turbulence import RANDOM_SEED
 
 
@@ -62,3 +65,83 @@ def test_an_estimate_is_unchanged_when_the_truth_is_scrubbed(light):
     crew = identify_maneuver(scrubbed, method="equation-error")
     assert given.as_dict() == crew.as_dict()
     assert RANDOM_SEED not in json.dumps(given.as_dict())
+
+
+# --- the in-flight calibration baseline (pyicing.identify.calibration) -----------------
+
+# Research noise with a production-like airspeed bias (1.5 kt RMS): seed 3 draws -2.4 kt
+# (asserted below), about 0.3 of apparent ice on both surfaces (docs/identify.md: 1 kt looks
+# like 0.15-0.16 of ice).
+BIASED = SensorSuite(
+    "research, 1.5 kt airspeed bias",
+    tuple(
+        Sensor(s.channel, s.noise_rms, 1.5 if s.channel == "calibrated_airspeed_kts" else s.bias_rms, s.rate_hz, s.what)
+        for s in RESEARCH.sensors
+    ),
+)
+
+
+@pytest.fixture(scope="module")
+def calm_baseline():
+    """Calm air, ice 0.6 / 0.3, the biased suite, seed 3, with its calibration segment."""
+    return simulate_experiment(0.6, 0.3, sensor_grade=BIASED, seed=3, baseline=True)
+
+
+def test_the_baseline_is_flown_clean_with_the_same_biases_and_other_noise(calm_baseline):
+    f = calm_baseline
+    drawn = BIASED.bias_draws(seeds(3)[0])
+    assert abs(drawn["calibrated_airspeed_kts"]) > 1.5  # the case is a hard one
+    for frame, truth in ((f.measurements, f.truth), (f.baseline, f.baseline_truth)):
+        error = frame["calibrated_airspeed_kts"] - truth["calibrated_airspeed_kts"].reindex(frame.index)
+        # The mean error is the bias drawn, to the noise's 0.2 kt / sqrt(400) = 0.01 kt (5 sigma).
+        assert float(error.mean()) == pytest.approx(drawn["calibrated_airspeed_kts"], abs=0.05)
+    noise = f.baseline["q_rad_sec"] - f.baseline_truth["q_rad_sec"].reindex(f.baseline.index)
+    icing = f.measurements["q_rad_sec"] - f.truth["q_rad_sec"].reindex(f.measurements.index)
+    assert not np.allclose(noise.to_numpy(), icing.to_numpy())  # other noise
+    assert f.baseline_truth.attrs["provenance"]["parameters"]["icing"]["wing"] == 0.0  # clean
+    assert set(f.baseline.attrs) == {"condition", "maneuver", "sensors"}  # a crew's record too
+
+
+def test_the_calibration_recovers_the_biases_drawn(calm_baseline):
+    drawn = BIASED.bias_draws(seeds(3)[0])
+    calibration = calibrate(calm_baseline.baseline)
+    for channel in ("calibrated_airspeed_kts", "alpha_deg"):
+        bias, sigma = calibration.biases[calibration.channels.index(channel)], calibration.sigma(channel)
+        # Within 3 sigma of the draw, and the segment informs it: sigma below half the bias RMS.
+        assert abs(bias - drawn[channel]) <= 3.0 * sigma, (channel, bias, drawn[channel], sigma)
+        assert sigma < 0.5 * BIASED.by_channel[channel].bias_rms
+
+
+def test_the_ice_is_identified_against_the_baseline(calm_baseline):
+    f = calm_baseline
+    without = identify_maneuver(f.measurements, method="equation-error")
+    against = identify_maneuver(f.measurements, method="equation-error", baseline=f.baseline)
+    truth = np.array([0.6, 0.3])
+    # -2.4 kt of airspeed bias is about 0.35 of severity on both surfaces: the estimate off by
+    # more than 0.15 on one; against the baseline, within the research noise's 0.05 and 2 sigma.
+    assert np.abs(np.array(without.severities) - truth).max() > 0.15
+    errors = np.abs(np.array(against.severities) - truth)
+    assert errors.max() < 0.05
+    assert (errors <= 2.0 * np.array([against.wing.sigma, against.tail.sigma])).all()
+    assert list(against.provenance["parameters"]["calibration"]["channels"]) == ["calibrated_airspeed_kts", "alpha_deg"]
+
+
+def test_every_considered_bias_is_its_own(light):
+    # Each considered prediction is the state shifted by its own bias, and the plain
+    # prediction is unchanged after them (the evaluations' cache never returns another state's).
+    ee = EquationError(light.measurements, IDENTIFICATION_CONDITION, pitch_gust=False)
+    theta = (0.5, 0.5)
+    plain = ee.predict(theta).copy()
+    airspeed, alpha = ee.considered({"calibrated_airspeed_kts": 0.3, "alpha_deg": 0.1})
+    shifted_v, shifted_a = airspeed(theta), alpha(theta)
+    assert not np.allclose(shifted_v, shifted_a) and not np.allclose(shifted_a, plain)
+    # (Re-evaluated, JSBSim's state carries 1e-4 of the last evaluation; the shift moves it 100x more.)
+    assert np.abs(ee.predict(theta) - plain).max() < 0.01 * np.abs(shifted_a - plain).max()
+
+
+def test_a_bad_baseline_is_refused_in_one_line(light):
+    with pytest.raises(ValueError, match="baseline must be a measurement DataFrame") as err:
+        identify_maneuver(light.measurements, baseline="yes")
+    assert "\n" not in str(err.value)
+    with pytest.raises(ValueError, match="baseline must be True or False"):
+        simulate_experiment(0.1, 0.1, baseline="yes")

@@ -14,6 +14,8 @@ calibration biases are considered, not estimated.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from contextlib import contextmanager
 
 import numpy as np
 import pandas as pd
@@ -318,6 +320,68 @@ class EquationError:
         """
         return self._evaluate(theta, self.q_gust)[:, :3]
 
+    @contextmanager
+    def shifted(self, shifts: Mapping[str, float]):
+        """Within the block, the measured air data less ``shifts`` (a calibration bias per
+        channel of :data:`CONSIDERED_BIASES`, in its unit: deg, kt): the states as if the
+        sensors had read that much too high. The evaluations' cache is cleared on entry and
+        exit, so a prediction is never another state's.
+
+        Parameters
+        ----------
+        shifts : mapping of str to float
+            The bias per channel (a channel absent: no shift).
+
+        Yields
+        ------
+        EquationError
+            This estimator, its states shifted.
+
+        Raises
+        ------
+        ValueError
+            A channel not among :data:`CONSIDERED_BIASES`.
+        """
+        unknown = sorted(set(shifts) - set(CONSIDERED_BIASES))
+        if unknown:
+            raise ValueError(f"only the air data {', '.join(CONSIDERED_BIASES)} can be shifted, not {unknown}")
+        saved = {key: self.states[key] for key in ("alpha_rad", "calibrated_airspeed_kts")}
+        self.states["alpha_rad"] = saved["alpha_rad"] - math.radians(shifts.get("alpha_deg", 0.0))
+        self.states["calibrated_airspeed_kts"] = saved["calibrated_airspeed_kts"] - shifts.get(
+            "calibrated_airspeed_kts", 0.0
+        )
+        self._last = None
+        try:
+            yield self
+        finally:
+            self.states.update(saved)
+            self._last = None
+
+    def considered_shifts(self, shifts) -> list:
+        """For each shift (a bias per air-data channel, :meth:`shifted`), the prediction with it
+        applied: the ``consider`` of :func:`pyicing.identify.solver.solve`.
+
+        Parameters
+        ----------
+        shifts : sequence of mapping of str to float
+            One mapping per considered error (e.g. the columns of a calibration covariance's
+            square root, :mod:`pyicing.identify.calibration`).
+
+        Returns
+        -------
+        list of callable
+            Each ``prediction(theta)``: :meth:`predict` within :meth:`shifted`.
+        """
+
+        def consider(shift):
+            def prediction(theta) -> np.ndarray:
+                with self.shifted(shift):
+                    return self.predict(theta)
+
+            return prediction
+
+        return [consider(dict(shift)) for shift in shifts]
+
     def considered(self, bias_rms: dict[str, float]) -> list:
         """For each air-data channel with a calibration bias (RMS, from the sensors'
         description), the prediction with one RMS of it removed from the measured state.
@@ -334,24 +398,9 @@ class EquationError:
             Each ``prediction(theta)``: :meth:`predict` with the state shifted by one RMS of one
             bias (the ``consider`` of :func:`pyicing.identify.solver.solve`).
         """
-        shifted = []
-        for channel in CONSIDERED_BIASES:
-            rms = bias_rms.get(channel, 0.0)
-            if not rms:
-                continue
-            key = "alpha_rad" if channel == "alpha_deg" else channel
-            delta = math.radians(rms) if channel == "alpha_deg" else rms
-
-            def prediction(theta, key=key, delta=delta) -> np.ndarray:
-                saved = self.states[key]
-                self.states[key] = saved - delta
-                try:
-                    return self.predict(theta)
-                finally:
-                    self.states[key] = saved
-
-            shifted.append(prediction)
-        return shifted
+        return self.considered_shifts(
+            {channel: bias_rms[channel]} for channel in CONSIDERED_BIASES if bias_rms.get(channel, 0.0)
+        )
 
     def solve(self, first, consider) -> solver.Solution:
         """The solver's estimate from ``first`` with the ``consider`` predictions

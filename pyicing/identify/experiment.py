@@ -89,9 +89,16 @@ class Experiment(SimulatedFlight):
     condition : TrimRequest, optional
         The exact condition trimmed at (the truth's; the measurements carry the crew's,
         :func:`crew_condition`).
+    baseline : pandas.DataFrame, optional
+        The clean calibration segment's measurements (``simulate_experiment(baseline=True)``):
+        the same maneuver and condition flown clean, the same sensors and bias draws.
+    baseline_truth : pandas.DataFrame, optional
+        That segment's true signals.
     """
 
     condition: TrimRequest = IDENTIFICATION_CONDITION
+    baseline: pd.DataFrame | None = None
+    baseline_truth: pd.DataFrame | None = None
 
     def truth_dict(self) -> dict:
         """What was flown, for a result row.
@@ -199,6 +206,7 @@ def simulate_experiment(
     seed: int = 0,
     condition: TrimRequest = IDENTIFICATION_CONDITION,
     noise: bool = True,
+    baseline: bool = False,
 ) -> Experiment:
     """Trim the airplane with the ice given, fly ``maneuver`` in ``turbulence``, measure it.
 
@@ -219,11 +227,17 @@ def simulate_experiment(
         :class:`Experiment`; the measurements' ``attrs`` carry the crew's (:func:`crew_attrs`).
     noise : bool
         False: the sensors' rates without noise or bias (a noise-free experiment).
+    baseline : bool
+        True: also fly the calibration segment (:attr:`Experiment.baseline`): the same maneuver
+        at the same condition with the airplane clean, in the same turbulence level (another
+        realization), measured by the same sensors with the same bias draws (other noise).
 
     Returns
     -------
     Experiment
     """
+    if not isinstance(baseline, bool):
+        raise ValueError(f"baseline must be True or False, got {baseline!r}")
     # Everything is checked before any work.
     icing = Icing(wing=wing_severity, tail=tail_severity)
     flown = Maneuver() if maneuver is None else maneuver
@@ -241,7 +255,26 @@ def simulate_experiment(
     )
     measurements = suite.measure(truth, setup.sensor_seed)
     measurements.attrs = crew_attrs(measurements, flown, suite, condition)
-    return Experiment(measurements, truth, icing, air, suite, int(seed), condition=condition)
+    segment = {}
+    if baseline:
+        # Seeds 2 and 3 of the experiment's sequence (0 and 1 are the record's, unchanged).
+        noise_seed, atmosphere = np.random.SeedSequence(whole("seed", seed)).spawn(4)[2:]
+        clean = setup_flight(Icing(), suite, turbulence, seed, condition, True)
+        calm = Turbulence(turbulence, int(atmosphere.generate_state(1)[0]) % MAX_SEED)
+        segment["baseline_truth"] = fly(
+            clean.start,
+            flown.elevator_table(),
+            flown.record_sec,
+            Icing(),
+            rate_hz=suite.max_rate_hz,
+            properties=calm.properties() or None,
+        )
+        # The same sensors' other noise (the unbiased suite's stream) and the record's bias draws.
+        segment["baseline"] = suite.unbiased().measure(segment["baseline_truth"], noise_seed)
+        for channel, bias in suite.bias_draws(seeds(seed)[0]).items():
+            segment["baseline"][channel] += bias
+        segment["baseline"].attrs = crew_attrs(segment["baseline"], flown, suite, condition)
+    return Experiment(measurements, truth, icing, air, suite, int(seed), condition=condition, **segment)
 
 
 def crew_condition(measurements: pd.DataFrame, maneuver: Maneuver, load_sheet: TrimRequest) -> TrimRequest:

@@ -41,16 +41,8 @@ from .equation_error import (
 )
 from .flight import SIM_RATE_HZ
 from .output_error import OUTPUT_ERROR_CHANNELS, OutputError
-from .result import (
-    LOCATION_THRESHOLD,
-    MAX_IDENTIFIABLE_SIGMA,
-    Z_95,
-    ChannelFit,
-    IdentificationResult,
-    SurfaceEstimate,
-    flown_condition,
-    locate,
-)
+from .result import LOCATION_THRESHOLD, IdentificationResult, flown_condition
+from .result import of_solution as _result
 from .sensors import checked_times, missing_samples
 
 MAX_RECORD_SEC = 10.0  # the maneuver-based estimator takes at most this much flight
@@ -198,7 +190,24 @@ class Maneuver:
             raise ValueError(f"maneuver: {exc}") from None
 
 
-def _checked_measurements(measurements: pd.DataFrame, maneuver: Maneuver, channels: tuple[str, ...]) -> pd.DataFrame:
+def checked_measurements(measurements: pd.DataFrame, maneuver: Maneuver, channels: tuple[str, ...]) -> pd.DataFrame:
+    """``measurements`` after the maneuver estimator's checks (ValueError, one line, otherwise):
+    from t = 0, at most 10 s and at least the maneuver's record, 8 samples a channel, none missing.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The record.
+    maneuver : Maneuver
+        The maneuver flown.
+    channels : tuple of str
+        The channels the estimator reads.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``measurements`` itself.
+    """
     times, steps = checked_times(measurements, channels)
     if steps[0] != 0:
         raise ValueError(f"the measurements must start at t = 0 on the simulation's 1/{SIM_RATE_HZ} s steps")
@@ -227,54 +236,6 @@ def _checked_measurements(measurements: pd.DataFrame, maneuver: Maneuver, channe
     return measurements
 
 
-def _result(
-    solution: solver.Solution, method: str, channels, threshold: float, message: str, prov: dict, alternatives=()
-) -> IdentificationResult:
-    (vw, cwt), (_, vt) = solution.covariance
-    (vww, _), (_, vtw) = solution.covariance_white
-    wing = SurfaceEstimate.of(solution.theta[0], vw, vww, threshold)
-    tail = SurfaceEstimate.of(solution.theta[1], vt, vtw, threshold)
-    # The one rule (result.identifiable): a surface whose sigma is above MAX_IDENTIFIABLE_SIGMA
-    # is not identifiable, its number (often a bound the fit ran to) no estimate.
-    blind = [f"{name} (sigma {s.sigma:.3g})" for name, s in (("wing", wing), ("tail", tail)) if not s.identifiable]
-    if blind:
-        message = (
-            f"not identifiable: {' and '.join(blind)}: above {MAX_IDENTIFIABLE_SIGMA:g}, the record does not "
-            f"inform it (too little excitation or too much noise); {message}"
-        )
-    denominator = math.sqrt(max(vw, 0.0) * max(vt, 0.0))
-    correlation = cwt / denominator if math.isfinite(denominator) and denominator > 0 else 0.0
-    certain = not blind and all(
-        (s.severity - Z_95 * s.sigma >= threshold) or (s.severity + Z_95 * s.sigma < threshold) for s in (wing, tail)
-    )
-    fits = tuple(
-        ChannelFit(name, r, lag, b)
-        for name, r, lag, b in zip(
-            channels,
-            solution.residual_rms,
-            solution.residual_lag1,
-            solution.biases,
-            strict=True,
-        )
-    )
-    return IdentificationResult(
-        wing=wing,
-        tail=tail,
-        correlation=float(correlation),
-        location=locate(wing.severity, tail.severity, threshold, wing.identifiable, tail.identifiable),
-        location_certain=certain,
-        threshold=threshold,
-        method=method,
-        channels=fits,
-        iterations=solution.iterations,
-        evaluations=solution.evaluations,
-        converged=solution.converged,
-        message=message,
-        alternatives=alternatives,
-        provenance=prov,
-    )
-
-
 def _larger_sigma(s: solver.Solution) -> float:
     return math.sqrt(max(s.covariance[0][0], s.covariance[1][1], 0.0))
 
@@ -290,6 +251,7 @@ def identify_maneuver(
     start: tuple[float, float] = (0.5, 0.5),
     threshold: float = LOCATION_THRESHOLD,
     evaluation_rate_hz: float | None = None,
+    baseline=None,
 ) -> IdentificationResult:
     """Estimate the wing and tail ice severities from a maneuver's measurements.
 
@@ -323,6 +285,12 @@ def identify_maneuver(
         The rate the equation error evaluates the model at: a divisor of the pitch-rate
         gyro's rate (default: every gyro sample). Lower is faster and a little less
         accurate (docs/identify-accuracy.md, "Speed").
+    baseline : pandas.DataFrame or AirDataCalibration, optional
+        The in-flight calibration (:mod:`pyicing.identify.calibration`): a clean segment's
+        measurements, or its :func:`~pyicing.identify.calibration.calibrate`. Its air-data biases
+        are subtracted from the record (and from the condition read from its attrs), their
+        covariance considered in the severities'. Default None: the grade's bias RMS
+        considered instead (wider intervals).
 
     Returns
     -------
@@ -353,6 +321,7 @@ def identify_maneuver(
         raise ValueError(f"start must be two severities in [0, 1], got {start!r}")
     attrs = getattr(measurements, "attrs", {}) or {}
     request = flown_condition(condition, attrs)
+    options = {"pitch_gust": pitch_gust, "kinematics": kinematics, "evaluation_rate_hz": evaluation_rate_hz}
     if maneuver is None and "maneuver" not in attrs:
         raise ValueError("give the maneuver (maneuver=Maneuver(...)): the measurements do not carry it")
     flown = maneuver if isinstance(maneuver, Maneuver) else Maneuver.from_dict(maneuver or attrs["maneuver"])
@@ -361,7 +330,14 @@ def identify_maneuver(
         "equation-error": EE_MEASURED + (EE_KINEMATICS if kinematics else ()),
     }
     channels = tuple(dict.fromkeys(c for m in needed if method in (m, "auto") for c in needed[m]))
-    _checked_measurements(measurements, flown, channels)
+    checked_measurements(measurements, flown, channels)
+    calibration = None
+    if baseline is not None:
+        from .calibration import AirDataCalibration, calibrate  # it builds on this module
+
+        calibration = baseline if isinstance(baseline, AirDataCalibration) else calibrate(baseline, **options)
+        measurements = calibration.corrected(measurements)
+        request = request if condition is not None else calibration.corrected_condition(request)
 
     prov = provenance(
         {
@@ -372,6 +348,7 @@ def identify_maneuver(
             "start": list(first),
             "threshold": threshold,
             "evaluation_rate_hz": evaluation_rate_hz,
+            "calibration": None if calibration is None else calibration.as_dict(),
             "condition": asdict(request),
             "maneuver": flown.as_dict(),
             "measurements": {
@@ -384,12 +361,17 @@ def identify_maneuver(
     )
     if method in ("equation-error", "auto"):
         ee = EquationError(measurements, request, pitch_gust, kinematics, evaluation_rate_hz)
-        ee_solution = ee.solve(first, ee.considered(bias_rms(attrs)))
+        consider = ee.considered_shifts(calibration.shifts()) if calibration else ee.considered(bias_rms(attrs))
+        ee_solution = ee.solve(first, consider)
         if method == "equation-error":
             return _result(ee_solution, method, EQUATION_ERROR_CHANNELS, threshold, ee_solution.message, prov)
         first = ee_solution.theta
     oe = OutputError(measurements, request, flown.start_time_sec)
-    oe_solution = solver.solve(oe.predict, oe.measured, first)
+    # The airspeed bias moves the condition the output error trims at: considered.
+    airspeed_sigma = (
+        calibration.sigma("calibrated_airspeed_kts") if calibration else bias_rms(attrs).get("calibrated_airspeed_kts")
+    )
+    oe_solution = solver.solve(oe.predict, oe.measured, first, consider=oe.considered(airspeed_sigma or 0.0))
     if method == "output-error":
         return _result(oe_solution, method, OUTPUT_ERROR_CHANNELS, threshold, oe_solution.message, prov)
     ee_result = _result(ee_solution, "equation-error", EQUATION_ERROR_CHANNELS, threshold, ee_solution.message, prov)

@@ -10,6 +10,8 @@ accumulates in its response and dominates the residuals (docs/identify-method.md
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pandas as pd
 
@@ -117,3 +119,25 @@ class OutputError:
         if not np.array_equal(at[rows], self.steps):
             raise ValueError("the flight's samples do not include every measured time")
         return flown[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)[rows]
+
+    def considered(self, airspeed_sigma: float) -> list:
+        """The prediction with the condition's airspeed off by ``airspeed_sigma`` (kt): the
+        output error's ``consider`` (a calibration bias moves the trim it flies from; the
+        measured channels' own constant offsets are the solver's biases).
+
+        Parameters
+        ----------
+        airspeed_sigma : float
+            One standard deviation of the airspeed bias, kt (0: nothing considered).
+
+        Returns
+        -------
+        list of callable
+            Empty, or one ``prediction(theta)`` flown from the shifted condition.
+        """
+        if not airspeed_sigma:
+            return []
+        shifted = OutputError.__new__(OutputError)
+        shifted.__dict__.update(self.__dict__)
+        shifted.condition = replace(self.condition, airspeed_kts=self.condition.airspeed_kts - airspeed_sigma)
+        return [shifted.predict]

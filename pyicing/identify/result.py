@@ -361,3 +361,75 @@ def flown_condition(condition: TrimRequest | None, record: Mapping, what: str = 
     if "condition" not in record:
         raise ValueError(f"give the {what} (condition=TrimRequest(...)): the record does not carry it")
     return TrimRequest.from_fields(record["condition"])
+
+
+def of_solution(
+    solution, method: str, channels, threshold: float, message: str, prov: dict, alternatives=()
+) -> IdentificationResult:
+    """The result of a maneuver estimator's solution (:class:`pyicing.identify.solver.Solution`).
+
+    Parameters
+    ----------
+    solution : pyicing.identify.solver.Solution
+        The estimate and its covariances and residual statistics.
+    method : str
+        The method reported.
+    channels : sequence of str
+        The channels compared, in the solution's order.
+    threshold : float
+        The location's threshold.
+    message : str
+        What the estimator says.
+    prov : dict
+        The call's provenance.
+    alternatives : sequence of dict, optional
+        Other estimates computed on the way.
+
+    Returns
+    -------
+    IdentificationResult
+        With the one identifiability rule applied (:func:`identifiable`).
+    """
+    (vw, cwt), (_, vt) = solution.covariance
+    (vww, _), (_, vtw) = solution.covariance_white
+    wing = SurfaceEstimate.of(solution.theta[0], vw, vww, threshold)
+    tail = SurfaceEstimate.of(solution.theta[1], vt, vtw, threshold)
+    # The one rule (result.identifiable): a surface whose sigma is above MAX_IDENTIFIABLE_SIGMA
+    # is not identifiable, its number (often a bound the fit ran to) no estimate.
+    blind = [f"{name} (sigma {s.sigma:.3g})" for name, s in (("wing", wing), ("tail", tail)) if not s.identifiable]
+    if blind:
+        message = (
+            f"not identifiable: {' and '.join(blind)}: above {MAX_IDENTIFIABLE_SIGMA:g}, the record does not "
+            f"inform it (too little excitation or too much noise); {message}"
+        )
+    denominator = math.sqrt(max(vw, 0.0) * max(vt, 0.0))
+    correlation = cwt / denominator if math.isfinite(denominator) and denominator > 0 else 0.0
+    certain = not blind and all(
+        (s.severity - Z_95 * s.sigma >= threshold) or (s.severity + Z_95 * s.sigma < threshold) for s in (wing, tail)
+    )
+    fits = tuple(
+        ChannelFit(name, r, lag, b)
+        for name, r, lag, b in zip(
+            channels,
+            solution.residual_rms,
+            solution.residual_lag1,
+            solution.biases,
+            strict=True,
+        )
+    )
+    return IdentificationResult(
+        wing=wing,
+        tail=tail,
+        correlation=float(correlation),
+        location=locate(wing.severity, tail.severity, threshold, wing.identifiable, tail.identifiable),
+        location_certain=certain,
+        threshold=threshold,
+        method=method,
+        channels=fits,
+        iterations=solution.iterations,
+        evaluations=solution.evaluations,
+        converged=solution.converged,
+        message=message,
+        alternatives=alternatives,
+        provenance=prov,
+    )

@@ -191,6 +191,23 @@ class SensorSuite:
         out.attrs["sensors"] = self.as_dict()
         return out
 
+    def bias_draws(self, seed: int | np.random.SeedSequence) -> dict[str, float]:
+        """The calibration biases :meth:`measure` draws for ``seed`` (each channel's first number).
+
+        Parameters
+        ----------
+        seed : int or numpy.random.SeedSequence
+            The seed of the noise and biases (a SeedSequence not yet spawned from: spawning is
+            stateful).
+
+        Returns
+        -------
+        dict of str to float
+            The bias per channel, in its unit (0 where the bias RMS is 0).
+        """
+        drawn = SensorStream(self, self._generators(seed))._bias
+        return dict(zip((s.channel for s in self.sensors), drawn, strict=True))
+
     def stream(self, seed: int | np.random.SeedSequence) -> SensorStream:
         """A measurer fed sample by sample during a run (:meth:`SensorStream.sample`); it
         gives what :meth:`measure` gives for the same run and seed.
