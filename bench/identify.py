@@ -3,7 +3,7 @@
     python bench/identify.py [--cases 200] [--turbulence light moderate] [--workers 2]
                              [--sensor-grade research] [--maneuver 3-2-1-1] [--amplitude-deg -3]
                              [--method auto] [--evaluation-rate-hz HZ] [--unbiased]
-                             [--off-model] [--spread 1]
+                             [--off-model] [--spread 1] [--exact-condition] [--baseline]
                              [--out out/bench-identify] [--fresh]
 
 For each turbulence level, ``--cases`` true ice distributions (wing, tail each uniform on
@@ -13,11 +13,17 @@ recorded, 15,000 ft, 125 KCAS) and identified with ``identify_maneuver`` (method
 Prints per level: the severity error RMS per surface (target <= 0.10 in light turbulence),
 the share of cases whose location (clean / wing only / tail only / both, threshold 0.2) is
 right (target >= 95 %), the share of errors within 2 sigma per surface, the method ``auto``
-kept, and the time per case. ``--off-model`` flies, per case, a truth airplane drawn from
-the case's seed (pyicing.identify.truth_model, ``--spread`` times the stated spreads) and
-adds the rows with the model's uncertainty considered (pyicing.identify.model_error): the
-``*_inflated`` sigmas and the location they give. The issue's figures (docs/identify-study.md) are those of
-the default, the 3-2-1-1.
+kept, and the time per case. The issue's figures (docs/identify-study.md) are those of
+the default, the 3-2-1-1. The estimator is given the condition as the crew knows it (the
+altitude and airspeed measured before the input, the load sheet's weight and CG);
+``--exact-condition`` hands it the simulator's exact trim condition instead, the
+optimistic comparison of issue 22's finding 6. ``--baseline`` also flies the clean
+calibration segment (the same maneuver, clean, the same sensors and bias draws) and
+identifies the ice against its air-data biases (pyicing.identify.calibration).
+``--off-model`` flies, per case, a truth airplane drawn from the case's seed
+(pyicing.identify.truth_model, ``--spread`` times the stated spreads) and adds the rows with
+the model's uncertainty considered (pyicing.identify.model_error): the ``*_inflated``
+sigmas and the location they give.
 
 Cases run on the generic resumable study runner (pyicing.studies.runner: a local
 process pool, one file per case under ``--out``): an interrupted run resumes, a larger
@@ -103,12 +109,15 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         else parameters["sensor_grade"],
         seed=point.seed,
         truth_model=TruthModel.draw(point.seed, parameters["spread"]) if parameters.get("off_model") else None,
+        baseline=bool(parameters.get("baseline")),
     )
     estimating = time.process_time()  # the estimator alone, on its one core
     result = identify_maneuver(
         experiment.measurements,
+        condition=experiment.condition if parameters.get("exact_condition") else None,
         method=parameters["method"],
         evaluation_rate_hz=parameters.get("evaluation_rate_hz"),
+        baseline=experiment.baseline,
     )
     estimator_sec = time.process_time() - estimating
     inflated = [result.wing.sigma, result.tail.sigma]
@@ -205,6 +214,16 @@ def main(argv: list[str] | None = None) -> int:
         "--unbiased", action="store_true", help="the grade's sensors without calibration biases (a perfect calibration)"
     )
     parser.add_argument(
+        "--exact-condition",
+        action="store_true",
+        help="hand the estimator the simulator's exact trim condition, not the measured one (finding 6's comparison)",
+    )
+    parser.add_argument(
+        "--baseline",
+        action="store_true",
+        help="fly the clean calibration segment and identify against its air-data biases",
+    )
+    parser.add_argument(
         "--evaluation-rate-hz", type=float, help="the equation error's evaluation rate (default every gyro sample)"
     )
     parser.add_argument("--maneuver", choices=tuple(SHAPES), default=Maneuver().shape, help="input shape")
@@ -229,6 +248,8 @@ def main(argv: list[str] | None = None) -> int:
         "unbiased": args.unbiased,
         "off_model": args.off_model,
         "spread": args.spread,
+        "exact_condition": args.exact_condition,
+        "baseline": args.baseline,
     }
     points = cases(args.cases, args.turbulence, args.seed)
     started = time.perf_counter()

@@ -1,14 +1,16 @@
 """A simulated identification flight: the iced airplane trimmed, the maneuver flown in
 turbulence, the sensors read. What ``pyicing identify --true-...`` and the benchmark fly.
 
-The truth (the severities set, the true signals, the turbulence) stays in
-:class:`Experiment`; the measurements carry only what a crew would have: the flight
-condition they trimmed at, the maneuver they flew, the sensors' description.
+The truth (the severities set, the true signals, the turbulence, the exact condition
+trimmed at, the runs' provenance and seeds) stays in :class:`Experiment`; the measurements
+carry only what a crew would have (:func:`crew_attrs`): the flight condition as they know
+it (altitude and airspeed as measured before the input, weight and CG from the load
+sheet), the maneuver they flew, the sensors' description.
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -18,9 +20,10 @@ from ..flight.icing import Icing
 from ..flight.trim import TrimRequest, TrimResult, trim
 from ..jsbsim.model import C208B
 from ..paper import conditions
+from .installation import Installation
 from .maneuver import Maneuver
 from .sensors import SensorSuite, grade
-from .truth_model import TruthModel, fly_and_measure
+from .truth_model import TruthModel, fly_and_measure, fly_and_sense
 from .turbulence import MAX_SEED, Turbulence
 
 # Table 3's altitude and loading (the paper's icing cases) in level flight at 125 KCAS
@@ -89,7 +92,19 @@ class Experiment(SimulatedFlight):
     ----------
     measurements, truth, icing, turbulence, sensors, seed, truth_model
         As :class:`SimulatedFlight`.
+    condition : TrimRequest, optional
+        The exact condition trimmed at (the truth's; the measurements carry the crew's,
+        :func:`crew_condition`).
+    baseline : pandas.DataFrame, optional
+        The clean calibration segment's measurements (``simulate_experiment(baseline=True)``):
+        the same maneuver and condition flown clean, the same sensors and bias draws.
+    baseline_truth : pandas.DataFrame, optional
+        That segment's true signals.
     """
+
+    condition: TrimRequest = IDENTIFICATION_CONDITION
+    baseline: pd.DataFrame | None = None
+    baseline_truth: pd.DataFrame | None = None
 
     def truth_dict(self) -> dict:
         """What was flown, for a result row.
@@ -214,6 +229,7 @@ def simulate_experiment(
     condition: TrimRequest = IDENTIFICATION_CONDITION,
     noise: bool = True,
     truth_model: TruthModel | None = None,
+    baseline: bool = False,
 ) -> Experiment:
     """Trim the airplane with the ice given, fly ``maneuver`` in ``turbulence``, measure it.
 
@@ -230,17 +246,24 @@ def simulate_experiment(
     seed : int
         Seeds the sensors' noise and biases and the turbulence (independent streams).
     condition : TrimRequest
-        Where the airplane is trimmed (default :data:`IDENTIFICATION_CONDITION`).
+        Where the airplane is trimmed (default :data:`IDENTIFICATION_CONDITION`): kept in the
+        :class:`Experiment`; the measurements' ``attrs`` carry the crew's (:func:`crew_attrs`).
     noise : bool
         False: the sensors' rates without noise or bias (a noise-free experiment).
     truth_model : TruthModel, optional
         Fly an airplane that is not the estimator's (:mod:`pyicing.identify.truth_model`);
         default None: the estimator's model, exactly.
+    baseline : bool
+        True: also fly the calibration segment (:attr:`Experiment.baseline`): the same maneuver
+        at the same condition with the airplane clean, in the same turbulence level (another
+        realization), measured by the same sensors with the same bias draws (other noise).
 
     Returns
     -------
     Experiment
     """
+    if not isinstance(baseline, bool):
+        raise ValueError(f"baseline must be True or False, got {baseline!r}")
     # Everything is checked before any work.
     icing = Icing(wing=wing_severity, tail=tail_severity)
     flown = Maneuver() if maneuver is None else maneuver
@@ -249,10 +272,97 @@ def simulate_experiment(
     setup = setup_flight(icing, sensor_grade, turbulence, seed, condition, noise, truth_model)
     suite, air = setup.suite, setup.air
     truth, measurements = fly_and_measure(setup, flown.elevator_table(), flown.record_sec, icing, truth_model)
-    measurements.attrs = {
-        "condition": asdict(condition),
-        "maneuver": flown.as_dict(),
+    installed = None if truth_model is None else truth_model.installation()
+    measurements.attrs = crew_attrs(measurements, flown, suite, condition, installed)
+    segment = {}
+    if baseline:
+        # Seeds 2 and 3 of the experiment's sequence (0 and 1 are the record's, unchanged).
+        noise_seed, atmosphere = np.random.SeedSequence(whole("seed", seed)).spawn(4)[2:]
+        clean = setup_flight(Icing(), suite, turbulence, seed, condition, True, truth_model)
+        calm = Turbulence(turbulence, int(atmosphere.generate_state(1)[0]) % MAX_SEED)
+        # The same airplane (its truth model too), clean, in another realization of the air.
+        segment["baseline_truth"], sensed = fly_and_sense(
+            replace(clean, air=calm), flown.elevator_table(), flown.record_sec, Icing(), truth_model
+        )
+        # The same sensors' other noise (the unbiased suite's stream) and the record's bias draws.
+        segment["baseline"] = suite.unbiased().measure(sensed, noise_seed)
+        for channel, bias in suite.bias_draws(seeds(seed)[0]).items():
+            segment["baseline"][channel] += bias
+        segment["baseline"].attrs = crew_attrs(segment["baseline"], flown, suite, condition, installed)
+    return Experiment(measurements, truth, icing, air, suite, int(seed), truth_model, condition=condition, **segment)
+
+
+def crew_condition(measurements: pd.DataFrame, maneuver: Maneuver, load_sheet: TrimRequest) -> TrimRequest:
+    """The flight condition as the crew knows it: the altitude and calibrated airspeed as
+    measured, averaged over the record's steady part before the input; the weight and CG
+    from the load sheet; the flight path flown (``load_sheet``'s target, level by default).
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measurements (``altitude_ft`` and ``calibrated_airspeed_kts``, NaN between samples).
+    maneuver : Maneuver
+        The maneuver flown: the samples before its ``start_time_sec`` are averaged.
+    load_sheet : TrimRequest
+        The weight, CG and flight-path target the crew has; its altitude and airspeed are not read.
+
+    Returns
+    -------
+    TrimRequest
+        The condition, its airspeed calibrated.
+
+    Raises
+    ------
+    ValueError
+        No finite altitude or airspeed sample before the input.
+    """
+    before = measurements.index.to_numpy(dtype=float) < maneuver.start_time_sec - 1e-9
+    means = {}
+    for channel in ("altitude_ft", "calibrated_airspeed_kts"):
+        values = measurements[channel].to_numpy(dtype=float)[before]
+        if not np.isfinite(values).any():
+            raise ValueError(f"no {channel} sample before the input at {maneuver.start_time_sec:g} s")
+        means[channel] = float(np.nanmean(values))
+    return replace(
+        load_sheet,
+        altitude_ft=means["altitude_ft"],
+        airspeed_kts=means["calibrated_airspeed_kts"],
+        airspeed_type="calibrated",
+    )
+
+
+def crew_attrs(
+    measurements: pd.DataFrame,
+    maneuver: Maneuver,
+    suite: SensorSuite,
+    load_sheet: TrimRequest,
+    installation: Installation | None = None,
+) -> dict:
+    """What a record's ``attrs`` may carry to an estimator: what a crew has, nothing of the
+    truth run's provenance or seeds.
+
+    Parameters
+    ----------
+    measurements : pandas.DataFrame
+        The measurements (:func:`crew_condition` reads them).
+    maneuver : Maneuver
+        The maneuver flown.
+    suite : SensorSuite
+        The sensors' description (their grade's noise and bias RMS, not the draws).
+    load_sheet : TrimRequest
+        The weight and CG (and flight-path target) of the load sheet.
+    installation : Installation, optional
+        Where the sensors sit, if off the CG (installation data; default: at the CG).
+
+    Returns
+    -------
+    dict
+        ``condition`` (:func:`crew_condition`, as a dict), ``maneuver``, ``sensors`` and,
+        for sensors off the CG, ``installation``.
+    """
+    return {
+        "condition": asdict(crew_condition(measurements, maneuver, load_sheet)),
+        "maneuver": maneuver.as_dict(),
         "sensors": suite.as_dict(),
-        "provenance": truth.attrs["provenance"]["parameters"].get("run"),
+        **({} if installation is None or installation.at_cg else {"installation": installation.as_dict()}),
     }
-    return Experiment(measurements, truth, icing, air, suite, int(seed), truth_model)

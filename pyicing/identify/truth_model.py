@@ -39,7 +39,7 @@ from ..jsbsim.model import MAX_WEIGHT_LBS
 from ..jsbsim.properties import MODEL_UNCERTAINTY_DERIVATIVES
 from ..paper.numbers import paper
 from .flight import SENSED_COLUMNS, SIM_RATE_HZ, fly
-from .installation import MOVED, RATES, increments
+from .installation import MOVED, RATES, Installation, increments
 
 LONGITUDINAL = ("CLalpha", "Cmalpha", "Cmq", "Cmde", "CD0")
 LATERAL = tuple(k for k in MODEL_UNCERTAINTY_DERIVATIVES if k not in LONGITUDINAL)
@@ -204,6 +204,16 @@ class TruthModel:
             cg_fraction=condition.cg_fraction + self.cg_offset,
         )
 
+    def installation(self) -> Installation:
+        """Where this airplane's sensors sit: installation data, which a crew has.
+
+        Returns
+        -------
+        Installation
+            The boom's and the accelerometers' positions.
+        """
+        return Installation(self.vane_position_ft, self.accelerometer_position_ft)
+
     def sensed(self, truth: pd.DataFrame) -> pd.DataFrame:
         """What the sensors see of a flight: :func:`at_sensors` then :func:`delayed`.
 
@@ -342,11 +352,10 @@ def thinned(truth: pd.DataFrame, rate_hz: float) -> pd.DataFrame:
     return out
 
 
-def fly_and_measure(setup, elevator, duration_sec: float, icing: Icing, truth_model) -> tuple:
-    """Fly ``setup``'s trim with ``elevator`` and measure it: with a truth model, its
-    properties flown, the flight recorded at 120 Hz, moved to the sensors and delayed
-    (:meth:`~pyicing.identify.truth_model.TruthModel.sensed`) before they measure it, and the
-    truth kept at the sensors' rate.
+def fly_and_sense(setup, elevator, duration_sec: float, icing: Icing, truth_model) -> tuple:
+    """Fly ``setup``'s trim with ``elevator``: the truth at the sensors' rate, and what the
+    sensors see of it (with a truth model, its properties flown, the flight recorded at 120 Hz,
+    moved to the sensors and delayed, :meth:`TruthModel.sensed`; without one, the truth).
 
     Parameters
     ----------
@@ -359,20 +368,47 @@ def fly_and_measure(setup, elevator, duration_sec: float, icing: Icing, truth_mo
     icing : pyicing.flight.icing.Icing
         The ice flown.
     truth_model : TruthModel or None
-        The truth model, or None (the flight and its measurements as before, bit for bit).
+        The truth model, or None (the flight as before, bit for bit).
 
     Returns
     -------
     truth : pandas.DataFrame
-        The flight's true signals (:func:`pyicing.identify.flight.fly`).
-    measurements : pandas.DataFrame
-        What the sensors read, without attrs.
+        The flight's true signals (:func:`pyicing.identify.flight.fly`) at the sensors' rate.
+    sensed : pandas.DataFrame
+        What the sensors see, for :meth:`pyicing.identify.sensors.SensorSuite.measure`.
     """
     suite, air = setup.suite, setup.air
     written = {**air.properties(), **({} if truth_model is None else truth_model.properties())}
     rate = recording_rate_hz(truth_model, suite.max_rate_hz)
     truth = fly(setup.start, elevator, duration_sec, icing, rate_hz=rate, properties=written or None)
     if truth_model is None:
-        return truth, suite.measure(truth, setup.sensor_seed)
-    measurements = suite.measure(truth_model.sensed(truth), setup.sensor_seed)
-    return thinned(truth, suite.max_rate_hz), measurements
+        return truth, truth
+    return thinned(truth, suite.max_rate_hz), truth_model.sensed(truth)
+
+
+def fly_and_measure(setup, elevator, duration_sec: float, icing: Icing, truth_model) -> tuple:
+    """Fly ``setup``'s trim with ``elevator`` (:func:`fly_and_sense`) and measure it with its
+    sensors and their seed.
+
+    Parameters
+    ----------
+    setup : pyicing.identify.experiment.FlightSetup
+        The trim, sensors and turbulence.
+    elevator : pyicing.flight.inputs.ElevatorTable or None
+        The elevator flown (added to the trim's).
+    duration_sec : float
+        Seconds flown.
+    icing : pyicing.flight.icing.Icing
+        The ice flown.
+    truth_model : TruthModel or None
+        The truth model, or None.
+
+    Returns
+    -------
+    truth : pandas.DataFrame
+        The flight's true signals at the sensors' rate.
+    measurements : pandas.DataFrame
+        What the sensors read, without attrs.
+    """
+    truth, sensed = fly_and_sense(setup, elevator, duration_sec, icing, truth_model)
+    return truth, setup.suite.measure(sensed, setup.sensor_seed)
