@@ -18,7 +18,9 @@ from lxml import etree
 from pyicing.flight.trim import trim
 from pyicing.identify import identify_maneuver, simulate_experiment
 from pyicing.identify.experiment import IDENTIFICATION_CONDITION, seeds
+from pyicing.identify.installation import Installation, to_cg
 from pyicing.identify.model_error import ModelUncertainty, contributions
+from pyicing.identify.result import flown_condition
 from pyicing.identify.truth_model import SPREADS, TruthModel, truth_seed
 from pyicing.jsbsim.model import C208B, MAX_WEIGHT_LBS
 from pyicing.jsbsim.properties import BY_NAME, MODEL_UNCERTAINTY_DERIVATIVES
@@ -164,10 +166,11 @@ def test_the_model_uncertainty_is_added_to_the_reported_sigma():
     uncertainty = ModelUncertainty.stated()
     inflated = identify_maneuver(flown.measurements, method="equation-error", model_uncertainty=uncertainty)
     assert inflated.severities == plain.severities
-    added = sum(
-        np.outer(v, v)
-        for v in contributions(flown.measurements, plain.severities, uncertainty, IDENTIFICATION_CONDITION).values()
-    )
+    # At what the estimator evaluates: the record moved to the CG, the condition the crew knows.
+    attrs = flown.measurements.attrs
+    at_cg = to_cg(flown.measurements, Installation.from_attrs(attrs))
+    request = flown_condition(None, attrs)
+    added = sum(np.outer(v, v) for v in contributions(at_cg, plain.severities, uncertainty, request).values())
     assert inflated.wing.sigma**2 == pytest.approx(plain.wing.sigma**2 + added[0, 0], rel=1e-9)
     assert inflated.tail.sigma**2 == pytest.approx(plain.tail.sigma**2 + added[1, 1], rel=1e-9)
     assert inflated.wing.sigma_white == plain.wing.sigma_white
