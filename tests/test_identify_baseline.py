@@ -37,6 +37,22 @@ def test_the_measurements_carry_only_what_a_crew_has(light):
     assert f'"seed": {light.turbulence.seed}' not in text and light.turbulence.seed != 0
 
 
+def test_an_encounter_carries_only_what_a_crew_has_too():
+    # The recursive estimator's record (finding 6 holds for it as for the maneuver's).
+    from pyicing.identify.encounter import CREW_CONDITION_SEC, simulate_encounter
+
+    flight = simulate_encounter(6.0, turbulence="light", seed=4)
+    attrs = flight.measurements.attrs
+    assert set(attrs) == {"condition", "sensors"}
+    text = json.dumps(attrs)
+    assert RANDOM_SEED not in text and "provenance" not in text
+    m = flight.measurements
+    first = m.index.to_numpy() < CREW_CONDITION_SEC
+    assert attrs["condition"]["airspeed_kts"] == pytest.approx(
+        np.nanmean(m["calibrated_airspeed_kts"][first]), abs=1e-9
+    )
+
+
 def test_the_condition_is_the_measured_one_not_the_truth(light):
     m = light.measurements
     condition = m.attrs["condition"]
@@ -57,7 +73,7 @@ def test_an_estimate_is_unchanged_when_the_truth_is_scrubbed(light):
     # The attrs rebuilt from the crew's own knowledge alone: the same result, provenance included.
     scrubbed = light.measurements.copy()
     scrubbed.attrs = {
-        "condition": asdict(crew_condition(scrubbed, Maneuver(), IDENTIFICATION_CONDITION)),
+        "condition": asdict(crew_condition(scrubbed, Maneuver().start_time_sec, IDENTIFICATION_CONDITION)),
         "maneuver": Maneuver().as_dict(),
         "sensors": light.sensors.as_dict(),
     }

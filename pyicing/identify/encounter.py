@@ -11,10 +11,13 @@ from ..core.checks import finite
 from ..flight.icing import Icing, Ramp
 from ..flight.inputs import ElevatorTable
 from ..flight.trim import TrimRequest
-from .experiment import IDENTIFICATION_CONDITION, SimulatedFlight, setup_flight
+from .experiment import IDENTIFICATION_CONDITION, SimulatedFlight, crew_condition, setup_flight
 from .sensors import SensorSuite
 from .truth_model import TruthModel, fly_and_measure
 
+# The crew's condition is the measured one averaged over the first 2 s: trimmed and level,
+# before any ramp's onset (the default's is at 30 s).
+CREW_CONDITION_SEC = 2.0
 DEFAULT_RAMP = Ramp(onset_time_sec=30.0, transient_time_sec=60.0)  # the model's encounter: full ice over 60 s
 
 
@@ -84,9 +87,11 @@ def simulate_encounter(
     setup = setup_flight(ice, sensor_grade, turbulence, seed, condition, noise, truth_model)
     suite, air = setup.suite, setup.air
     truth, measurements = fly_and_measure(setup, elevator, duration, ice, truth_model)
+    # What a crew has (issue 22, finding 6): the condition as measured in the first seconds,
+    # the load sheet, the sensors' description and installation; nothing of the truth run.
     measurements.attrs = {
-        "condition": asdict(condition),
+        "condition": asdict(crew_condition(measurements, CREW_CONDITION_SEC, condition)),
         "sensors": suite.as_dict(),
-        "provenance": truth.attrs["provenance"]["parameters"].get("run"),
+        **({} if truth_model is None else {"installation": truth_model.installation().as_dict()}),
     }
     return Encounter(measurements, truth, ice, air, suite, int(seed), truth_model)

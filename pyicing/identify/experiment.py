@@ -292,7 +292,7 @@ def simulate_experiment(
     return Experiment(measurements, truth, icing, air, suite, int(seed), truth_model, condition=condition, **segment)
 
 
-def crew_condition(measurements: pd.DataFrame, maneuver: Maneuver, load_sheet: TrimRequest) -> TrimRequest:
+def crew_condition(measurements: pd.DataFrame, before_sec: float, load_sheet: TrimRequest) -> TrimRequest:
     """The flight condition as the crew knows it: the altitude and calibrated airspeed as
     measured, averaged over the record's steady part before the input; the weight and CG
     from the load sheet; the flight path flown (``load_sheet``'s target, level by default).
@@ -301,8 +301,8 @@ def crew_condition(measurements: pd.DataFrame, maneuver: Maneuver, load_sheet: T
     ----------
     measurements : pandas.DataFrame
         The measurements (``altitude_ft`` and ``calibrated_airspeed_kts``, NaN between samples).
-    maneuver : Maneuver
-        The maneuver flown: the samples before its ``start_time_sec`` are averaged.
+    before_sec : float
+        The samples before this time are averaged (a maneuver's start, s).
     load_sheet : TrimRequest
         The weight, CG and flight-path target the crew has; its altitude and airspeed are not read.
 
@@ -316,12 +316,12 @@ def crew_condition(measurements: pd.DataFrame, maneuver: Maneuver, load_sheet: T
     ValueError
         No finite altitude or airspeed sample before the input.
     """
-    before = measurements.index.to_numpy(dtype=float) < maneuver.start_time_sec - 1e-9
+    before = measurements.index.to_numpy(dtype=float) < before_sec - 1e-9
     means = {}
     for channel in ("altitude_ft", "calibrated_airspeed_kts"):
         values = measurements[channel].to_numpy(dtype=float)[before]
         if not np.isfinite(values).any():
-            raise ValueError(f"no {channel} sample before the input at {maneuver.start_time_sec:g} s")
+            raise ValueError(f"no {channel} sample before the input at {before_sec:g} s")
         means[channel] = float(np.nanmean(values))
     return replace(
         load_sheet,
@@ -361,7 +361,7 @@ def crew_attrs(
         for sensors off the CG, ``installation``.
     """
     return {
-        "condition": asdict(crew_condition(measurements, maneuver, load_sheet)),
+        "condition": asdict(crew_condition(measurements, maneuver.start_time_sec, load_sheet)),
         "maneuver": maneuver.as_dict(),
         "sensors": suite.as_dict(),
         **({} if installation is None or installation.at_cg else {"installation": installation.as_dict()}),
