@@ -9,7 +9,7 @@ Otter icing research aircraft (boom vanes, a rate-gyro and accelerometer package
 calibrated air-data system, control-position transducers, 40 Hz); ``production`` is the
 AHRS and air-data computer of a light turboprop's integrated avionics, with an
 angle-of-attack probe added (the 208B has none), at its units' output rates. Every number
-is an engineering estimate, stated with its reasoning in docs/identify.md ("Sensor
+is an engineering estimate, stated with its reasoning in docs/identify-method.md ("Sensor
 grades"); none is a data sheet's.
 
 Measured value = true value at the sample time + bias + noise. The numbers are drawn from
@@ -299,7 +299,7 @@ def _suite(name: str, description: str, rows: list[tuple[str, float, float, floa
     return SensorSuite(name, tuple(Sensor(*row) for row in rows), description)
 
 
-# (channel, noise RMS, bias RMS, rate Hz, what): engineering estimates, reasoned in docs/identify.md.
+# (channel, noise RMS, bias RMS, rate Hz, what): engineering estimates, reasoned in docs/identify-method.md.
 RESEARCH = _suite(
     "research",
     "flight-test instrumentation of an icing research airplane (NASA Glenn Twin Otter kind), 40 Hz",

@@ -18,7 +18,7 @@ At 15,000 ft, light turbulence is sigma_u = sigma_w = 4.6 ft/s (the table of FGW
 MIL-F-8785C Fig. 7), with scale length L = 1750 ft; Milspec also generates the pitch
 gust q_g (the gradient of the vertical gust along the span and length of the airplane,
 MIL-F-8785C), about 0.02 rad/s RMS at 157 kn true: the largest disturbance an
-identification maneuver meets (docs/identify.md).
+identification maneuver meets (docs/identify-method.md).
 
 FGWinds rotates the rotary (and horizontal) gusts by the steady wind's direction
 ``psiw``, recomputed whenever the north wind is not exactly zero; in still air the initial
