@@ -167,7 +167,6 @@ class Filter:
             sub = np.ix_(free, free)
             kept = np.zeros(2)
             kept[free] = np.linalg.solve(info[sub] + prior[sub], grad[free])
-            self.p[sub] = np.linalg.inv(info[sub] + prior[sub])
             delta = kept
         else:
             delta = np.zeros(2)
@@ -180,8 +179,50 @@ class Filter:
         self.msq = (e * e).mean(axis=0)
         self.lag = (e[1:] * e[:-1]).mean(axis=0)
         self.previous = e[-1]
-        # The biases as well known as a mean of the burn-in's (correlated) samples.
-        self.p[2:, 2:] = np.diag(self.noise() / n)
+        self.p = self.joint_covariance(sens, self.noise(), free)
+
+    def joint_covariance(self, sens: np.ndarray, r: np.ndarray, free: list[int]) -> np.ndarray:
+        """The covariance of the five states after the burn-in: the posterior of the batch
+        fit with the biases free (measurement ``J_k theta + b``), the severities' prior
+        ``tuning.prior_sigma``; a severity the burn-in did not inform (not in ``free``) keeps
+        its prior variance, held.
+
+        The biases were fitted as the residuals' mean, so they carry the severities' error:
+        ``b - b_true = -mean(J) (theta - theta_true)`` plus the noise's mean. Without excitation
+        a constant ice offset and constant biases are not separable; this cross-covariance
+        says so, and later level information (the mean of the innovations) can then not
+        shrink a severity's sigma: only the sensitivities' variation can.
+
+        Parameters
+        ----------
+        sens : numpy.ndarray
+            (n, 3, 2): the burn-in's sensitivities, per update, channel and severity.
+        r : numpy.ndarray
+            (3,): each channel's R (already inflated for the residuals' correlation).
+        free : list of int
+            The severities the burn-in informed (:func:`informed`).
+
+        Returns
+        -------
+        numpy.ndarray
+            (5, 5): the covariance of (wing, tail, bias per channel).
+        """
+        n = len(sens)
+        mean = sens.mean(axis=0)  # (3, 2)
+        j = sens - mean
+        p_theta = np.diag(np.full(2, self.t.prior_sigma**2))
+        if free:
+            sub = np.ix_(free, free)
+            info = np.einsum("nki,nkj->ij", j, j / r[None, :, None])
+            p_theta[sub] = np.linalg.inv(info[sub] + np.eye(len(free)) / self.t.prior_sigma**2)
+        p = np.zeros((5, 5))
+        p[:2, :2] = p_theta
+        p[2:, :2] = -mean @ p_theta
+        p[:2, 2:] = p[2:, :2].T
+        # The biases as well known as a mean of the burn-in's (correlated) samples, plus the
+        # severities' error they absorbed.
+        p[2:, 2:] = np.diag(r / n) + mean @ p_theta @ mean.T
+        return p
 
     def step(self, z: np.ndarray, h: np.ndarray, sens: np.ndarray) -> np.ndarray:
         """One update with measurement ``z``, the model's ``h`` at the estimate and its

@@ -53,6 +53,7 @@ from .result import (
     IdentificationResult,
     SurfaceEstimate,
     flown_condition,
+    identifiable,
     locate,
 )
 from .tuning import Tuning
@@ -306,17 +307,20 @@ def _samples_between(tuning: Tuning, gyro_dt: float) -> tuple[int, int]:
 def _row(kf: Filter, available_sec: float, gust_sign: float) -> tuple:
     """The history's row after an update: its time (the newest sample used), then
     :data:`HISTORY_COLUMNS`."""
-    free, (iw, it) = informed(kf.info)
+    _, (iw, it) = informed(kf.info)
+    sw, st = math.sqrt(kf.p[0, 0]), math.sqrt(kf.p[1, 1])
+    # The flag is the reported sigma's (as the end result's and predict_stall's), never the
+    # information window's: the two could disagree (issue 22: 0.101 against a sigma of 0.02).
     return (
         available_sec,
         kf.x[0],
-        math.sqrt(kf.p[0, 0]),
+        sw,
         iw,
-        0 in free,
+        identifiable(sw),
         kf.x[1],
-        math.sqrt(kf.p[1, 1]),
+        st,
         it,
-        1 in free,
+        identifiable(st),
         gust_sign,
         *kf.x[2:],
     )
@@ -346,24 +350,26 @@ def _result(kf: Filter, threshold: float, evaluations: int, prov: dict) -> Ident
     vw, vt, cwt = float(kf.p[0, 0]), float(kf.p[1, 1]), float(kf.p[0, 1])
     # The filter has one covariance, already counted for the residuals' correlation: it is
     # reported as both the corrected and the plain one.
-    # The flags are the history's last (informed(), the one rule on the last window's
-    # information), so the result, the history and the stall display agree by construction.
-    free = informed(kf.info)[0]
-    wing = SurfaceEstimate.of(float(kf.x[0]), vw, vw, threshold, identified=0 in free)
-    tail = SurfaceEstimate.of(float(kf.x[1]), vt, vt, threshold, identified=1 in free)
+    # The flags are identifiable() of the sigma reported, as the history's rows, so the
+    # result, the history and the stall display agree by construction.
+    wing = SurfaceEstimate.of(float(kf.x[0]), vw, vw, threshold)
+    tail = SurfaceEstimate.of(float(kf.x[1]), vt, vt, threshold)
     correlation = cwt / math.sqrt(vw * vt) if vw > 0 and vt > 0 else 0.0
     certain = all(
         (s.severity - Z_95 * s.sigma >= threshold) or (s.severity + Z_95 * s.sigma < threshold) for s in (wing, tail)
     )
-    unidentified = [name for i, name in enumerate(("wing", "tail")) if i not in free]
-    window = f"the last {IDENTIFIABLE_WINDOW_SEC:g} s"
+    # Identifiable: the sigma reported beside the estimate at most MAX_IDENTIFIABLE_SIGMA,
+    # the rule of the history's flags and of predict_stall's.
+    unidentified = [s for s in (("wing", wing), ("tail", tail)) if not s[1].identifiable]
     if unidentified:
         message = (
-            f"not identifiable: {' and '.join(unidentified)}: the information of {window} gives a sigma above "
-            f"{MAX_IDENTIFIABLE_SIGMA:g} (too little excitation: the estimate is held, no measurement)"
+            f"not identifiable: {' and '.join(name for name, _ in unidentified)}: sigma "
+            f"{', '.join(f'{s.sigma:.3g}' for _, s in unidentified)} above {MAX_IDENTIFIABLE_SIGMA:g} (too little "
+            f"excitation to separate the ice from the biases; a surface the last {IDENTIFIABLE_WINDOW_SEC:g} s "
+            "do not inform is held)"
         )
     else:
-        message = f"identifiable: the information of {window} gives both sigmas at most {MAX_IDENTIFIABLE_SIGMA:g}"
+        message = f"identifiable: both sigmas at most {MAX_IDENTIFIABLE_SIGMA:g}"
     rho = np.clip(kf.lag / np.maximum(kf.msq, 1e-300), -1.0, 1.0)
     fits = tuple(
         ChannelFit(c, float(math.sqrt(m)), float(r), float(b))
