@@ -145,7 +145,6 @@ class Filter:
         sens : numpy.ndarray
             (n, 3, 2): the model's sensitivities there, per channel and severity.
         """
-        n = len(innovations)
         j = sens - sens.mean(axis=0)
         prior = np.eye(2) / self.t.prior_sigma**2
         delta = np.zeros(2)

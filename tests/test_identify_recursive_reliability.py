@@ -1,0 +1,77 @@
+"""Issue 22, the recursive estimator: never confident and wrong.
+
+A severity flagged identifiable is a number a display would show with its interval; it
+must not lie many sigma from the truth. Every truth is the simulation's: the severities
+flown (``flown.truth["wing_severity"]``, JSBSim's own ``icing/wing/severity``), never a
+number taken from an estimator's run. Each flight is 60 s (the burn-in is 20 s).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pyicing.flight.icing import Icing, Ramp
+from pyicing.identify import identify_recursive, simulate_encounter
+from pyicing.identify.kalman import MAX_IDENTIFIABLE_SIGMA
+from pyicing.identify.stall import predict_stall
+
+# A normal error exceeds 5 sigma with probability 6e-7: over a history of 200 correlated
+# rows, a row beyond it is the estimator's error, not bad luck.
+NEVER_SIGMA = 5.0
+# Within 3 sigma: 99.7 % of a normal's mass; the issue asks 99 % of the flagged rows.
+WITHIN_SIGMA, WITHIN_FRACTION = 3.0, 0.99
+
+
+def _z(flown, run, surface: str = "wing") -> tuple[np.ndarray, np.ndarray]:
+    """Each row's error in sigmas against the truth flown at the row's time, and its flag."""
+    h = run.history
+    truth = np.interp(h.index.to_numpy(), flown.truth.index.to_numpy(), flown.truth[f"{surface}_severity"].to_numpy())
+    z = np.abs(h[f"{surface}_severity"].to_numpy() - truth) / h[f"{surface}_sigma"].to_numpy()
+    return z, h[f"{surface}_identifiable"].to_numpy(dtype=bool)
+
+
+@pytest.mark.parametrize("noise", [True, False])
+def test_calm_air_with_ice_from_the_start_is_flagged_or_right(noise):
+    """Calm air, no excitation: a constant ice offset and constant biases are not separable.
+    Before the fix the burn-in put the ice (0.5) in the biases and the wing read 0.002 +/- 0.019,
+    flagged identifiable in 96 % of the history: a clean wing on the display."""
+    flown = simulate_encounter(60.0, icing=Icing(wing=0.5, tail=0.5), turbulence="none", seed=0, noise=noise)
+    run = identify_recursive(flown.measurements)
+    z, flagged = _z(flown, run)
+    assert np.all(z[flagged] <= NEVER_SIGMA)
+    if flagged.any():
+        assert np.mean(z[flagged] <= WITHIN_SIGMA) >= WITHIN_FRACTION
+    wing = run.result.wing
+    # Never confidently clean: flagged, or its interval reaches the truth flown.
+    assert wing.sigma > MAX_IDENTIFIABLE_SIGMA or abs(wing.severity - 0.5) <= WITHIN_SIGMA * wing.sigma
+
+
+def test_the_flag_is_the_reported_sigma():
+    """One rule for "identifiable": each history row's flag, the end result's and
+    predict_stall's are the sigma reported beside the estimate at most MAX_IDENTIFIABLE_SIGMA.
+    (Before, the rows' flag was the information window's sigma: on this flight 24 % of the
+    rows said "not identifiable" beside a sigma of 0.02-0.03.)"""
+    ramp = Ramp(onset_time_sec=50.0, transient_time_sec=60.0)
+    flown = simulate_encounter(60.0, icing=Icing(wing=1.0, tail=1.0, ramp=ramp), turbulence="light", seed=3)
+    run = identify_recursive(flown.measurements)
+    h = run.history
+    for surface in ("wing", "tail"):
+        expected = h[f"{surface}_sigma"].to_numpy() <= MAX_IDENTIFIABLE_SIGMA
+        np.testing.assert_array_equal(h[f"{surface}_identifiable"].to_numpy(dtype=bool), expected)
+    stall = predict_stall(run.result, with_stall_speed=False)
+    assert stall.wing_identifiable == bool(h["wing_identifiable"].iloc[-1])
+    assert stall.tail_identifiable == bool(h["tail_identifiable"].iloc[-1])
+    assert run.result.converged == (stall.wing_identifiable and stall.tail_identifiable)
+
+
+@pytest.mark.parametrize("seed", [6, 7])
+def test_after_the_burn_in_a_clean_wing_is_never_confidently_iced(seed):
+    """Moderate turbulence, the ice's ramp starting at 50 s: before the fix the wing jumped to
+    0.15-0.20 at a sigma of 0.02 right after the burn-in, 7-9 sigma from the clean truth."""
+    ramp = Ramp(onset_time_sec=50.0, transient_time_sec=60.0)
+    flown = simulate_encounter(60.0, icing=Icing(wing=1.0, tail=1.0, ramp=ramp), turbulence="moderate", seed=seed)
+    run = identify_recursive(flown.measurements)
+    z, flagged = _z(flown, run)
+    assert flagged.any()  # moderate turbulence informs the wing: the test is not vacuous
+    assert np.all(z[flagged] <= NEVER_SIGMA)
