@@ -14,8 +14,9 @@ controls held, research sensors) and estimated with ``identify_recursive`` (defa
   ``icing/<surface>/severity`` JSBSim flew, recorded beside the measurements).
 * **false alarms**: ``--hours`` simulated hours of clean flight (seeds after the
   detection's) in the same turbulence. Target: no false alarm, an estimate above 0.3 for
-  more than 5 s. Counted for the raw estimate and for the estimate while its surface is
-  flagged identifiable (what a display would show as a number).
+  more than 5 s. Counted as the alarm counts them (``alarms_identifiable``: only estimates
+  flagged identifiable raise or clear one, ``pyicing.identify.alarms.above_level``) and, for
+  comparison, on the raw estimate (``alarms``).
 * **speed**: the estimator's time against the simulated time, measured in the same runs
   (the flights themselves are not counted), as processor time (the one core's work, which
   another process on the machine does not change) and wall-clock time. Target: at least
@@ -41,7 +42,7 @@ from pyicing.core.outputs import check_output_dir, write_csv
 from pyicing.core.provenance import provenance
 from pyicing.flight.icing import Icing
 from pyicing.identify import Tuning, identify_recursive, simulate_encounter
-from pyicing.identify.alarms import ALARM_HOLD_SEC, ALARM_SEVERITY, alarm_time, crossing_time
+from pyicing.identify.alarms import ALARM_HOLD_SEC, ALARM_SEVERITY, above_level, alarm_time, crossing_time
 from pyicing.identify.encounter import DEFAULT_RAMP
 from pyicing.identify.turbulence import LEVELS
 
@@ -53,9 +54,10 @@ SURFACES = ("wing", "tail")
 def alarms(history: pd.DataFrame, surface: str, only_identifiable: bool) -> tuple[int, float]:
     """The number of alarms (estimate above 0.3 for more than 5 s; a new one after the estimate
     falls back) and the longest time above, s."""
-    above = history[f"{surface}_severity"].to_numpy() > ALARM_SEVERITY
-    if only_identifiable:
-        above &= history[f"{surface}_identifiable"].to_numpy(dtype=bool)
+    if only_identifiable:  # the alarm's rule: only identifiable estimates raise or clear it
+        above = above_level(history, surface)
+    else:
+        above = history[f"{surface}_severity"].to_numpy() > ALARM_SEVERITY
     times = history.index.to_numpy(dtype=float)
     count, longest, start, counted = 0, 0.0, None, False
     for t, up in zip(times, above, strict=True):
@@ -180,7 +182,7 @@ def figure(encounter: tuple, clean: tuple | None, path: Path, prov: dict) -> Non
         ax.set_ylim(-0.02, 0.5)
         ax.set_xlabel("time, min")
         ax.set_ylabel("wing severity")
-        alarms_found = alarms(h, "wing", only_identifiable=False)[0]
+        alarms_found = alarms(h, "wing", only_identifiable=True)[0]
         ax.set_title(
             f"Clean flight, {flown.turbulence.level} turbulence, seed {flown.seed}: {alarms_found} false alarms, "
             f"largest wing estimate {h['wing_severity'].max():.2f}",

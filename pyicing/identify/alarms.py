@@ -1,6 +1,7 @@
 """The alarm scoring of the recursive estimator's history: when an estimate first stays
 above the alarm level, and when a true severity first reaches it (the benchmark's and
-``pyicing identify --recursive``'s detection times)."""
+``pyicing identify --recursive``'s detection times). Only estimates flagged identifiable
+raise or clear an alarm (:func:`above_level`)."""
 
 from __future__ import annotations
 
@@ -13,17 +14,51 @@ ALARM_SEVERITY = 0.3  # the issue's alarm level (bench, CLI)
 ALARM_HOLD_SEC = 5.0  # an alarm is the estimate above ALARM_SEVERITY for more than this
 
 
-def alarm_time(history: pd.DataFrame, surface: str, level: float = ALARM_SEVERITY, hold_sec: float = 0.0) -> float:
-    """The first time a surface's estimate has stayed above the alarm level long enough.
+def above_level(history: pd.DataFrame, surface: str, level: float = ALARM_SEVERITY) -> np.ndarray:
+    """Per history row, whether the alarm reads the surface above the alarm level.
 
-    The first time ``surface``'s estimate has been above ``level`` for more than
-    ``hold_sec`` (0: the first crossing), or NaN if never.
+    Only an estimate flagged identifiable counts (issue 22): an unidentifiable one is a
+    number the data do not determine (in calm air the raw wing drifts to full ice on a clean
+    airplane), so it neither raises nor clears an alarm: the row keeps the last identifiable
+    row's state (below before the first).
 
     Parameters
     ----------
     history : pandas.DataFrame
-        The recursive estimator's history, indexed by time (s), with a column
-        ``<surface>_severity``.
+        The recursive estimator's history, with columns ``<surface>_severity`` and
+        ``<surface>_identifiable``.
+    surface : str
+        ``"wing"`` or ``"tail"``.
+    level : float, optional
+        The alarm severity (default :data:`ALARM_SEVERITY`).
+
+    Returns
+    -------
+    numpy.ndarray
+        Booleans, one per row.
+    """
+    above = history[f"{surface}_severity"].to_numpy() > level
+    flagged = history[f"{surface}_identifiable"].to_numpy(dtype=bool)
+    state = np.zeros(len(above), dtype=bool)
+    last = False
+    for i, (up, known) in enumerate(zip(above, flagged, strict=True)):
+        last = bool(up) if known else last
+        state[i] = last
+    return state
+
+
+def alarm_time(history: pd.DataFrame, surface: str, level: float = ALARM_SEVERITY, hold_sec: float = 0.0) -> float:
+    """The first time a surface's estimate has stayed above the alarm level long enough.
+
+    The first time ``surface``'s estimate has been above ``level`` for more than
+    ``hold_sec`` (0: the first crossing), or NaN if never, as :func:`above_level` reads it:
+    only identifiable estimates raise or clear it.
+
+    Parameters
+    ----------
+    history : pandas.DataFrame
+        The recursive estimator's history, indexed by time (s), with columns
+        ``<surface>_severity`` and ``<surface>_identifiable``.
     surface : str
         ``"wing"`` or ``"tail"``.
     level : float, optional
@@ -37,7 +72,7 @@ def alarm_time(history: pd.DataFrame, surface: str, level: float = ALARM_SEVERIT
     float
         The alarm's time, s, or NaN if the estimate never stays above ``level`` that long.
     """
-    above = history[f"{surface}_severity"].to_numpy() > level
+    above = above_level(history, surface, level)
     times = history.index.to_numpy(dtype=float)
     start = None
     for t, up in zip(times, above, strict=True):
