@@ -29,6 +29,14 @@ from .tuning import Tuning
 
 CHANNELS = EQUATION_ERROR_CHANNELS  # what the filter compares: nz, nx, pitch acceleration
 IDENTIFIABLE_WINDOW_SEC = 20.0  # the window of the information the flag is judged on
+# The severities' error that no averaging removes (issue 22): the pitch gust's reconstruction
+# and the vane's noise in the evaluated state (errors in the variables) leave each flight its
+# own offset, which the filter's covariance (of the data's noise) does not hold. Measured on
+# seeds 0-9 (60 s, light and moderate turbulence, clean or ice 0.5 from the start): seeds 6
+# and 7 read a clean wing 0.15-0.20 for the whole flight at a filter sigma of 0.037-0.045;
+# within 3 sigma that needs sqrt(0.20^2 / 9 - 0.04^2) = 0.054 added in quadrature; 0.06 for
+# margin (99.7 % of the flagged rows of seeds 0-9 then within 3 sigma, the largest 3.3).
+MODEL_SIGMA = 0.06
 
 
 def informed(info: np.ndarray) -> tuple[list[int], tuple[float, float]]:
@@ -222,6 +230,21 @@ class Filter:
         # severities' error they absorbed.
         p[2:, 2:] = np.diag(r / n) + mean @ p_theta @ mean.T
         return p
+
+    def reported(self) -> np.ndarray:
+        """The severities' covariance reported beside the estimate (the flag's, the result's):
+        the filter's plus :data:`MODEL_SIGMA` squared on each severity, no more unsure than
+        the prior (``tuning.prior_sigma``: it bounds the whole error, as in :meth:`step`).
+
+        Returns
+        -------
+        numpy.ndarray
+            (2, 2): the (wing, tail) covariance, severity squared.
+        """
+        reported = self.p[:2, :2].copy()
+        for i in range(2):
+            reported[i, i] = min(reported[i, i] + MODEL_SIGMA**2, max(reported[i, i], self.t.prior_sigma**2))
+        return reported
 
     def step(self, z: np.ndarray, h: np.ndarray, sens: np.ndarray) -> np.ndarray:
         """One update with measurement ``z``, the model's ``h`` at the estimate and its

@@ -79,8 +79,9 @@ class RecursiveIdentification:
     ----------
     history : pandas.DataFrame
         Indexed by ``time_sec`` (the time of the newest sample each estimate used), columns
-        ``wing_severity``, ``wing_sigma`` (the filter's), ``wing_information_sigma`` (the last
-        20 s alone's), ``wing_identifiable``, the same for ``tail``, ``pitch_gust_sign`` and
+        ``wing_severity``, ``wing_sigma`` (the filter's with the model's error:
+        :meth:`~pyicing.identify.kalman.Filter.reported`), ``wing_information_sigma`` (the
+        last 20 s alone's), ``wing_identifiable``, the same for ``tail``, ``pitch_gust_sign`` and
         the filter's biases (``bias_nz_g``, ...): :data:`HISTORY_COLUMNS`.
     result : pyicing.identify.result.IdentificationResult
         The result at the end of the record.
@@ -308,7 +309,8 @@ def _row(kf: Filter, available_sec: float, gust_sign: float) -> tuple:
     """The history's row after an update: its time (the newest sample used), then
     :data:`HISTORY_COLUMNS`."""
     _, (iw, it) = informed(kf.info)
-    sw, st = math.sqrt(kf.p[0, 0]), math.sqrt(kf.p[1, 1])
+    reported = kf.reported()
+    sw, st = math.sqrt(reported[0, 0]), math.sqrt(reported[1, 1])
     # The flag is the reported sigma's (as the end result's and predict_stall's), never the
     # information window's: the two could disagree (issue 22: 0.101 against a sigma of 0.02).
     return (
@@ -347,7 +349,8 @@ def _provenance(
 
 
 def _result(kf: Filter, threshold: float, evaluations: int, prov: dict) -> IdentificationResult:
-    vw, vt, cwt = float(kf.p[0, 0]), float(kf.p[1, 1]), float(kf.p[0, 1])
+    reported = kf.reported()
+    vw, vt, cwt = float(reported[0, 0]), float(reported[1, 1]), float(reported[0, 1])
     # The filter has one covariance, already counted for the residuals' correlation: it is
     # reported as both the corrected and the plain one.
     # The flags are identifiable() of the sigma reported, as the history's rows, so the
