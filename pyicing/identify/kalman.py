@@ -37,6 +37,12 @@ IDENTIFIABLE_WINDOW_SEC = 20.0  # the window of the information the flag is judg
 # within 3 sigma that needs sqrt(0.20^2 / 9 - 0.04^2) = 0.054 added in quadrature; 0.06 for
 # margin (99.7 % of the flagged rows of seeds 0-9 then within 3 sigma, the largest 3.3).
 MODEL_SIGMA = 0.06
+# The lag test (Filter.follow): the severities' score over the last LAG_WINDOW_SEC (about the
+# random walk's tracking time in moderate turbulence, 7-12 s) against its information; beyond
+# LAG_Z standard deviations (chance once in 1 / 2.7e-3 windows, some once an hour) the filter is
+# behind the ice and its variance is raised to the offset the window finds.
+LAG_WINDOW_SEC = 10.0
+LAG_Z = 3.0
 
 
 def informed(info: np.ndarray) -> tuple[list[int], tuple[float, float]]:
@@ -102,6 +108,9 @@ class Filter:
         self.info = np.zeros((2, 2))  # the severities' information over IDENTIFIABLE_WINDOW_SEC
         # Its exponentially weighted sums: weight, per channel sum of j / sqrt(r), sum of j j' / r.
         self.sums = (0.0, np.zeros((3, 2)), np.zeros((2, 2)))
+        self.score = np.zeros(2)  # the lag test's weighted sums: the severities' score
+        self.score_information = np.zeros(2)  # and its information
+        self.followed = 0  # how many times the lag test raised a variance
 
     def accumulate(self, sens: np.ndarray, r: np.ndarray) -> None:
         """Add an update's information to the window's: only the sensitivities' variation
@@ -246,6 +255,49 @@ class Filter:
             reported[i, i] = min(reported[i, i] + MODEL_SIGMA**2, max(reported[i, i], self.t.prior_sigma**2))
         return reported
 
+    def follow(self, hm: np.ndarray, nu: np.ndarray, r: np.ndarray, free: list[int]) -> None:
+        """The lag test: raise a severity's variance when the innovations say the filter is
+        behind the ice (a ramp the random walk cannot follow: its lag, rate times tracking
+        time, reached 4-5 sigma on the ramps of seeds 0-9).
+
+        Each severity's score (``sens' S^-1 nu``) and its information (``sens' S^-1 sens``)
+        are summed over :data:`LAG_WINDOW_SEC` (exponentially weighted); a consistent filter's
+        summed score is zero within its information's square root. Beyond :data:`LAG_Z` of
+        them, the offset the window finds (score over information) is an error the filter's
+        variance must hold: the variance is raised to its square (correlations kept) and the
+        sums restart. The offset is capped at the distance to the bound (0 or 1) it points to.
+
+        Parameters
+        ----------
+        hm : numpy.ndarray
+            (3, 5): the measurement's Jacobian (the sensitivities, then the biases' identity).
+        nu : numpy.ndarray
+            (3,): the innovation.
+        r : numpy.ndarray
+            (3, 3): the measurement noise's covariance.
+        free : list of int
+            The severities the data inform (the others are held).
+        """
+        sens = hm[:, :2]
+        si = np.linalg.inv(hm @ self.p @ hm.T + r)
+        decay = math.exp(-self.dt / LAG_WINDOW_SEC)
+        self.score = decay * self.score + sens.T @ si @ nu
+        self.score_information = decay * self.score_information + np.einsum("ki,kl,li->i", sens, si, sens)
+        for i in free:
+            information = self.score_information[i]
+            if information > 0 and self.score[i] ** 2 > LAG_Z**2 * information:
+                # No more unsure than the prior, as in step(), nor than the distance to the bound
+                # the score pushes towards (a clean wing held at 0 while the mismatch pulls it
+                # below: no severity lies beyond the bound to follow).
+                room = self.x[i] if self.score[i] < 0.0 else 1.0 - self.x[i]
+                offset = min(abs(self.score[i]) / information, self.t.prior_sigma, room)
+                if offset**2 > self.p[i, i]:
+                    scale = offset / math.sqrt(self.p[i, i])
+                    self.p[i, :] *= scale
+                    self.p[:, i] *= scale
+                    self.followed += 1
+                self.score[i] = self.score_information[i] = 0.0
+
     def step(self, z: np.ndarray, h: np.ndarray, sens: np.ndarray) -> np.ndarray:
         """One update with measurement ``z``, the model's ``h`` at the estimate and its
         sensitivities ``sens`` (3 channels x 2 severities); returns the innovation.
@@ -278,12 +330,13 @@ class Filter:
                 self.p[:, i] *= scale
         hm = np.hstack([sens, np.eye(3)])
         nu = z - h - self.x[2:]
-        s = hm @ self.p @ hm.T + np.diag(r)
-        k = self.p @ hm.T @ np.linalg.inv(s)
         # A surface the data do not inform (its information sigma above the flag's level) is
         # a consider state (Schmidt): its covariance is kept, its estimate not moved, so a
         # weakly seen severity cannot run off with the model's mismatch and pull the other.
         free = informed(self.info)[0]
+        self.follow(hm, nu, np.diag(r), free)
+        s = hm @ self.p @ hm.T + np.diag(r)
+        k = self.p @ hm.T @ np.linalg.inv(s)
         for i in range(2):
             if i not in free:
                 k[i, :] = 0.0
