@@ -10,11 +10,17 @@ turbulence, colored. Each channel's R is the innovations' mean square over
 :attr:`~pyicing.identify.tuning.Tuning.noise_time_sec` times (1 + rho) / (1 - rho), rho
 their lag-one autocorrelation, floored relative to the channel's scale.
 
-**Identifiable or not.** The information of the last :data:`IDENTIFIABLE_WINDOW_SEC`
-alone (of the sensitivities' variation: their mean is the biases') gives each severity a
-sigma; a surface above :data:`MAX_IDENTIFIABLE_SIGMA` is not identifiable and held: a
-Schmidt consider state, its covariance kept, its estimate not moved, so a weakly seen
-surface cannot run off with the model's mismatch and pull the other.
+**Held or not.** The information of the last :data:`IDENTIFIABLE_WINDOW_SEC` alone (of the
+sensitivities' variation: their mean is the biases') gives each severity a sigma; a surface
+above :data:`MAX_IDENTIFIABLE_SIGMA` is held: a Schmidt consider state, its covariance kept,
+its estimate not moved, so a weakly seen surface cannot run off with the model's mismatch
+and pull the other.
+
+**Identifiable or not** (issue 22: never confident and wrong) is the one rule,
+:func:`identifiable`, on the sigma reported beside the estimate (:meth:`Filter.reported`):
+the filter's, started from the burn-in's joint covariance (the biases carry the severities'
+error), plus the model's error :data:`MODEL_SIGMA`; the lag test (:meth:`Filter.follow`)
+raises it when the ice outruns the random walk.
 """
 
 from __future__ import annotations

@@ -9,7 +9,14 @@ no-false-alarm target, over some 3600 / tau independent stretches). In moderate
 turbulence the wing's information puts tau at 7-12 s at the default: detection is limited
 by the estimate's noise, not its lag (the development runs the default was chosen on:
 docs/identify-method.md, "The process noise, and why"). The biases' process noise follows their
-own time constant, :attr:`Tuning.bias_time_sec`, relative to each channel's R.
+own time constant, :attr:`Tuning.bias_time_sec`, relative to each channel's R: 60 s (was 30).
+Since the burn-in's joint covariance (issue 22) the residuals' level no longer anchors the
+severities, and a faster bias lets the level's slow wander into them: on the clean hours of
+tuning seeds 0 and 1 (moderate turbulence) the largest wing estimate was 0.062 and 0.144 at
+30 s, 0.037 and 0.102 at 60 s, 0.383 and 5 false alarms (seed 1000) at 20 s. Slower still is
+not better: a bias that cannot follow the model's offsets colors the innovations, R grows by
+(1 + rho) / (1 - rho) and the wing is held (seed 0's hour: flagged identifiable in 96 % of
+the rows at 30 s, 80 % at 45 s, 46 % at 60 s), which the never-confidently-wrong rule allows.
 
 **The rates.** The filter updates at :attr:`Tuning.update_rate_hz` (5 Hz: the residuals'
 correlation makes faster updates nearly as informative as fewer); the pitch gust is
@@ -65,7 +72,7 @@ class Tuning:
 
     update_rate_hz: float = 5.0
     severity_rate: float = 0.012
-    bias_time_sec: float = 30.0
+    bias_time_sec: float = 60.0
     noise_time_sec: float = 20.0
     burn_in_sec: float = 20.0
     prior: tuple[float, float] = (0.0, 0.0)
