@@ -261,7 +261,7 @@ class Filter:
             reported[i, i] = min(reported[i, i] + MODEL_SIGMA**2, max(reported[i, i], self.t.prior_sigma**2))
         return reported
 
-    def follow(self, hm: np.ndarray, nu: np.ndarray, r: np.ndarray, free: list[int]) -> None:
+    def follow(self, hm: np.ndarray, nu: np.ndarray, si: np.ndarray, free: list[int]) -> bool:
         """The lag test: raise a severity's variance when the innovations say the filter is
         behind the ice (a ramp the random walk cannot follow: its lag, rate times tracking
         time, reached 4-5 sigma on the ramps of seeds 0-9).
@@ -279,16 +279,21 @@ class Filter:
             (3, 5): the measurement's Jacobian (the sensitivities, then the biases' identity).
         nu : numpy.ndarray
             (3,): the innovation.
-        r : numpy.ndarray
-            (3, 3): the measurement noise's covariance.
+        si : numpy.ndarray
+            (3, 3): the innovation's covariance S, inverted.
         free : list of int
             The severities the data inform (the others are held).
+
+        Returns
+        -------
+        bool
+            Whether a variance was raised (S is then to be formed anew).
         """
         sens = hm[:, :2]
-        si = np.linalg.inv(hm @ self.p @ hm.T + r)
+        raised = False
         decay = math.exp(-self.dt / LAG_WINDOW_SEC)
-        self.score = decay * self.score + sens.T @ si @ nu
-        self.score_information = decay * self.score_information + np.einsum("ki,kl,li->i", sens, si, sens)
+        self.score = decay * self.score + sens.T @ (si @ nu)
+        self.score_information = decay * self.score_information + (sens * (si @ sens)).sum(axis=0)
         for i in free:
             information = self.score_information[i]
             if information > 0 and self.score[i] ** 2 > LAG_Z**2 * information:
@@ -302,7 +307,9 @@ class Filter:
                     self.p[i, :] *= scale
                     self.p[:, i] *= scale
                     self.followed += 1
+                    raised = True
                 self.score[i] = self.score_information[i] = 0.0
+        return raised
 
     def step(self, z: np.ndarray, h: np.ndarray, sens: np.ndarray) -> np.ndarray:
         """One update with measurement ``z``, the model's ``h`` at the estimate and its
@@ -340,9 +347,10 @@ class Filter:
         # a consider state (Schmidt): its covariance is kept, its estimate not moved, so a
         # weakly seen severity cannot run off with the model's mismatch and pull the other.
         free = informed(self.info)[0]
-        self.follow(hm, nu, np.diag(r), free)
-        s = hm @ self.p @ hm.T + np.diag(r)
-        k = self.p @ hm.T @ np.linalg.inv(s)
+        si = np.linalg.inv(hm @ self.p @ hm.T + np.diag(r))
+        if self.follow(hm, nu, si, free):  # a variance raised: S anew
+            si = np.linalg.inv(hm @ self.p @ hm.T + np.diag(r))
+        k = self.p @ hm.T @ si
         for i in range(2):
             if i not in free:
                 k[i, :] = 0.0
