@@ -10,11 +10,17 @@ turbulence, colored. Each channel's R is the innovations' mean square over
 :attr:`~pyicing.identify.tuning.Tuning.noise_time_sec` times (1 + rho) / (1 - rho), rho
 their lag-one autocorrelation, floored relative to the channel's scale.
 
-**Identifiable or not.** The information of the last :data:`IDENTIFIABLE_WINDOW_SEC`
-alone (of the sensitivities' variation: their mean is the biases') gives each severity a
-sigma; a surface above :data:`MAX_IDENTIFIABLE_SIGMA` is not identifiable and held: a
-Schmidt consider state, its covariance kept, its estimate not moved, so a weakly seen
-surface cannot run off with the model's mismatch and pull the other.
+**Held or not.** The information of the last :data:`IDENTIFIABLE_WINDOW_SEC` alone (of the
+sensitivities' variation: their mean is the biases') gives each severity a sigma; a surface
+above :data:`MAX_IDENTIFIABLE_SIGMA` is held: a Schmidt consider state, its covariance kept,
+its estimate not moved, so a weakly seen surface cannot run off with the model's mismatch
+and pull the other.
+
+**Identifiable or not** (issue 22: never confident and wrong) is the one rule,
+:func:`identifiable`, on the sigma reported beside the estimate (:meth:`Filter.reported`):
+the filter's, started from the burn-in's joint covariance (the biases carry the severities'
+error), plus the model's error :data:`MODEL_SIGMA`; the lag test (:meth:`Filter.follow`)
+raises it when the ice outruns the random walk.
 """
 
 from __future__ import annotations
@@ -29,6 +35,20 @@ from .tuning import Tuning
 
 CHANNELS = EQUATION_ERROR_CHANNELS  # what the filter compares: nz, nx, pitch acceleration
 IDENTIFIABLE_WINDOW_SEC = 20.0  # the window of the information the flag is judged on
+# The severities' error that no averaging removes (issue 22): the pitch gust's reconstruction
+# and the vane's noise in the evaluated state (errors in the variables) leave each flight its
+# own offset, which the filter's covariance (of the data's noise) does not hold. Measured on
+# seeds 0-9 (60 s, light and moderate turbulence, clean or ice 0.5 from the start): seeds 6
+# and 7 read a clean wing 0.15-0.20 for the whole flight at a filter sigma of 0.037-0.045;
+# within 3 sigma that needs sqrt(0.20^2 / 9 - 0.04^2) = 0.054 added in quadrature; 0.06 for
+# margin (99.7 % of the flagged rows of seeds 0-9 then within 3 sigma, the largest 3.3).
+MODEL_SIGMA = 0.06
+# The lag test (Filter.follow): the severities' score over the last LAG_WINDOW_SEC (about the
+# random walk's tracking time in moderate turbulence, 7-12 s) against its information; beyond
+# LAG_Z standard deviations (chance once in 1 / 2.7e-3 windows, some once an hour) the filter is
+# behind the ice and its variance is raised to the offset the window finds.
+LAG_WINDOW_SEC = 10.0
+LAG_Z = 3.0
 
 
 def informed(info: np.ndarray) -> tuple[list[int], tuple[float, float]]:
@@ -94,6 +114,9 @@ class Filter:
         self.info = np.zeros((2, 2))  # the severities' information over IDENTIFIABLE_WINDOW_SEC
         # Its exponentially weighted sums: weight, per channel sum of j / sqrt(r), sum of j j' / r.
         self.sums = (0.0, np.zeros((3, 2)), np.zeros((2, 2)))
+        self.score = np.zeros(2)  # the lag test's weighted sums: the severities' score
+        self.score_information = np.zeros(2)  # and its information
+        self.followed = 0  # how many times the lag test raised a variance
 
     def accumulate(self, sens: np.ndarray, r: np.ndarray) -> None:
         """Add an update's information to the window's: only the sensitivities' variation
@@ -145,7 +168,6 @@ class Filter:
         sens : numpy.ndarray
             (n, 3, 2): the model's sensitivities there, per channel and severity.
         """
-        n = len(innovations)
         j = sens - sens.mean(axis=0)
         prior = np.eye(2) / self.t.prior_sigma**2
         delta = np.zeros(2)
@@ -167,7 +189,6 @@ class Filter:
             sub = np.ix_(free, free)
             kept = np.zeros(2)
             kept[free] = np.linalg.solve(info[sub] + prior[sub], grad[free])
-            self.p[sub] = np.linalg.inv(info[sub] + prior[sub])
             delta = kept
         else:
             delta = np.zeros(2)
@@ -180,8 +201,115 @@ class Filter:
         self.msq = (e * e).mean(axis=0)
         self.lag = (e[1:] * e[:-1]).mean(axis=0)
         self.previous = e[-1]
-        # The biases as well known as a mean of the burn-in's (correlated) samples.
-        self.p[2:, 2:] = np.diag(self.noise() / n)
+        self.p = self.joint_covariance(sens, self.noise(), free)
+
+    def joint_covariance(self, sens: np.ndarray, r: np.ndarray, free: list[int]) -> np.ndarray:
+        """The covariance of the five states after the burn-in: the posterior of the batch
+        fit with the biases free (measurement ``J_k theta + b``), the severities' prior
+        ``tuning.prior_sigma``; a severity the burn-in did not inform (not in ``free``) keeps
+        its prior variance, held.
+
+        The biases were fitted as the residuals' mean, so they carry the severities' error:
+        ``b - b_true = -mean(J) (theta - theta_true)`` plus the noise's mean. Without excitation
+        a constant ice offset and constant biases are not separable; this cross-covariance
+        says so, and later level information (the mean of the innovations) can then not
+        shrink a severity's sigma: only the sensitivities' variation can.
+
+        Parameters
+        ----------
+        sens : numpy.ndarray
+            (n, 3, 2): the burn-in's sensitivities, per update, channel and severity.
+        r : numpy.ndarray
+            (3,): each channel's R (already inflated for the residuals' correlation).
+        free : list of int
+            The severities the burn-in informed (:func:`informed`).
+
+        Returns
+        -------
+        numpy.ndarray
+            (5, 5): the covariance of (wing, tail, bias per channel).
+        """
+        n = len(sens)
+        mean = sens.mean(axis=0)  # (3, 2)
+        j = sens - mean
+        p_theta = np.diag(np.full(2, self.t.prior_sigma**2))
+        if free:
+            sub = np.ix_(free, free)
+            info = np.einsum("nki,nkj->ij", j, j / r[None, :, None])
+            p_theta[sub] = np.linalg.inv(info[sub] + np.eye(len(free)) / self.t.prior_sigma**2)
+        p = np.zeros((5, 5))
+        p[:2, :2] = p_theta
+        p[2:, :2] = -mean @ p_theta
+        p[:2, 2:] = p[2:, :2].T
+        # The biases as well known as a mean of the burn-in's (correlated) samples, plus the
+        # severities' error they absorbed.
+        p[2:, 2:] = np.diag(r / n) + mean @ p_theta @ mean.T
+        return p
+
+    def reported(self) -> np.ndarray:
+        """The severities' covariance reported beside the estimate (the flag's, the result's):
+        the filter's plus :data:`MODEL_SIGMA` squared on each severity, no more unsure than
+        the prior (``tuning.prior_sigma``: it bounds the whole error, as in :meth:`step`).
+
+        Returns
+        -------
+        numpy.ndarray
+            (2, 2): the (wing, tail) covariance, severity squared.
+        """
+        reported = self.p[:2, :2].copy()
+        for i in range(2):
+            reported[i, i] = min(reported[i, i] + MODEL_SIGMA**2, max(reported[i, i], self.t.prior_sigma**2))
+        return reported
+
+    def follow(self, hm: np.ndarray, nu: np.ndarray, si: np.ndarray, free: list[int]) -> bool:
+        """The lag test: raise a severity's variance when the innovations say the filter is
+        behind the ice (a ramp the random walk cannot follow: its lag, rate times tracking
+        time, reached 4-5 sigma on the ramps of seeds 0-9).
+
+        Each severity's score (``sens' S^-1 nu``) and its information (``sens' S^-1 sens``)
+        are summed over :data:`LAG_WINDOW_SEC` (exponentially weighted); a consistent filter's
+        summed score is zero within its information's square root. Beyond :data:`LAG_Z` of
+        them, the offset the window finds (score over information) is an error the filter's
+        variance must hold: the variance is raised to its square (correlations kept) and the
+        sums restart. The offset is capped at the distance to the bound (0 or 1) it points to.
+
+        Parameters
+        ----------
+        hm : numpy.ndarray
+            (3, 5): the measurement's Jacobian (the sensitivities, then the biases' identity).
+        nu : numpy.ndarray
+            (3,): the innovation.
+        si : numpy.ndarray
+            (3, 3): the innovation's covariance S, inverted.
+        free : list of int
+            The severities the data inform (the others are held).
+
+        Returns
+        -------
+        bool
+            Whether a variance was raised (S is then to be formed anew).
+        """
+        sens = hm[:, :2]
+        raised = False
+        decay = math.exp(-self.dt / LAG_WINDOW_SEC)
+        self.score = decay * self.score + sens.T @ (si @ nu)
+        self.score_information = decay * self.score_information + (sens * (si @ sens)).sum(axis=0)
+        for i in free:
+            information = self.score_information[i]
+            if information > 0 and self.score[i] ** 2 > LAG_Z**2 * information:
+                # No more unsure than the prior, as in step(), nor than the distance to the bound
+                # the score pushes towards (a clean wing held at 0 while the mismatch pulls it
+                # below: no severity lies beyond the bound to follow).
+                room = self.x[i] if self.score[i] < 0.0 else 1.0 - self.x[i]
+                offset = min(abs(self.score[i]) / information, self.t.prior_sigma, room)
+                if offset**2 > self.p[i, i]:
+                    scale = offset / math.sqrt(self.p[i, i])
+                    self.p[i, :] *= scale
+                    self.p[:, i] *= scale
+                    self.followed += 1
+                    raised = True
+                self.score[i] = self.score_information[i] = 0.0
+        return raised
 
     def step(self, z: np.ndarray, h: np.ndarray, sens: np.ndarray) -> np.ndarray:
         """One update with measurement ``z``, the model's ``h`` at the estimate and its
@@ -215,12 +343,14 @@ class Filter:
                 self.p[:, i] *= scale
         hm = np.hstack([sens, np.eye(3)])
         nu = z - h - self.x[2:]
-        s = hm @ self.p @ hm.T + np.diag(r)
-        k = self.p @ hm.T @ np.linalg.inv(s)
         # A surface the data do not inform (its information sigma above the flag's level) is
         # a consider state (Schmidt): its covariance is kept, its estimate not moved, so a
         # weakly seen severity cannot run off with the model's mismatch and pull the other.
         free = informed(self.info)[0]
+        si = np.linalg.inv(hm @ self.p @ hm.T + np.diag(r))
+        if self.follow(hm, nu, si, free):  # a variance raised: S anew
+            si = np.linalg.inv(hm @ self.p @ hm.T + np.diag(r))
+        k = self.p @ hm.T @ si
         for i in range(2):
             if i not in free:
                 k[i, :] = 0.0
