@@ -104,3 +104,22 @@ def test_sensors_at_the_cg_leave_the_record_as_it_is():
 def test_a_bad_position_is_refused(bad):
     with pytest.raises(ValueError, match="vane_position_ft"):
         Installation(vane_position_ft=bad)
+
+
+def test_the_recursive_estimator_moves_an_off_cg_record_to_the_cg():
+    # The wiring: the record's installation is honoured (moved with to_cg before the filter),
+    # so the same record read as if its sensors sat at the CG gives another history.
+    from pyicing.identify import identify_recursive
+    from pyicing.identify.encounter import simulate_encounter
+    from pyicing.identify.truth_model import TruthModel
+
+    flight = simulate_encounter(35.0, turbulence="light", seed=2, truth_model=TruthModel.draw(2, spread=0.0))
+    assert "installation" in flight.measurements.attrs
+    moved = identify_recursive(flight.measurements).history
+    as_if_at_cg = flight.measurements.copy()
+    as_if_at_cg.attrs = {k: v for k, v in flight.measurements.attrs.items() if k != "installation"}
+    unmoved = identify_recursive(as_if_at_cg).history
+    assert not moved["wing_severity"].equals(unmoved["wing_severity"])
+    at_cg = to_cg(flight.measurements, Installation.from_attrs(flight.measurements.attrs))
+    at_cg.attrs = as_if_at_cg.attrs
+    assert identify_recursive(at_cg).history["wing_severity"].equals(moved["wing_severity"])
