@@ -45,6 +45,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from pyicing.core.errors import TrimError
 from pyicing.identify import Maneuver, identify_maneuver, locate, model_error, simulate_experiment
 from pyicing.identify.experiment import IDENTIFICATION_CONDITION
 from pyicing.identify.maneuver import SHAPES
@@ -99,7 +100,33 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
     """Fly and identify one case (a module-level function: pickled to the workers)."""
     started = time.perf_counter()
     maneuver = Maneuver.from_dict(parameters["maneuver"])
-    experiment = simulate_experiment(
+    try:
+        experiment = _fly(point, parameters, maneuver)
+        return _identified(point, parameters, maneuver, experiment, started)
+    except TrimError as exc:
+        # An off-model airplane that cannot hold the condition, or the estimator's model that
+        # cannot at the crew's measured airspeed (either needs more than full power): no
+        # estimate. Counted (``no_trim``), left out of the statistics.
+        return {
+            **dict.fromkeys((c.name for c in COLUMNS if c.kind is float), float("nan")),
+            "case": float(point.case),
+            "turbulence": point.turbulence,
+            "true_wing_severity": point.wing,
+            "true_tail_severity": point.tail,
+            "true_location": locate(point.wing, point.tail),
+            "location": "",
+            "location_inflated": "",
+            "method": "",
+            "converged": False,
+            "status": "failed",
+            "run_sec": time.perf_counter() - started,
+            "record_sec": float(maneuver.record_sec),
+            "message": f"no trim: {exc}"[:300],
+        }
+
+
+def _fly(point: Case, parameters: dict, maneuver: Maneuver):
+    return simulate_experiment(
         point.wing,
         point.tail,
         maneuver=maneuver,
@@ -111,6 +138,9 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         truth_model=TruthModel.draw(point.seed, parameters["spread"]) if parameters.get("off_model") else None,
         baseline=bool(parameters.get("baseline")),
     )
+
+
+def _identified(point: Case, parameters: dict, maneuver: Maneuver, experiment, started: float) -> dict:
     estimating = time.process_time()  # the estimator alone, on its one core
     result = identify_maneuver(
         experiment.measurements,
@@ -172,13 +202,16 @@ def cases(n: int, levels: list[str], seed: int) -> list[Case]:
 
 def summary(table: pd.DataFrame) -> pd.DataFrame:
     rows = []
-    for level, group in table.groupby("turbulence", sort=False):
+    for level, everything in table.groupby("turbulence", sort=False):
+        no_trim = everything["message"].astype(str).str.startswith("no trim:")
+        group = everything[~no_trim]
         wing_error = group["wing_severity"] - group["true_wing_severity"]
         tail_error = group["tail_severity"] - group["true_tail_severity"]
         rows.append(
             {
                 "turbulence": level,
                 "cases": len(group),
+                "no_trim": int(no_trim.sum()),
                 "wing_rms": float(np.sqrt(np.mean(wing_error**2))),
                 "tail_rms": float(np.sqrt(np.mean(tail_error**2))),
                 "location_right_pct": 100.0 * float((group["location"] == group["true_location"]).mean()),
