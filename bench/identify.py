@@ -104,9 +104,8 @@ def identify_case(point: Case, parameters: dict, context=None) -> dict:
         experiment = _fly(point, parameters, maneuver)
         return _identified(point, parameters, maneuver, experiment, started)
     except TrimError as exc:
-        # An off-model airplane that cannot hold the condition, or the estimator's model that
-        # cannot at the crew's measured airspeed (either needs more than full power): no
-        # estimate. Counted (``no_trim``), left out of the statistics.
+        # An off-model airplane that cannot hold the condition (it needs more than full
+        # power): no flight to identify. Counted (``no_trim``), left out of the statistics.
         return {
             **dict.fromkeys((c.name for c in COLUMNS if c.kind is float), float("nan")),
             "case": float(point.case),

@@ -175,3 +175,34 @@ def test_the_recursive_result_history_and_display_agree():
     # Calm air, controls held: the tail at least is not informed (the recursive tests'
     # no-excitation case), so the location cannot name it.
     assert not run.result.tail.identifiable and "unknown" in run.result.location
+
+
+@pytest.fixture(scope="module")
+def untrimmable():
+    """A held-out benchmark case (seed 2024's case 62, off-model, against the baseline) whose
+    measured airspeed the estimator's model cannot hold at some candidate ice: it needs more
+    than full power there (found by the off-model benchmark, where it ended the run)."""
+    from pyicing.identify.truth_model import TruthModel
+
+    seed = 202406134
+    flight = simulate_experiment(
+        0.21802284007221295,
+        0.9325705095317154,
+        turbulence="light",
+        seed=seed,
+        truth_model=TruthModel.draw(seed, 1.0),
+        baseline=True,
+    )
+    return flight
+
+
+def test_auto_keeps_the_equation_error_when_the_output_error_cannot_trim(untrimmable):
+    result = identify_maneuver(untrimmable.measurements, baseline=untrimmable.baseline)
+    assert result.method == "equation-error"
+    assert "the output error could not trim a candidate" in result.message
+
+
+def test_the_output_error_alone_says_it_cannot_trim_in_one_line(untrimmable):
+    with pytest.raises(ValueError, match="the output error cannot fly a candidate ice at this condition") as info:
+        identify_maneuver(untrimmable.measurements, baseline=untrimmable.baseline, method="output-error")
+    assert "\n" not in str(info.value)

@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from ..core.checks import finite
+from ..core.errors import TrimError
 from ..core.provenance import provenance
 from ..flight.inputs import ElevatorTable
 from ..flight.trim import TrimRequest
@@ -388,7 +389,17 @@ def identify_maneuver(
     airspeed_sigma = (
         calibration.sigma("calibrated_airspeed_kts") if calibration else bias_rms(attrs).get("calibrated_airspeed_kts")
     )
-    oe_solution = solver.solve(oe.predict, oe.measured, first, consider=oe.considered(airspeed_sigma or 0.0))
+    try:
+        oe_solution = solver.solve(oe.predict, oe.measured, first, consider=oe.considered(airspeed_sigma or 0.0))
+    except TrimError as exc:
+        if method == "output-error":
+            raise ValueError(f"the output error cannot fly a candidate ice at this condition: {exc}") from None
+        # auto: a candidate that cannot hold the measured condition (it needs more than full
+        # power) leaves the output error without a prediction; the equation error, which
+        # flies nothing, stands, and says why it alone does.
+        why = f"auto: equation-error kept (the output error could not trim a candidate: {str(exc)[:160]}); "
+        kept = considered(ee_solution)
+        return _result(kept, "equation-error", EQUATION_ERROR_CHANNELS, threshold, why + ee_solution.message, prov)
     if method == "output-error":
         return _result(considered(oe_solution), method, OUTPUT_ERROR_CHANNELS, threshold, oe_solution.message, prov)
     ee_result = _result(ee_solution, "equation-error", EQUATION_ERROR_CHANNELS, threshold, ee_solution.message, prov)
