@@ -161,3 +161,26 @@ def test_a_bad_baseline_is_refused_in_one_line(light):
     assert "\n" not in str(err.value)
     with pytest.raises(ValueError, match="baseline must be True or False"):
         simulate_experiment(0.1, 0.1, baseline="yes")
+
+
+def test_the_command_identifies_against_the_baseline(capsys):
+    from pyicing.cli.main import main as cli_main
+
+    args = ["identify", "--wing-severity", "0.6", "--tail-severity", "0.3", "--turbulence", "light", "--seed", "3"]
+    assert cli_main([*args, "--baseline", "--json"]) == 0
+    calibrated = json.loads(capsys.readouterr().out)
+    assert calibrated["result"]["provenance"]["parameters"]["calibration"] is not None
+    assert cli_main([*args, "--json"]) == 0
+    plain = json.loads(capsys.readouterr().out)
+    assert plain["result"]["provenance"]["parameters"]["calibration"] is None
+    # Against the baseline the biases are estimated, not merely considered at the grade's
+    # RMS, so the severities differ from the plain fit's.
+    assert calibrated["result"]["wing"]["severity"] != plain["result"]["wing"]["severity"]
+
+
+def test_the_recursive_command_refuses_a_baseline_in_one_line(capsys):
+    from pyicing.cli.main import main as cli_main
+
+    assert cli_main(["identify", "--recursive", "--baseline"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--baseline is the maneuver estimator's" in err[0], err

@@ -125,6 +125,12 @@ def register(sub) -> None:
     )
     p.add_argument("--method", choices=METHODS, default="auto", help="estimator (docs/identify.md)")
     p.add_argument(
+        "--baseline",
+        action="store_true",
+        help="also fly the clean calibration segment (the same maneuver, the same sensors and biases) and "
+        "identify the ice against its air-data biases (the maneuver estimator; docs/identify.md)",
+    )
+    p.add_argument(
         "--no-pitch-gust",
         action="store_true",
         help="the equation error does not reconstruct the pitch gust from the vane",
@@ -152,6 +158,8 @@ def _identify(args) -> int:
         # Refused here, before the flight, naming the option.
         check_evaluation_rate(args.evaluation_rate_hz, args.method, gyro, "--evaluation-rate-hz")
     if args.recursive:
+        if args.baseline:
+            raise ValueError("--baseline is the maneuver estimator's; the recursive one estimates its biases in flight")
         return _recursive(args)
     maneuver = Maneuver(
         args.maneuver,
@@ -167,12 +175,14 @@ def _identify(args) -> int:
         sensor_grade=args.sensor_grade,
         seed=int(args.seed),
         noise=not args.noise_free,
+        baseline=args.baseline,
     )
     result = identify_maneuver(
         experiment.measurements,
         method=args.method,
         pitch_gust=not args.no_pitch_gust,
         evaluation_rate_hz=args.evaluation_rate_hz,
+        baseline=experiment.baseline,
     )
     truth = experiment.truth_dict()
     stall = predict_stall(result) if args.stall else None
