@@ -26,6 +26,23 @@ FPS_TO_FPM = 60.0
 COUNTS_PER_UNIT_CD = 1e4  # one drag count is 0.0001 of CD
 
 
+def isa_density_ratio(altitude_ft):
+    """ISA density over its sea-level value below 36,089 ft (a number or a numpy array).
+
+    Parameters
+    ----------
+    altitude_ft : float or numpy.ndarray
+        Pressure altitude, feet (the troposphere's lapse rate; not checked against
+        the tropopause).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        sigma = (T / T_SL) ** (g / (R * lapse) - 1), of the same shape.
+    """
+    return ((T_SL_R - LAPSE_R_PER_FT * altitude_ft) / T_SL_R) ** DENSITY_EXPONENT
+
+
 def isa_troposphere(altitude_ft: float) -> tuple[float, float]:
     """ISA density (slug/ft^3) and speed of sound (ft/s) below 36,089 ft.
 
@@ -43,6 +60,6 @@ def isa_troposphere(altitude_ft: float) -> tuple[float, float]:
         Speed of sound, ft/s.
     """
     temperature_r = T_SL_R - LAPSE_R_PER_FT * altitude_ft
-    density = RHO_SL_SLUG_FT3 * (temperature_r / T_SL_R) ** DENSITY_EXPONENT
+    density = RHO_SL_SLUG_FT3 * isa_density_ratio(altitude_ft)
     speed_of_sound = math.sqrt(GAMMA_AIR * R_AIR_FT_LBF_SLUG_R * temperature_r)
     return density, speed_of_sound

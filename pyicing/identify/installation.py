@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from ..core.checks import finite
-from ..core.units import DENSITY_EXPONENT, G_FTPS2, KTS_TO_FPS, LAPSE_R_PER_FT, T_SL_R
+from ..core.units import G_FTPS2, KTS_TO_FPS, isa_density_ratio
 
 # The channels the positions move: the vane's, the pitot's and the accelerometers'.
 MOVED = ("alpha_deg", "beta_deg", "calibrated_airspeed_kts", "nx_g", "nz_g")
@@ -103,7 +103,7 @@ def true_airspeed_fps(calibrated_kts: np.ndarray, altitude_ft: np.ndarray) -> np
     numpy.ndarray
         True airspeed, ft/s.
     """
-    density_ratio = (1.0 - LAPSE_R_PER_FT / T_SL_R * np.asarray(altitude_ft, dtype=float)) ** DENSITY_EXPONENT
+    density_ratio = isa_density_ratio(np.asarray(altitude_ft, dtype=float))
     return np.asarray(calibrated_kts, dtype=float) * KTS_TO_FPS / np.sqrt(density_ratio)
 
 
