@@ -128,8 +128,75 @@
   <!-- Time to rebuild the full ice after a cycle (engineering assumption). -->
   <property value="60.0">icing/vertical-tail/reaccretion-time-sec</property>
 
+  <!-- ==================== Gates ==================== -->
+  <!-- The wing's and the tail's channels and the wing halves' channel run at the 10 Hz
+       frames (and at every trim evaluation) only while they can give other numbers than
+       the clean airplane's: a surface's while its final severity is not 0, or until it
+       has run once with a final severity of 0 (its severity is then exactly 0); the
+       halves' while the wing's channel runs, the wing is asymmetric or the fin's final
+       severity is not 0, or until they have run once with the wing's and the fin's
+       severities 0 (every factor is then exactly 1). Skipped,
+       a channel's outputs keep the numbers it would compute, so every flight is the same
+       bit for bit; its intermediate properties (the ramp's fraction, the boots' timing)
+       keep their last values. The flags icing/<surface>/due are raised here, at the
+       10 Hz frames, and dropped by the last channel of this system in the same frame:
+       each gated channel runs at every frame (execrate 1) while its flag is up, so at
+       the 10 Hz frames the other channels run in, in step with them. -->
+  <property value="0">icing/wing/due</property>
+  <property value="0">icing/tail/due</property>
+  <property value="0">icing/halves/due</property>
+  <channel name="Icing gates" execrate="12">
+    <fcs_function name="icing/wing/due-now">
+      <function>
+        <or>
+          <nq>
+            <property>icing/wing/severity-final</property>
+            <value> 0.0 </value>
+          </nq>
+          <not>
+            <property>icing/wing/clean-done</property>
+          </not>
+        </or>
+      </function>
+      <output>icing/wing/due</output>
+    </fcs_function>
+    <fcs_function name="icing/tail/due-now">
+      <function>
+        <or>
+          <nq>
+            <property>icing/tail/severity-final</property>
+            <value> 0.0 </value>
+          </nq>
+          <not>
+            <property>icing/tail/clean-done</property>
+          </not>
+        </or>
+      </function>
+      <output>icing/tail/due</output>
+    </fcs_function>
+    <fcs_function name="icing/halves/due-now">
+      <function>
+        <or>
+          <not>
+            <property>icing/halves/clean-done</property>
+          </not>
+          <nq>
+            <property>icing/wing/asymmetric</property>
+            <value> 0.0 </value>
+          </nq>
+          <property>icing/wing/due-now</property>
+          <nq>
+            <property>icing/vertical-tail/severity-final</property>
+            <value> 0.0 </value>
+          </nq>
+        </or>
+      </function>
+      <output>icing/halves/due</output>
+    </fcs_function>
+  </channel>
+
   <!-- ==================== Wing-fuselage ==================== -->
-  <channel name="Wing-fuselage icing" execrate="12">
+  <channel name="Wing-fuselage icing" execrate="1" execute="icing/wing/due">
     <!-- No-boot accretion A(t): 0 before the onset, then a linear ramp over the transient
          time to the final severity (or a step at the onset when the transient time is 0). -->
     <fcs_function name="icing/wing/accretion-fraction">
@@ -289,10 +356,21 @@
         </min>
       </function>
     </fcs_function>
+    <!-- 1 when this run had a final severity of 0: its severity is then exactly 0 (0 times
+         its ramp, clipped), and the channel need not run again while the final severity
+         stays 0 (icing/wing/due, the gate channel). -->
+    <fcs_function name="icing/wing/clean-done">
+      <function>
+        <eq>
+          <property>icing/wing/severity-final</property>
+          <value> 0.0 </value>
+        </eq>
+      </function>
+    </fcs_function>
   </channel>
 
   <!-- ==================== Horizontal tail ==================== -->
-  <channel name="Horizontal tail icing" execrate="12">
+  <channel name="Horizontal tail icing" execrate="1" execute="icing/tail/due">
     <!-- No-boot accretion A(t): 0 before the onset, then a linear ramp over the transient
          time to the final severity (or a step at the onset when the transient time is 0). -->
     <fcs_function name="icing/tail/accretion-fraction">
@@ -552,6 +630,17 @@
             <property>icing/f-ice/CD</property>
           </product>
         </sum>
+      </function>
+    </fcs_function>
+    <!-- 1 when this run had a final severity of 0: its severity is then exactly 0 (0 times
+         its ramp, clipped), and the channel need not run again while the final severity
+         stays 0 (icing/tail/due, the gate channel). -->
+    <fcs_function name="icing/tail/clean-done">
+      <function>
+        <eq>
+          <property>icing/tail/severity-final</property>
+          <value> 0.0 </value>
+        </eq>
       </function>
     </fcs_function>
   </channel>
@@ -1047,7 +1136,9 @@
 
   <!-- ==================== Wing halves ==================== -->
   <!-- After the surfaces' channels, so that it reads their severities of this frame. -->
-  <channel name="Wing halves icing" execrate="12">
+  <!-- Gated (icing/halves/due, the gate channel): it runs while a severity it reads is not
+       0, or until it has run once with all of them 0. -->
+  <channel name="Wing halves icing" execrate="1" execute="icing/halves/due">
     <!-- Each half's severity: the symmetric wing's (icing/wing/*, today's input) unless
          icing/wing/asymmetric is 1, then the half's own (icing/left-wing/*,
          icing/right-wing/*). -->
@@ -1338,6 +1429,37 @@
           </product>
         </sum>
       </function>
+    </fcs_function>
+
+    <!-- 1 when this run had the wing's and the fin's severities 0: every factor above is
+         then exactly 1 (1 + 0 f_ice), and the channel need not run again while the
+         severities it reads stay 0 (icing/halves/due, the gate channel). -->
+    <fcs_function name="icing/halves/clean-done">
+      <function>
+        <and>
+          <eq>
+            <property>icing/wing/severity</property>
+            <value> 0.0 </value>
+          </eq>
+          <eq>
+            <property>icing/vertical-tail/severity</property>
+            <value> 0.0 </value>
+          </eq>
+        </and>
+      </function>
+    </fcs_function>
+  </channel>
+
+  <!-- ==================== Gates, dropped ==================== -->
+  <!-- After every gated channel: the flags are down again until the next 10 Hz frame. -->
+  <channel name="Icing gates dropped" execrate="12">
+    <fcs_function name="icing/gates-dropped">
+      <function>
+        <value> 0.0 </value>
+      </function>
+      <output>icing/wing/due</output>
+      <output>icing/tail/due</output>
+      <output>icing/halves/due</output>
     </fcs_function>
   </channel>
 

@@ -88,6 +88,10 @@ class Surface:
         A property that switches the channel on (JSBSim's ``execute``): off, it costs
         nothing per step, and the wing halves' channel does not read its output. None
         (default): always on.
+    gated : bool, optional
+        Run the channel only while its surface can be iced (the gate channel, templates gates.xml): at the
+        10 Hz frames (and every trim evaluation) while ``severity-final`` is not 0, or
+        once more after it returns to 0 (default False: at every 10 Hz frame).
     """
 
     name: str  # the property folder, icing/<name>/
@@ -97,6 +101,7 @@ class Surface:
     severity_output: str = "severity"
     factors: tuple[str, ...] = ()
     execute: str | None = None
+    gated: bool = False
 
 
 SURFACES: tuple[Surface, ...] = (
@@ -109,6 +114,7 @@ SURFACES: tuple[Surface, ...] = (
         "engineering assumption within the 3-8 deg reported for leading-edge ice shapes "
         "(Lee and Bragg, paper ref. [10]; Bragg, ref. [14]).",
         severity_output="severity-symmetric",
+        gated=True,
     ),
     Surface(
         "tail",
@@ -117,6 +123,7 @@ SURFACES: tuple[Surface, ...] = (
         "larger than the wing's because the tail's thinner, smaller-chord section collects "
         "relatively more ice (NASA Twin Otter tailplane icing program); engineering assumption.",
         factors=F_ICE_NAMES,
+        gated=True,
     ),
     # The halves run only with asymmetric ice, the fin only with a fin severity: the
     # wing halves' channel reads their output only then (and the fin's severity is 0
@@ -185,11 +192,16 @@ def icing_system_text(paper: Paper | None = None) -> str:
 
     surface_properties, surface_channels = [], []
     for s in SURFACES:
+        execute = f"icing/{s.name}/due" if s.gated else s.execute
         fields = {
             "surface": s.name,
             "title": s.title,
             "severity_output": s.severity_output,
-            "execute": "" if s.execute is None else f' execute="{s.execute}"',
+            # A gated channel runs at every frame its due flag is up (the 10 Hz frames
+            # it is needed in: the gate channel raises it, the clear channel drops it).
+            "execrate": "1" if s.gated else "12",
+            "execute": "" if execute is None else f' execute="{execute}"',
+            "clean_done": _template("clean-done.xml").substitute(surface=s.name).rstrip("\n") if s.gated else "",
         }
         stall_text = ""
         if s.delta_alpha_stall_deg is not None:
@@ -203,12 +215,20 @@ def icing_system_text(paper: Paper | None = None) -> str:
     halves = _template("wing-halves.xml").substitute(
         factors=factors_text("wing", F_ICE_NAMES) + lateral_factors_text(lateral)
     )
+    gated = [s.name for s in SURFACES if s.gated]
+    gates = _template("gates.xml").substitute(
+        gate_properties="\n".join(f'  <property value="0">icing/{n}/due</property>' for n in [*gated, "halves"]),
+        gate_functions="\n".join(_template("gate.xml").substitute(surface=n).rstrip("\n") for n in gated),
+    )
+    clear = _template("gates-clear.xml").substitute(
+        outputs="\n".join(f"      <output>icing/{n}/due</output>" for n in [*gated, "halves"]),
+    )
     return _template("system.xml").substitute(
         table1_properties=table1,
         f_ice_CD=_number(f_ice[DRAG]),
         lateral_properties=lateral_properties,
         surface_properties="\n\n".join(surface_properties),
-        surface_channels="\n\n".join([*surface_channels, halves.rstrip("\n")]),
+        surface_channels="\n\n".join([gates.rstrip("\n"), *surface_channels, halves.rstrip("\n"), clear.rstrip("\n")]),
     )
 
 

@@ -1,5 +1,5 @@
   <!-- ==================== ${title} ==================== -->
-  <channel name="${title} icing" execrate="12"${execute}>
+  <channel name="${title} icing" execrate="${execrate}"${execute}>
     <!-- No-boot accretion A(t): 0 before the onset, then a linear ramp over the transient
          time to the final severity (or a step at the onset when the transient time is 0). -->
     <fcs_function name="icing/${surface}/accretion-fraction">
@@ -158,5 +158,5 @@
           </max>
         </min>
       </function>
-    </fcs_function>${factors}
+    </fcs_function>${factors}${clean_done}
   </channel>

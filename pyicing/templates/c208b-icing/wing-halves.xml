@@ -1,6 +1,8 @@
   <!-- ==================== Wing halves ==================== -->
   <!-- After the surfaces' channels, so that it reads their severities of this frame. -->
-  <channel name="Wing halves icing" execrate="12">
+  <!-- Gated (icing/halves/due, the gate channel): it runs while a severity it reads is not
+       0, or until it has run once with all of them 0. -->
+  <channel name="Wing halves icing" execrate="1" execute="icing/halves/due">
     <!-- Each half's severity: the symmetric wing's (icing/wing/*, today's input) unless
          icing/wing/asymmetric is 1, then the half's own (icing/left-wing/*,
          icing/right-wing/*). -->
@@ -48,4 +50,22 @@
         </ifthen>
       </function>
     </fcs_function>${factors}
+
+    <!-- 1 when this run had the wing's and the fin's severities 0: every factor above is
+         then exactly 1 (1 + 0 f_ice), and the channel need not run again while the
+         severities it reads stay 0 (icing/halves/due, the gate channel). -->
+    <fcs_function name="icing/halves/clean-done">
+      <function>
+        <and>
+          <eq>
+            <property>icing/wing/severity</property>
+            <value> 0.0 </value>
+          </eq>
+          <eq>
+            <property>icing/vertical-tail/severity</property>
+            <value> 0.0 </value>
+          </eq>
+        </and>
+      </function>
+    </fcs_function>
   </channel>
