@@ -13,7 +13,14 @@ these tests hold it to the numbers that restructuring must keep:
   drag rise only past the stall: elsewhere each is exactly 0 (their tables' first row, the
   max of 0 and a negative angle), and where computed each equals its documented product;
 * the structure itself, so that a later edit that puts the terms back at every step
-  fails here (main's code before this change fails these).
+  fails here (main's code before this change fails these);
+* the icing system's gates (systems/c208b-icing.xml, docs/benchmarks.md "Per-step
+  cost"): the wing's, the tail's and the wing halves' channels run only while they can
+  differ from the clean airplane's numbers. The reference is the same system with the
+  gates taken out (each of those channels back at every 10 Hz frame, as before the
+  gates), flown beside it through ice that arrives, ramps and leaves mid-frame: every
+  property the same bit for bit but the skipped channels' intermediates, and the ramp
+  script's CSV byte for byte.
 
 That the flights are the same bit for bit is held by the script regressions
 (tests/test_regression.py, tests/test_scripts.py and the committed cases' CSVs).
@@ -22,9 +29,12 @@ That the flights are the same bit for bit is held by the script regressions
 from __future__ import annotations
 
 import math
+import shutil
+from pathlib import Path
 
+import numpy as np
 import pytest
-from conftest import REPO
+from conftest import REPO, run_script
 from lxml import etree
 
 from pyicing.flight.icing import Icing
@@ -127,3 +137,121 @@ def test_the_terms_are_structured_for_the_step_cost():
         (function,) = tree.xpath(f"//axis/function[@name='aero/coefficient/{term}']")
         (ifthen,) = function.findall("ifthen")
         assert ifthen[0].tag == "property" and ifthen[0].text.strip() == gate, term
+
+
+ICING = REPO / "systems" / "c208b-icing.xml"
+GATED = {"Wing-fuselage icing": "icing/wing/due", "Horizontal tail icing": "icing/tail/due"}
+GATED["Wing halves icing"] = "icing/halves/due"
+# What a skipped channel leaves at its last value (docs/benchmarks.md says so): the
+# ramp's and the boots' intermediates, and the gates' own flags.
+SKIPPED_INTERMEDIATES = (
+    "accretion-fraction",
+    "boots-active",
+    "time-since-boot-sec",
+    "severity-at-boot",
+    "severity-with-boots",
+    "severity-no-boots",
+    "clean-done",
+    "due",
+    "gates-dropped",
+)
+# Set after the Table 3 trim, at steps that are not 10 Hz frames (JSBSim's 120 Hz, the
+# channels' 12 steps): ice that arrives, ramps, goes asymmetric, leaves; the fin; boots.
+EVENTS = {
+    305: {"icing/wing/severity-final": 0.7},
+    500: {"icing/tail/severity-final": 1.0, "icing/tail/transient-time-sec": 3.0, "icing/tail/onset-time-sec": 4.2},
+    700: {"icing/wing/asymmetric": 1.0, "icing/left-wing/severity-final": 1.0},
+    800: {"icing/wing/asymmetric": 0.0},
+    901: {"icing/wing/severity-final": 0.0},
+    1003: {"icing/tail/severity-final": 0.0},
+    1100: {"icing/vertical-tail/severity-final": 0.5},
+    1307: {"icing/vertical-tail/severity-final": 0.0},
+    1500: {"icing/wing/severity-final": 1.0, "icing/wing/boot-time-sec": 14.0, "icing/wing/boot-period-sec": 2.0},
+}
+STEPS = 1800
+
+
+def _ungated_root(directory: Path) -> Path:
+    """A copy of the JSBSim root whose icing system has its gates taken out: the gated
+    channels back at execrate 12 with no execute, so that they run at every 10 Hz frame."""
+    for sub in ("aircraft", "engine", "systems", "scripts"):
+        shutil.copytree(REPO / sub, directory / sub)
+    path = directory / "systems" / "c208b-icing.xml"
+    tree = etree.parse(str(path))
+    for name in GATED:
+        (channel,) = tree.xpath(f"//channel[@name='{name}']")
+        channel.set("execrate", "12")
+        del channel.attrib["execute"]
+    tree.write(str(path))
+    return directory
+
+
+def _flown(root: Path) -> tuple[list[str], np.ndarray]:
+    model = C208B(root)
+    trim(model, conditions.condition("table3"))
+    names = sorted({line.split(" ")[0] for line in model.fdm.get_property_catalog()})
+    # JSBSim leaves the gear's side-friction coefficients unset off the ground (two runs
+    # of one model differ there).
+    names = [n for n in names if "side_friction" not in n and n.rsplit("/", 1)[-1] not in SKIPPED_INTERMEDIATES]
+    rows = []
+    for step in range(STEPS):
+        for name, value in EVENTS.get(step, {}).items():
+            model.set(name, value)
+        model.run()
+        rows.append([model.fdm[n] for n in names])
+    return names, np.array(rows)
+
+
+def test_the_icing_gates_are_structured_for_the_step_cost():
+    tree = etree.parse(str(ICING))
+    channels = tree.xpath("//channel")
+    assert channels[0].get("name") == "Icing gates" and channels[0].get("execrate") == "12"
+    assert channels[-1].get("name") == "Icing gates dropped" and channels[-1].get("execrate") == "12"
+    dropped = {o.text.strip() for o in channels[-1].iter("output")}
+    for name, flag in GATED.items():
+        (channel,) = tree.xpath(f"//channel[@name='{name}']")
+        assert (channel.get("execrate"), channel.get("execute")) == ("1", flag), name
+        assert flag in dropped, name
+
+
+def test_a_clean_airplane_skips_the_gated_channels():
+    # The boots' timing is a function of the time while the channel runs: with the
+    # final severity 0 it stays where the trim left it (main's code, running the channel
+    # at 10 Hz, makes it follow the time and fails here).
+    model = C208B()
+    model.set("icing/wing/boot-time-sec", 0.0)
+    trim(model, conditions.condition("table3"))
+    before = model.get("icing/wing/time-since-boot-sec")
+    for _ in range(48):
+        model.run()
+    assert model.get("icing/wing/time-since-boot-sec") == before
+    assert model.get("icing/wing/severity") == 0.0 and model.get("icing/wing/k-CZalpha") == 1.0
+
+
+def test_the_gated_flight_is_the_ungated_one_bit_for_bit(tmp_path):
+    names, gated = _flown(REPO)
+    reference_names, reference = _flown(_ungated_root(tmp_path))
+    assert names == reference_names
+    # Bit for bit: the doubles' 64-bit patterns (so that 0 and -0 differ too).
+    bits, reference_bits = gated.view(np.int64), reference.view(np.int64)
+    differ = [n for j, n in enumerate(names) if not np.array_equal(bits[:, j], reference_bits[:, j])]
+    assert differ == []
+    # The sequence reached what it is meant to test: the tail's ramp, the asymmetric
+    # wing and the fin's ice all changed their factors.
+    for factor in ("icing/tail/k-CZalpha", "aero/half-wings/severity-difference", "icing/lateral/k-Cndr"):
+        assert len(set(gated[:, names.index(factor)])) > 1, factor
+
+
+@pytest.mark.slow
+def test_the_ramp_script_csv_is_the_ungated_ones_byte_for_byte(tmp_path):
+    # scripts/c208b-icing-encounter.xml: ice arriving in flight on a ramp.
+    script = "scripts/c208b-icing-encounter.xml"
+    (tmp_path / "gated").mkdir()
+    (tmp_path / "ungated").mkdir()
+    root = _ungated_root(tmp_path / "root")
+    gated = run_script(tmp_path / "gated", script)
+    ungated = run_script(tmp_path / "ungated", script, root=root)
+    assert gated["wing_severity"].max() > 0.0
+    name = "c208b-icing-encounter.csv"
+    assert (tmp_path / "gated" / name).read_bytes() == (tmp_path / "ungated" / name).read_bytes()
+    assert gated.shape == ungated.shape
