@@ -289,9 +289,29 @@
     </fcs_function>
   </channel>
 
+  <!-- When the pilot's outputs below can change: a pilot is on (the input's shape, the
+       climb or the force pilot engaged) or the replay angle is not 0, or the last run of
+       the channel below had one of them on. Otherwise its outputs are the idle ones it
+       last computed (the elevator offset exactly 0: a sum from 0 of zeros; the power
+       lever offset 0 times the input's power lever, which only the input's channel,
+       off with the shape 0, writes), and it is skipped: the same numbers at every step,
+       at less cost per step (docs/benchmarks.md, "Per-step cost"). -->
+  <channel name="Pilot elevator gate">
+    <switch name="pilot/outputs-due">
+      <default value="0"/>
+      <test logic="OR" value="1">
+        pilot/input/shape NE 0
+        pilot/climb/engage NE 0
+        pilot/replay/elevator-deg NE 0
+        pilot/force/engage NE 0
+        pilot/outputs-idle-done EQ 0
+      </test>
+    </switch>
+  </channel>
+
   <!-- The two channels above run only while in use (execute=); their last outputs are
        therefore weighted by the same switches here. -->
-  <channel name="Pilot elevator">
+  <channel name="Pilot elevator" execute="pilot/outputs-due">
     <fcs_function name="pilot/elevator-offset-deg">
       <function>
         <sum>
@@ -328,6 +348,29 @@
           </not>
           <property>pilot/input/power-lever-norm</property>
         </product>
+      </function>
+    </fcs_function>
+    <!-- 1 when this run had every pilot off and the replay angle 0 (the idle outputs). -->
+    <fcs_function name="pilot/outputs-idle-done">
+      <function>
+        <and>
+          <eq>
+            <property>pilot/input/shape</property>
+            <value> 0 </value>
+          </eq>
+          <eq>
+            <property>pilot/climb/engage</property>
+            <value> 0 </value>
+          </eq>
+          <eq>
+            <property>pilot/replay/elevator-deg</property>
+            <value> 0 </value>
+          </eq>
+          <eq>
+            <property>pilot/force/engage</property>
+            <value> 0 </value>
+          </eq>
+        </and>
       </function>
     </fcs_function>
   </channel>
