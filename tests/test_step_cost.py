@@ -20,7 +20,11 @@ these tests hold it to the numbers that restructuring must keep:
   gates taken out (each of those channels back at every 10 Hz frame, as before the
   gates), flown beside it through ice that arrives, ramps and leaves mid-frame: every
   property the same bit for bit but the skipped channels' intermediates, and the ramp
-  script's CSV byte for byte.
+  script's CSV byte for byte;
+* the pilot's gate (systems/c208b-pilot.xml): its output channel is skipped while every
+  pilot is off and the replay angle is 0; the reference is the same system with the
+  gate taken out (the channel at every step), flown beside it through an elevator input
+  with a power lever input, the climb pilot, the force pilot and a replay.
 
 That the flights are the same bit for bit is held by the script regressions
 (tests/test_regression.py, tests/test_scripts.py and the committed cases' CSVs).
@@ -167,13 +171,22 @@ EVENTS = {
     1100: {"icing/vertical-tail/severity-final": 0.5},
     1307: {"icing/vertical-tail/severity-final": 0.0},
     1500: {"icing/wing/severity-final": 1.0, "icing/wing/boot-time-sec": 14.0, "icing/wing/boot-period-sec": 2.0},
+    # The pilots: a doublet with a power lever input (t = 17 s is step 2040), the climb
+    # pilot, the force pilot; a replay angle is written at every step of 1900-1999.
+    1801: {"pilot/input/shape": 3, "pilot/input/amplitude-deg": 2.0, "pilot/input/start-time-sec": 15.2},
+    1802: {"pilot/input/power-amplitude-norm": -0.1, "pilot/input/duration-sec": 1.5},
+    2101: {"pilot/input/shape": 0, "pilot/climb/engage": 1},
+    2201: {"pilot/climb/engage": 0, "pilot/force/engage": 1},
+    2231: {"pilot/force/engage": 0},
 }
-STEPS = 1800
+REPLAY_STEPS = range(1900, 2000)
+STEPS = 2300
 
 
 def _ungated_root(directory: Path) -> Path:
-    """A copy of the JSBSim root whose icing system has its gates taken out: the gated
-    channels back at execrate 12 with no execute, so that they run at every 10 Hz frame."""
+    """A copy of the JSBSim root with the gates taken out: the icing system's gated
+    channels back at execrate 12 with no execute, so that they run at every 10 Hz frame,
+    and the pilot's output channel with no execute, at every step."""
     for sub in ("aircraft", "engine", "systems", "scripts"):
         shutil.copytree(REPO / sub, directory / sub)
     path = directory / "systems" / "c208b-icing.xml"
@@ -182,6 +195,11 @@ def _ungated_root(directory: Path) -> Path:
         (channel,) = tree.xpath(f"//channel[@name='{name}']")
         channel.set("execrate", "12")
         del channel.attrib["execute"]
+    tree.write(str(path))
+    path = directory / "systems" / "c208b-pilot.xml"
+    tree = etree.parse(str(path))
+    (channel,) = tree.xpath("//channel[@name='Pilot elevator']")
+    del channel.attrib["execute"]
     tree.write(str(path))
     return directory
 
@@ -197,6 +215,8 @@ def _flown(root: Path) -> tuple[list[str], np.ndarray]:
     for step in range(STEPS):
         for name, value in EVENTS.get(step, {}).items():
             model.set(name, value)
+        if step in REPLAY_STEPS or step == REPLAY_STEPS.stop:
+            model.set("pilot/replay/elevator-deg", 0.0 if step == REPLAY_STEPS.stop else math.sin(step / 7.0) - 0.5)
         model.run()
         rows.append([model.fdm[n] for n in names])
     return names, np.array(rows)
@@ -212,6 +232,14 @@ def test_the_icing_gates_are_structured_for_the_step_cost():
         (channel,) = tree.xpath(f"//channel[@name='{name}']")
         assert (channel.get("execrate"), channel.get("execute")) == ("1", flag), name
         assert flag in dropped, name
+
+
+def test_the_pilot_gate_is_structured_for_the_step_cost():
+    tree = etree.parse(str(REPO / "systems" / "c208b-pilot.xml"))
+    (channel,) = tree.xpath("//channel[@name='Pilot elevator']")
+    assert channel.get("execute") == "pilot/outputs-due"
+    (gate,) = tree.xpath("//channel[@name='Pilot elevator gate']/switch")
+    assert gate.get("name") == "pilot/outputs-due"
 
 
 def test_a_clean_airplane_skips_the_gated_channels():
@@ -240,6 +268,10 @@ def test_the_gated_flight_is_the_ungated_one_bit_for_bit(tmp_path):
     # wing and the fin's ice all changed their factors.
     for factor in ("icing/tail/k-CZalpha", "aero/half-wings/severity-difference", "icing/lateral/k-Cndr"):
         assert len(set(gated[:, names.index(factor)])) > 1, factor
+    # And the pilots moved the elevator and the power lever.
+    for output in ("pilot/elevator-offset-deg", "fcs/throttle-offset-norm", "pilot/climb/elevator-deg"):
+        assert len(set(gated[:, names.index(output)])) > 2, output
+    assert gated[-1, names.index("pilot/elevator-offset-deg")] == 0.0
 
 
 @pytest.mark.slow
