@@ -172,14 +172,14 @@ EVENTS = {
     1307: {"icing/vertical-tail/severity-final": 0.0},
     1500: {"icing/wing/severity-final": 1.0, "icing/wing/boot-time-sec": 14.0, "icing/wing/boot-period-sec": 2.0},
     # The pilots: a doublet with a power lever input (t = 17 s is step 2040), the climb
-    # pilot, the force pilot; a replay angle is written at every step of 1900-1999.
+    # pilot, the force pilot; then, every pilot off, a replay angle at every step of 2240-2279.
     1801: {"pilot/input/shape": 3, "pilot/input/amplitude-deg": 2.0, "pilot/input/start-time-sec": 15.2},
     1802: {"pilot/input/power-amplitude-norm": -0.1, "pilot/input/duration-sec": 1.5},
     2101: {"pilot/input/shape": 0, "pilot/climb/engage": 1},
     2201: {"pilot/climb/engage": 0, "pilot/force/engage": 1},
     2231: {"pilot/force/engage": 0},
 }
-REPLAY_STEPS = range(1900, 2000)
+REPLAY_STEPS = range(2240, 2280)
 STEPS = 2300
 
 
