@@ -206,7 +206,8 @@ def test_with_partial_tail_ice_and_full_flaps_the_force_reverses_at_that_ices_st
 def _without_the_elevator_system(directory):
     """A JSBSim root holding the C208B without its reversible elevator: the elevator system
     not loaded, and the force pilot's term of the pilot's elevator (engage x elevator) made
-    the 0 x 0 it is when off. What every flight was before the hinge moment was added."""
+    the 0 x 0 it is when off (and its engage, in the pilot's gate and idle test, the 0 it
+    is). What every flight was before the hinge moment was added."""
     for sub in ("aircraft", "engine", "systems", "scripts"):
         shutil.copytree(REPO / sub, directory / sub)
     aircraft = directory / "aircraft" / "c208b" / "c208b.xml"
@@ -221,7 +222,11 @@ def _without_the_elevator_system(directory):
         if (node.text or "").strip() in ("pilot/force/engage", "pilot/force/elevator-deg"):
             node.tag, node.text = "value", " 0 "
             replaced += 1
-    assert replaced == 2
+    assert replaced == 3  # the offset's engage x elevator, the idle test's engage
+    for test in pilot_tree.iter("test"):
+        lines = test.text.splitlines()
+        test.text = "\n".join(line for line in lines if "pilot/force/engage" not in line)
+        assert len(test.text.splitlines()) == len(lines) - 1
     pilot_tree.write(str(pilot))
     return directory
 
