@@ -99,6 +99,69 @@ def test_the_nominal_pitch_lag_is_its_transfer_function_sampled():
     assert out == pytest.approx(expected, abs=1e-15)
 
 
+def _plain_pilot(parameters: PilotParameters, signals: list[tuple[float, float, float, float]]) -> list[tuple]:
+    """The pilot's definition (module docstring of pyicing.risk.pilot) written plainly here, one
+    operation after another: the delay buffer, the speed loop and its clip, each equalizer
+    ``K (r e + (1 - r) x)`` with ``x += a (e - x)``, then the rate step and the travel."""
+    p, dt = parameters, 1.0 / parameters.rate_hz
+    n = round(p.delay_sec * p.rate_hz)
+    seen = [signals[0][:3]] * n + [s[:3] for s in signals]
+    x = {"pitch": 0.0, "roll": 0.0}
+    commands, integral, out = (TRIM_ELEVATOR, 0.0), 0.0, []
+
+    def lead_lag(axis: str, e: float) -> float:
+        gain = p.gain_factor * getattr(p, f"{axis}_gain_norm_per_deg")
+        lead, lag = getattr(p, f"{axis}_lead_sec"), getattr(p, f"{axis}_lag_sec")
+        r, a = (lead / lag, 1.0 - math.exp(-dt / lag)) if lag > 0.0 else (1.0, 1.0)
+        x[axis] += a * (e - x[axis])
+        return gain * (r * e + (1.0 - r) * x[axis])
+
+    def limited(previous: float, target: float) -> float:
+        step = p.rate_norm_per_sec * dt
+        moved = previous + min(step, max(-step, target - previous))
+        return min(p.travel_norm, max(-p.travel_norm, moved))
+
+    for k, (_, _, _, phi_cmd) in enumerate(signals):
+        theta, phi, speed = seen[k]
+        integral += (speed - TARGET_KCAS) * dt
+        offset = p.speed_gain_deg_per_kt * (speed - TARGET_KCAS) + p.speed_integral_deg_per_kt_sec * integral
+        offset = min(p.pitch_authority_deg, max(-p.pitch_authority_deg, offset))
+        elevator = limited(commands[0], TRIM_ELEVATOR + lead_lag("pitch", theta - (TRIM_THETA_DEG + offset)))
+        aileron = limited(commands[1], 0.0 + lead_lag("roll", phi_cmd - phi))
+        commands = (elevator, aileron)
+        out.append(commands)
+    return out
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_the_pilot_is_its_definition_written_plainly_bit_for_bit(seed):
+    # The pilot's step is written out for speed (one Python call per sample); the runs'
+    # bits follow its arithmetic, so it must do the definition's operations in the
+    # definition's order. Exact equality: the same IEEE operations in the same order give
+    # the same doubles on any machine; a reordered sum (a different last bit) fails here.
+    # Seed 2 draws large errors, so the rate limit, the travel and the authority clip act.
+    rng = np.random.default_rng(seed)
+    scale = 1.0 if seed == 1 else 40.0
+    parameters = PilotParameters(
+        gain_factor=float(rng.uniform(0.5, 2.0)),
+        delay_sec=float(rng.uniform(0.0, 0.6)),
+        travel_norm=float(rng.uniform(0.5, 1.0)),
+    )
+    signals = [
+        (
+            TRIM_THETA_DEG + scale * float(rng.normal()),
+            scale * float(rng.normal()),
+            TARGET_KCAS + scale * float(rng.normal()),
+            float(rng.uniform(-20.0, 20.0)),
+        )
+        for _ in range(400)
+    ]
+    p = CrossoverPilot(parameters, TARGET_KCAS, TRIM_THETA_DEG, TRIM_ELEVATOR)
+    got = [p.step(*s) for s in signals]
+    assert got == _plain_pilot(parameters, signals)
+    assert len({c for c in got}) > 300  # the commands move (not a test of a pilot that holds still)
+
+
 def _pitch_loop(preset: str, w_rad_sec: np.ndarray) -> np.ndarray:
     """The nominal pilot's pitch open loop on the model's linearization at the Table 3 climb,
     computed here from (A, B) with numpy, not with the pilot's code: the attitude per radian of

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from functools import partial
 
 import jsbsim
 import numpy as np
@@ -67,26 +68,25 @@ class Recorder:
             A column names a property ``fdm`` does not define (JSBSim would read 0).
         """
         manager = fdm.get_property_manager()
-        readers: list[Column] = []
+        # Each column bound to a call without arguments, the cheapest Python has: a node's own
+        # reader (the value JSBSim holds, as fdm[name] reads it), or the function with fdm bound.
+        readers: list[Callable[[], float]] = []
         for caption, source in self.columns.items():
             if callable(source):
-                readers.append(source)
+                readers.append(partial(source, fdm))
                 continue
             name = str(getattr(source, "name", source))
             if not manager.hasNode(name):
                 raise UnknownPropertyError(f"recorded column {caption!r}: {name!r} is not a property of this model")
-            node = manager.get_node(name)
-            readers.append(lambda _fdm, node=node: node.get_double_value())
+            readers.append(manager.get_node(name).get_double_value)
         self._readers = readers
         self.rows = []
-        self._fdm = fdm
 
     def sample(self) -> None:
         """Append one row: every column read now."""
         if self._readers is None:
             raise RuntimeError("a recorder samples only once started (Recorder.start, or fly_steps)")
-        fdm = self._fdm
-        self.rows.append([float(read(fdm)) for read in self._readers])
+        self.rows.append([float(read()) for read in self._readers])
 
     def array(self) -> np.ndarray:
         """The rows so far.
@@ -174,9 +174,14 @@ def fly_steps(
     if frames_per_step == 1:
         run = fdm.run
     else:
+        frames = range(frames_per_step)
+        step = fdm.run
 
         def run() -> bool:  # stops at the first frame JSBSim says to stop at
-            return all(fdm.run() for _ in range(frames_per_step))
+            for _ in frames:
+                if not step():
+                    return False
+            return True
 
     active = list(recorders)
     for recorder in active:

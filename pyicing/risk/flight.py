@@ -101,6 +101,7 @@ _RECORDED = {
     "aileron_cmd_norm": P.AILERON_CMD.name,
     "height_agl_ft": "position/h-agl-ft",
 }
+_COLUMN = {caption: k for k, caption in enumerate(_RECORDED)}  # caption -> its column in a recorded row
 # The envelopes' signals recorded in radians.
 _DEGREES = {
     "wing_alpha_stall_deg": "wing_alpha_stall_rad",
@@ -251,36 +252,40 @@ class RiskFlight:
         pilot_rate_hz = pilot_parameters.rate_hz
         frames = round(self.sim_rate_hz / pilot_rate_hz)  # JSBSim steps per pilot sample
         nodes = self._nodes
-        theta, phi, speed = nodes["theta_deg"], nodes["phi_deg"], nodes["calibrated_airspeed_kts"]
-        elevator, aileron = nodes["elevator_cmd_norm"], nodes["aileron_cmd_norm"]
-        count = [0]
+        elevator, aileron = nodes["elevator_cmd_norm"].set_double_value, nodes["aileron_cmd_norm"].set_double_value
+        signals = Recorder(dict(_RECORDED))
+        theta, phi, speed = (_COLUMN[name] for name in ("theta_deg", "phi_deg", "calibrated_airspeed_kts"))
+        count = 0
         hold = self.phase.name == "hold"
         turn_bank_deg = phases.standard_rate_bank_deg(model.get(P.TRUE_AIRSPEED_FPS)) if hold else 0.0
         # the approach's flap extension at the pilot's sample nearest event_time_sec
         flap_sample = round(values["event_time_sec"] * pilot_rate_hz) if self.phase.name == "approach" else -1
+        step = pilot.step
 
         def each_sample(_fdm) -> None:
-            if count[0] == flap_sample:
+            nonlocal count
+            if count == flap_sample:
                 model.set(P.FLAP_CMD, APPROACH_FLAP_CMD_NORM)
-            bank_cmd = phases.hold_bank_command_deg(count[0] / pilot_rate_hz, turn_bank_deg) if hold else 0.0
-            e, a = pilot.step(theta.get_double_value(), phi.get_double_value(), speed.get_double_value(), bank_cmd)
-            elevator.set_double_value(e)
-            aileron.set_double_value(a)
-            count[0] += 1
+            bank_cmd = phases.hold_bank_command_deg(count / pilot_rate_hz, turn_bank_deg) if hold else 0.0
+            now = signals.rows[-1]  # the row just recorded: fly_steps samples before each_step
+            e, a = step(now[theta], now[phi], now[speed], bank_cmd)
+            elevator(e)
+            aileron(a)
+            count += 1
 
         monitor = EnvelopeMonitor(fdm)
-        signals = Recorder(dict(_RECORDED))
         every = round(pilot_rate_hz / MONITOR_RATE_HZ)
         watch = Recorder({"inside": lambda _fdm: monitor.update()}, every=every)
         samples = round(duration_sec * pilot_rate_hz)  # the duration in the pilot's samples
         fly_steps(fdm, [signals, watch], steps=samples, each_step=each_sample, frames_per_step=frames)
         costs["flight_sec"] = time.perf_counter() - clock
         clock = time.perf_counter()
-        row = _metric_row(signals.array(), monitor.status)
+        array = signals.array()
+        row = _metric_row(array, monitor.status)
         costs["metric_sec"] = time.perf_counter() - clock
         costs[CPU_KEY] = time.process_time() - cpu
         row.update(costs)
-        return row, signals.array()
+        return row, array
 
 
 def _no_trim_row(costs: dict) -> dict:

@@ -117,7 +117,8 @@ class PilotParameters:
 
 class _LeadLag:
     """``K (T_L s + 1) / (T_I s + 1)``, discretized with an exact first-order lag at ``dt``:
-    ``K (r e + (1 - r) x)``, ``r = T_L / T_I``, ``x`` the lag of ``e``; a gain when T_I = 0."""
+    ``K (r e + (1 - r) x)``, ``r = T_L / T_I``, ``x`` the lag of ``e`` (``x += alpha (e - x)``);
+    a gain when T_I = 0. Its constants and state; :meth:`CrossoverPilot.step` applies it."""
 
     def __init__(self, gain: float, lead_sec: float, lag_sec: float, dt_sec: float) -> None:
         self.gain = gain
@@ -125,16 +126,6 @@ class _LeadLag:
         self.alpha = 1.0 - math.exp(-dt_sec / lag_sec) if lag_sec > 0.0 else 1.0
         self.x = 0.0  # the pilot starts at the trim, where every error is zero
 
-    def __call__(self, e: float) -> float:
-        self.x += self.alpha * (e - self.x)
-        return self.gain * (self.ratio * e + (1.0 - self.ratio) * self.x)
-
-
-def _limited(previous: float, target: float, step: float, travel: float) -> float:
-    """``target`` reached from ``previous`` by at most ``step``, within +/- ``travel``."""
-    change = target - previous
-    moved = previous + (step if change > step else (-step if change < -step else change))
-    return travel if moved > travel else (-travel if moved < -travel else moved)
 
 
 class CrossoverPilot:
@@ -180,6 +171,10 @@ class CrossoverPilot:
         self._roll = _LeadLag(k * p.roll_gain_norm_per_deg, p.roll_lead_sec, p.roll_lag_sec, self.dt_sec)
         self._speed_integral = 0.0
         self._step = p.rate_norm_per_sec * self.dt_sec  # the most a control moves in one sample
+        self._travel = p.travel_norm
+        self._speed_gain = p.speed_gain_deg_per_kt
+        self._speed_integral_gain = p.speed_integral_deg_per_kt_sec
+        self._authority = p.pitch_authority_deg
         self.commands = self.trim
 
     def step(
@@ -209,15 +204,29 @@ class CrossoverPilot:
         else:
             seen.append(now)
         theta, phi, speed = seen[0]
-        p = self.p
+        # The equalizers (_LeadLag), then each command moved by at most a step toward its
+        # target and clipped to the travel, written out: one Python call per sample.
         error_kt = speed - self.target_kcas
         self._speed_integral += error_kt * self.dt_sec
-        offset = p.speed_gain_deg_per_kt * error_kt + p.speed_integral_deg_per_kt_sec * self._speed_integral
-        authority = p.pitch_authority_deg
+        offset = self._speed_gain * error_kt + self._speed_integral_gain * self._speed_integral
+        authority = self._authority
         offset = authority if offset > authority else (-authority if offset < -authority else offset)
         theta_cmd = self.theta_ref_deg + offset
+        step, travel = self._step, self._travel
+        elevator_trim, aileron_trim = self.trim
+        previous_elevator, previous_aileron = self.commands
         # nose above the command: push (elevator +); right wing down (phi > 0): left aileron (-)
-        elevator = _limited(self.commands[0], self.trim[0] + self._pitch(theta - theta_cmd), self._step, p.travel_norm)
-        aileron = _limited(self.commands[1], self.trim[1] + self._roll(phi_cmd_deg - phi), self._step, p.travel_norm)
+        f = self._pitch
+        e = theta - theta_cmd
+        f.x += f.alpha * (e - f.x)
+        change = elevator_trim + f.gain * (f.ratio * e + (1.0 - f.ratio) * f.x) - previous_elevator
+        moved = previous_elevator + (step if change > step else (-step if change < -step else change))
+        elevator = travel if moved > travel else (-travel if moved < -travel else moved)
+        f = self._roll
+        e = phi_cmd_deg - phi
+        f.x += f.alpha * (e - f.x)
+        change = aileron_trim + f.gain * (f.ratio * e + (1.0 - f.ratio) * f.x) - previous_aileron
+        moved = previous_aileron + (step if change > step else (-step if change < -step else change))
+        aileron = travel if moved > travel else (-travel if moved < -travel else moved)
         self.commands = (elevator, aileron)
         return self.commands
