@@ -127,7 +127,6 @@ class _LeadLag:
         self.x = 0.0  # the pilot starts at the trim, where every error is zero
 
 
-
 class CrossoverPilot:
     """The climb pilot: holds an airspeed through the pitch attitude, and the wings level or
     a commanded bank (the hold's turn).
