@@ -1,6 +1,7 @@
 """Cost of one risk run and its parts (reset, trim, flight, metric), and what a campaign takes.
 
     python bench/risk_run.py [--runs 50] [--duration-sec 100] [--seed 2025] [--sim-rate-hz 60]
+    python bench/risk_run.py --per-step [--rounds 20] [--steps 3000]
 
 One :class:`pyicing.risk.flight.RiskFlight` (the model loaded once, as a campaign's worker
 keeps it) flies ``--runs`` samples drawn for the bench alone (uniform ice on the wing, tail
@@ -10,13 +11,37 @@ the median and mean of each part, the run's CPU time, the flight's cost per JSBS
 and the time 10,000 runs of 100 s would take on 2 cores from the mean wall time and from
 the mean CPU time (issue 25's target: 10 minutes). Wall times measured on a loaded machine
 are provisional; CPU times are less affected by the load (not free of it: the caches are shared).
+
+``--per-step`` decomposes the risk flight's cost per JSBSim frame against JSBSim's ``ball``
+(issue 25's target: at most 1.5 times the ball), in CPU time of the process (the garbage
+collector off, OpenBLAS on one thread, as bench/step_cost.py measures) in ``--rounds``
+interleaved rounds (the order rotated), each timing ``--steps`` frames of:
+
+* ``ball``: JSBSim's shipped ball in flight (15,000 ft, 113 KCAS, 120 Hz; bench/common.py);
+* ``c208b``: the risk flight's own model (60 Hz, its systems included) trimmed at the clean
+  calm nominal climb by a run of one pilot's sample, then bare ``fdm.run()`` frames;
+* ``+ turbulence``: the same after a run of the nominal climb in moderate turbulence (20 ft
+  wind 30 kn, seed 7): JSBSim's Milspec turbulence on in the bare frames;
+* ``risk flight``: that turbulent sample flown by ``RiskFlight.run`` for ``--steps`` frames
+  (the pilot, the recorders, the envelope monitor, the metric), less the same run of one
+  pilot's sample (its reset and trim): per frame, JSBSim's step and the Python of one
+  pilot's sample in three.
+
+The medians of the per-round ratios to the ball are printed for each, and the steps between
+them: the model alone, its turbulence, and the Python of the pilot's loop.
 """
 
 from __future__ import annotations
 
 import argparse
+import gc
+import os
 import statistics
 import time
+
+# Before numpy is imported (through pyicing): one OpenBLAS thread, so that no idle BLAS
+# thread spins on the other core and is counted in the process's CPU time.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np
 
@@ -43,13 +68,83 @@ def bench_samples(runs: int, seed: int) -> list[dict]:
     ]
 
 
+TURBULENT = {"turbulence_w20_kt": 30.0, "turbulence_seed": 7}  # moderate (MIL-F-8785C 3.7.3's 30 kn)
+
+
+def _frames_cpu_sec(fdm, steps: int) -> float:
+    """CPU seconds per frame of ``steps`` bare frames."""
+    cpu = time.process_time()
+    for _ in range(steps):
+        fdm.run()
+    return (time.process_time() - cpu) / steps
+
+
+def per_step(rounds: int, steps: int) -> None:
+    """The risk flight's cost per frame decomposed against the ball's (module docstring)."""
+    from common import shipped_model
+
+    ball = shipped_model("ball", 15000.0, 113.0)
+    flight = RiskFlight()
+    sample_sec = 1.0 / 20.0  # one pilot's sample: the run's reset and trim, three frames
+
+    def c208b(sample: dict) -> float:
+        flight.run(sample, duration_sec=sample_sec)
+        return _frames_cpu_sec(flight.model.fdm, steps)
+
+    def risk() -> float:
+        cpu = time.process_time()
+        flight.run(TURBULENT, duration_sec=steps / flight.sim_rate_hz)
+        full = time.process_time() - cpu
+        cpu = time.process_time()
+        flight.run(TURBULENT, duration_sec=sample_sec)
+        return (full - (time.process_time() - cpu)) / (steps - 3)
+
+    parts = {
+        "ball": lambda: _frames_cpu_sec(ball, steps),
+        "c208b": lambda: c208b({}),
+        "+ turbulence": lambda: c208b(TURBULENT),
+        "risk flight": risk,
+    }
+    names = list(parts)
+    cpu: dict[str, list[float]] = {name: [] for name in names}
+    gc.disable()
+    try:
+        for rnd in range(rounds):
+            shift = rnd % len(names)
+            for name in names[shift:] + names[:shift]:
+                cpu[name].append(parts[name]())
+    finally:
+        gc.enable()
+    print(f"{rounds} interleaved rounds x {steps} frames, CPU time per frame (the garbage collector off):")
+    previous = None
+    for name in names:
+        ratios = [a / b for a, b in zip(cpu[name], cpu["ball"], strict=True)]
+        q1, _, q3 = statistics.quantiles(ratios, n=4, method="inclusive")
+        line = (
+            f"  {name:<13} {statistics.median(cpu[name]) * 1e6:6.2f} us/frame, / ball: median"
+            f" {statistics.median(ratios):.3f} (quartiles {q1:.3f}-{q3:.3f})"
+        )
+        if previous is not None:
+            steps_up = [(a - b) / c for a, b, c in zip(cpu[name], cpu[previous], cpu["ball"], strict=True)]
+            line += f"; its step from {previous}: {statistics.median(steps_up):+.3f} of the ball"
+        print(line)
+        previous = name
+    print("target: risk flight / ball <= 1.5 (issue 25)")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=50)
     parser.add_argument("--duration-sec", type=float, default=100.0)
     parser.add_argument("--seed", type=int, default=2025)
     parser.add_argument("--sim-rate-hz", type=int, default=SIM_RATE_HZ, help="JSBSim's rate (120: the reference)")
+    parser.add_argument("--per-step", action="store_true", help="the cost per frame against the ball, decomposed")
+    parser.add_argument("--rounds", type=int, default=20, help="--per-step: interleaved rounds (default 20)")
+    parser.add_argument("--steps", type=int, default=3000, help="--per-step: frames per part and round (default 3000)")
     args = parser.parse_args()
+    if args.per_step:
+        per_step(args.rounds, args.steps)
+        return
     start = time.perf_counter()
     flight = RiskFlight(sim_rate_hz=args.sim_rate_hz)
     load_sec = time.perf_counter() - start
