@@ -80,6 +80,12 @@ def _print_parts(table: pd.DataFrame, runs: int, workers: int, account: dict | N
     )
     if account is None:
         return
+    if workers == 1:  # one worker: the runs flown in this process (run_campaign starts no pool)
+        print(
+            f"    the account: this process's CPU {account['parent_cpu_sec']:.1f} s, of which"
+            f" {account['parent_cpu_sec'] - cpu_sec:.1f} s outside the runs (inputs, rows, Parquet, table)"
+        )
+        return
     outside = account["workers_cpu_sec"] - cpu_sec
     print(
         f"    the pool's account: the workers' CPU {account['workers_cpu_sec']:.1f} s ({outside:.1f} s outside the"
