@@ -24,6 +24,11 @@ from ..core.errors import UnknownPropertyError
 Column = Callable[[jsbsim.FGFDMExec], float]
 
 
+def _as_float(column: Column, fdm: jsbsim.FGFDMExec) -> float:
+    """A function column's value at ``fdm``, as a float (a monitor's bool is 0.0 or 1.0)."""
+    return float(column(fdm))
+
+
 class Recorder:
     """Named columns sampled from a running JSBSim, every ``every`` steps.
 
@@ -68,12 +73,13 @@ class Recorder:
             A column names a property ``fdm`` does not define (JSBSim would read 0).
         """
         manager = fdm.get_property_manager()
-        # Each column bound to a call without arguments, the cheapest Python has: a node's own
-        # reader (the value JSBSim holds, as fdm[name] reads it), or the function with fdm bound.
+        # Each column bound to a call without arguments that returns a float, the cheapest
+        # Python has: a node's own reader (the double JSBSim holds, as fdm[name] reads it), or
+        # the function with fdm bound and its value made a float.
         readers: list[Callable[[], float]] = []
         for caption, source in self.columns.items():
             if callable(source):
-                readers.append(partial(source, fdm))
+                readers.append(partial(_as_float, source, fdm))
                 continue
             name = str(getattr(source, "name", source))
             if not manager.hasNode(name):
@@ -86,7 +92,7 @@ class Recorder:
         """Append one row: every column read now."""
         if self._readers is None:
             raise RuntimeError("a recorder samples only once started (Recorder.start, or fly_steps)")
-        self.rows.append([float(read()) for read in self._readers])
+        self.rows.append([read() for read in self._readers])
 
     def array(self) -> np.ndarray:
         """The rows so far.
@@ -186,12 +192,13 @@ def fly_steps(
     active = list(recorders)
     for recorder in active:
         recorder.start(fdm)
+    sampling = [(recorder.every, recorder.sample) for recorder in active]
     k = 0
     stopped = False
     while steps is None or k < steps:
-        for recorder in active:
-            if k % recorder.every == 0:
-                recorder.sample()
+        for every, sample in sampling:
+            if k % every == 0:
+                sample()
         if each_step is not None:
             each_step(fdm)
         k += 1
