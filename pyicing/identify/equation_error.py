@@ -62,6 +62,10 @@ EE_ALPHADOT_ITERATIONS = 0
 # The equation error reconstructs the pitch gust at an estimate this close to its end (a
 # fifth of the light-turbulence error), then solves with it.
 GUST_TOLERANCE = 0.01
+# The equation error's final solve keeps the sensitivities it started with (the gust's refinement's)
+# instead of recomputing them at its solution (:func:`pyicing.identify.solver.solve`'s ``confirm``):
+# two or three of its evaluations fewer (docs/identify-accuracy.md, "Speed").
+EE_CONFIRM = False
 # identify_maneuver's default evaluation rate, Hz, at least (docs/identify-accuracy.md, "Speed").
 DEFAULT_EVALUATION_RATE_HZ = 20.0
 # The pitch gust's fitted scale at most this, either sign (a bound where the gust changes
@@ -513,5 +517,7 @@ class EquationError:
         if self.pitch_gust:
             near, sensitivities = solver.refine(self.predict, self.measured, first, GUST_TOLERANCE)
             self.update_gust(near)
-            return solver.solve(self.predict, self.measured, near, consider=consider, sensitivities=sensitivities)
-        return solver.solve(self.predict, self.measured, first, consider=consider)
+            return solver.solve(
+                self.predict, self.measured, near, consider=consider, sensitivities=sensitivities, confirm=EE_CONFIRM
+            )
+        return solver.solve(self.predict, self.measured, first, consider=consider, confirm=EE_CONFIRM)

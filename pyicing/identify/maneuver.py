@@ -45,7 +45,7 @@ from .equation_error import (
 from .flight import SIM_RATE_HZ
 from .installation import Installation, to_cg
 from .model_error import ModelUncertainty
-from .output_error import OUTPUT_ERROR_CHANNELS, OutputError
+from .output_error import OUTPUT_ERROR_CHANNELS, OutputError, considered_by_parameter
 from .result import LOCATION_THRESHOLD, IdentificationResult, flown_condition
 from .result import of_solution as _result
 from .sensors import checked_times, missing_samples
@@ -69,6 +69,11 @@ METHODS = ("auto", "output-error", "equation-error")
 # error's estimate is at most this many times the equation error's: its iterations moved it by
 # 0.92-1.15 of that on 58 turbulent development cases (docs/identify-method.md, "Method, and why").
 AUTO_MARGIN = 1.25
+# ``auto``'s iterated output error keeps its first sensitivities (the probe's, at the equation error's
+# estimate) to the end instead of recomputing them at its solution (:func:`pyicing.identify.solver.solve`'s
+# ``confirm``): two or three flights of about 15 fewer in calm air; on 40 calm-air development cases the
+# estimates moved by at most ... (docs/identify-accuracy.md, "Speed").
+AUTO_OE_CONFIRM = False
 
 
 @dataclass(frozen=True)
@@ -364,7 +369,7 @@ def identify_maneuver(
     calibration, properties = None, {}
     if baseline is not None:
         # (it builds on this module)
-        from .calibration import Calibration, calibrate, considered_equation_error, considered_output_error
+        from .calibration import Calibration, calibrate, considered_equation_error
 
         calibration = baseline if isinstance(baseline, Calibration) else calibrate(baseline, **options)
         measurements = calibration.corrected(measurements)
@@ -420,7 +425,7 @@ def identify_maneuver(
         # The airspeed bias moves the condition the output error trims at, the factors its model:
         # considered. Made only for an output error that is iterated (a skew's rebuilds the record).
         if calibration:
-            return considered_output_error(calibration, oe, measurements, flown.start_time_sec)
+            return considered_by_parameter(calibration, oe, measurements, flown.start_time_sec)
         return oe.considered(bias_rms(attrs).get("calibrated_airspeed_kts") or 0.0)
 
     def ee_kept(why: str) -> IdentificationResult:  # auto keeps the equation error, saying why
@@ -437,7 +442,14 @@ def identify_maneuver(
                     f"equation error's estimate {probe.larger_sigma:.3g}, over {AUTO_MARGIN:g} x its {ee_sigma:.3g}); "
                 )
             known = probe.predictions  # its first three flights, not flown again
-        oe_solution = solver.solve(oe.predict, oe.measured, first, consider=oe_considered(), predictions=known)
+        oe_solution = solver.solve(
+            oe.predict,
+            oe.measured,
+            first,
+            consider=oe_considered(),
+            predictions=known,
+            confirm=AUTO_OE_CONFIRM if method == "auto" else True,
+        )
     except TrimError as exc:
         if method == "output-error":
             raise ValueError(f"the output error cannot fly a candidate ice at this condition: {exc}") from None

@@ -107,12 +107,14 @@ class OutputError:
         reference = _steady(times, elevator, input_start_sec)
         self.elevator = ElevatorTable(tuple(times[valid]), tuple(elevator[valid] - reference))
         self.measured = measurements[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)
+        self._flown: dict[tuple[float, float], np.ndarray] = {}  # the flights made, by theta (deterministic)
 
     def predict(self, theta) -> np.ndarray:
         """The channels the model flies with the ice ``theta``, at the measured times.
 
         The model trimmed with that ice (:func:`trimmed`) and flown with the measured elevator's
-        departure from its steady value.
+        departure from its steady value; a theta flown before is not flown again (a flight is
+        deterministic: the same numbers bit for bit).
 
         Parameters
         ----------
@@ -129,13 +131,18 @@ class OutputError:
         ValueError
             The flight's samples do not include every measured time.
         """
-        start, icing = trimmed(self.condition, theta, self.properties)
-        flown = fly(start, self.elevator, self.duration_sec, icing, rate_hz=self.rate_hz, properties=self.properties)
-        at = np.round(flown.index.to_numpy() * SIM_RATE_HZ).astype(int)
-        rows = np.minimum(np.searchsorted(at, self.steps), len(at) - 1)
-        if not np.array_equal(at[rows], self.steps):
-            raise ValueError("the flight's samples do not include every measured time")
-        return flown[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)[rows]
+        key = (float(theta[0]), float(theta[1]))
+        if key not in self._flown:
+            start, icing = trimmed(self.condition, key, self.properties)
+            flown = fly(
+                start, self.elevator, self.duration_sec, icing, rate_hz=self.rate_hz, properties=self.properties
+            )
+            at = np.round(flown.index.to_numpy() * SIM_RATE_HZ).astype(int)
+            rows = np.minimum(np.searchsorted(at, self.steps), len(at) - 1)
+            if not np.array_equal(at[rows], self.steps):
+                raise ValueError("the flight's samples do not include every measured time")
+            self._flown[key] = flown[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)[rows]
+        return self._flown[key].copy()
 
     def considered(self, airspeed_sigma: float) -> list:
         """The prediction with the condition's airspeed off by ``airspeed_sigma`` (kt): the
@@ -185,5 +192,75 @@ class OutputError:
             airspeed = self.condition.airspeed_kts - shift.get("calibrated_airspeed_kts", 0.0)
             shifted.condition = replace(self.condition, airspeed_kts=airspeed)
             shifted.properties = {k: v + shift.get(k, 0.0) for k, v in self.properties.items()}
+            shifted._flown = {}  # another airplane's flights
             out.append(shifted.predict)
         return out
+
+
+def considered_by_parameter(calibration, oe: OutputError, record: pd.DataFrame, input_start_sec: float) -> list:
+    """The output error's ``consider`` predictions of a calibration's joint errors (the columns of
+    :meth:`~pyicing.identify.calibration.Calibration.shifts`, as
+    :func:`~pyicing.identify.calibration.considered_output_error` gives them), each made to first
+    order from one change per calibrated quantity instead of one flight per joint error.
+
+    Each quantity (the airspeed bias, each factor, each skew) is moved by its own standard deviation:
+    the airspeed's and the factors' each fly once (a trim and a flight); a skew re-times the record,
+    which flies again only where it moves the elevator (the vane's and the accelerometer's skews change
+    only the measured channels they compare with). A joint error's prediction is the prediction plus the
+    sum of these changes, each scaled by the error's share of that quantity's standard deviation (the
+    model nearly linear in them over one sigma). Six flights where the joint errors take eight.
+
+    Parameters
+    ----------
+    calibration : pyicing.identify.calibration.Calibration
+        The calibration ``record`` was corrected by.
+    oe : OutputError
+        The estimator of the corrected record.
+    record : pandas.DataFrame
+        The corrected record (:meth:`~pyicing.identify.calibration.Calibration.corrected`).
+    input_start_sec : float
+        When the input starts, s (the estimator's).
+
+    Returns
+    -------
+    list of callable
+        Each ``prediction(theta)`` (:func:`pyicing.identify.solver.solve`'s ``consider``).
+    """
+    from .calibration import SKEW, advanced  # (it builds on this module)
+
+    skewed = {SKEW.format(c): c for c in calibration.skews}
+    names = ("calibrated_airspeed_kts", *calibration.factors, *skewed)
+    index = [calibration.parameters.index(n) for n in names]
+    steps = np.sqrt(np.clip(np.diag(np.array(calibration.covariance, dtype=float))[index], 0.0, None))
+    moved = []  # per quantity: its step, the prediction with it moved, the measured channels' change
+    for name, step in zip(names, steps, strict=True):
+        if step == 0.0:
+            moved.append(None)
+        elif name in skewed:
+            retimed = advanced(record, {skewed[name]: float(step)})
+            other = OutputError(retimed, oe.condition, input_start_sec, oe.properties)
+            change = np.nan_to_num(other.measured - oe.measured)
+            moved.append((step, oe.predict if other.elevator == oe.elevator else other.predict, change))
+        else:
+            (prediction,) = oe.considered_shifts([{name: float(step)}])
+            moved.append((step, prediction, 0.0))
+    made: dict[tuple, tuple] = {}
+
+    def at(theta) -> tuple:  # the prediction and each quantity's change per unit of it, at theta
+        key = (float(theta[0]), float(theta[1]))
+        if key not in made:
+            y = oe.predict(key)
+            units = [np.zeros_like(y) if m is None else (m[1](key) - m[2] - y) / m[0] for m in moved]
+            made[key] = (y, units)
+        return made[key]
+
+    def joint(shift: dict):
+        share = [float(shift[n]) for n in names]
+
+        def shifted(theta) -> np.ndarray:
+            y, units = at(theta)
+            return y + sum(s * u for s, u in zip(share, units, strict=True))
+
+        return shifted
+
+    return [joint(shift) for shift in calibration.shifts(names)]

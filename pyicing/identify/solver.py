@@ -302,6 +302,7 @@ def solve(
     consider: Sequence[Callable[[tuple[float, float]], np.ndarray]] = (),
     sensitivities: np.ndarray | None = None,
     predictions: Mapping[tuple[float, float], np.ndarray] | None = None,
+    confirm: bool = True,
 ) -> Solution:
     """Fit theta = (wing, tail) in [0, 1]^2 so that ``predict(theta)`` matches ``measured``.
 
@@ -323,6 +324,12 @@ def solve(
         problem); the solution's own are always computed at the solution.
     predictions : mapping, optional
         ``{(wing, tail): predict((wing, tail))}`` already made (a :class:`Linearization`'s): not made again.
+    confirm : bool, optional
+        True (default): on converging, the sensitivities are recomputed at the solution and one more
+        step taken with them (the solution the cost's stationary point), the covariance theirs. False:
+        the sensitivities last computed (the chord's, kept while the steps succeed) are kept to the end,
+        the covariance theirs: two or three predictions fewer (the model nearly affine in the
+        severities, docs/identify-accuracy.md, "Speed").
 
     Returns
     -------
@@ -332,9 +339,9 @@ def solve(
     for key, value in (predictions or {}).items():
         problem.remember(key, value)
     theta, e, j, j_at, iterations, converged, message = problem.iterate(
-        start, sensitivities, STEP_TOLERANCE, max_iterations, True
+        start, sensitivities, STEP_TOLERANCE, max_iterations, confirm
     )
-    if j_at is None or not np.array_equal(j_at, theta):
+    if confirm and (j_at is None or not np.array_equal(j_at, theta)):
         j = problem.jacobian(theta)
     mask, counts, z0 = problem.mask, problem.counts, problem.z0
     # Covariance at the solution.
