@@ -321,15 +321,12 @@ def solve(
         (module docstring); its effect is added to the covariance.
     sensitivities : numpy.ndarray, optional
         (2, N, K) sensitivities to start the iteration with (:func:`refine`'s, of a nearby
-        problem); the solution's own are always computed at the solution.
+        problem); the solution's own are computed at the solution (unless ``confirm=False``).
     predictions : mapping, optional
         ``{(wing, tail): predict((wing, tail))}`` already made (a :class:`Linearization`'s): not made again.
     confirm : bool, optional
-        True (default): on converging, the sensitivities are recomputed at the solution and one more
-        step taken with them (the solution the cost's stationary point), the covariance theirs. False:
-        the sensitivities last computed (the chord's, kept while the steps succeed) are kept to the end,
-        the covariance theirs: two or three predictions fewer (the model nearly affine in the
-        severities, docs/identify-accuracy.md, "Speed").
+        True (default): the sensitivities recomputed at the solution to confirm it, the covariance theirs;
+        False: the chord's kept to the end (two or three predictions fewer; the model nearly affine).
 
     Returns
     -------
