@@ -69,11 +69,11 @@ METHODS = ("auto", "output-error", "equation-error")
 # error's estimate is at most this many times the equation error's: its iterations moved it by
 # 0.92-1.15 of that on 58 turbulent development cases (docs/identify-method.md, "Method, and why").
 AUTO_MARGIN = 1.25
-# ``auto``'s iterated output error keeps its first sensitivities (the probe's, at the equation error's
+# The output error keeps its first sensitivities (in ``auto``, the probe's at the equation error's
 # estimate) to the end instead of recomputing them at its solution (:func:`pyicing.identify.solver.solve`'s
 # ``confirm``): two or three flights of about 15 fewer in calm air; on 40 calm-air development cases the
 # estimates moved by at most ... (docs/identify-accuracy.md, "Speed").
-AUTO_OE_CONFIRM = False
+OE_CONFIRM = False
 
 
 @dataclass(frozen=True)
@@ -448,7 +448,7 @@ def identify_maneuver(
             first,
             consider=oe_considered(),
             predictions=known,
-            confirm=AUTO_OE_CONFIRM if method == "auto" else True,
+            confirm=OE_CONFIRM,
         )
     except TrimError as exc:
         if method == "output-error":
