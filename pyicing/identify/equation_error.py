@@ -64,7 +64,8 @@ EE_ALPHADOT_ITERATIONS = 0
 GUST_TOLERANCE = 0.01
 # The equation error's final solve keeps the sensitivities it started with (the gust's refinement's)
 # instead of recomputing them at its solution (:func:`pyicing.identify.solver.solve`'s ``confirm``):
-# two or three of its evaluations fewer (docs/identify-accuracy.md, "Speed").
+# two to five of its 21-24 evaluations fewer; on 40 development cases per turbulence level the estimates
+# moved by at most 0.0011, the location the same (docs/identify-accuracy.md, "Speed").
 EE_CONFIRM = False
 # identify_maneuver's default evaluation rate, Hz, at least (docs/identify-accuracy.md, "Speed").
 DEFAULT_EVALUATION_RATE_HZ = 20.0

@@ -71,8 +71,9 @@ METHODS = ("auto", "output-error", "equation-error")
 AUTO_MARGIN = 1.25
 # The output error keeps its first sensitivities (in ``auto``, the probe's at the equation error's
 # estimate) to the end instead of recomputing them at its solution (:func:`pyicing.identify.solver.solve`'s
-# ``confirm``): two or three flights of about 15 fewer in calm air; on 40 calm-air development cases the
-# estimates moved by at most ... (docs/identify-accuracy.md, "Speed").
+# ``confirm``): two to five flights of 12-15 fewer in calm air; on 40 calm-air development cases (with
+# EE_CONFIRM) the estimates moved by at most 0.0003 where auto kept the same method (39: a tie moved
+# one), the location the same in all (docs/identify-accuracy.md, "Speed").
 OE_CONFIRM = False
 
 
