@@ -302,6 +302,7 @@ def solve(
     consider: Sequence[Callable[[tuple[float, float]], np.ndarray]] = (),
     sensitivities: np.ndarray | None = None,
     predictions: Mapping[tuple[float, float], np.ndarray] | None = None,
+    confirm: bool = True,
 ) -> Solution:
     """Fit theta = (wing, tail) in [0, 1]^2 so that ``predict(theta)`` matches ``measured``.
 
@@ -320,9 +321,12 @@ def solve(
         (module docstring); its effect is added to the covariance.
     sensitivities : numpy.ndarray, optional
         (2, N, K) sensitivities to start the iteration with (:func:`refine`'s, of a nearby
-        problem); the solution's own are always computed at the solution.
+        problem); the solution's own are computed at the solution (unless ``confirm=False``).
     predictions : mapping, optional
         ``{(wing, tail): predict((wing, tail))}`` already made (a :class:`Linearization`'s): not made again.
+    confirm : bool, optional
+        True (default): the sensitivities recomputed at the solution to confirm it, the covariance theirs;
+        False: the chord's kept to the end (two or three predictions fewer; the model nearly affine).
 
     Returns
     -------
@@ -332,9 +336,9 @@ def solve(
     for key, value in (predictions or {}).items():
         problem.remember(key, value)
     theta, e, j, j_at, iterations, converged, message = problem.iterate(
-        start, sensitivities, STEP_TOLERANCE, max_iterations, True
+        start, sensitivities, STEP_TOLERANCE, max_iterations, confirm
     )
-    if j_at is None or not np.array_equal(j_at, theta):
+    if confirm and (j_at is None or not np.array_equal(j_at, theta)):
         j = problem.jacobian(theta)
     mask, counts, z0 = problem.mask, problem.counts, problem.z0
     # Covariance at the solution.
