@@ -21,6 +21,7 @@ at its centre; with ``PYICING_SCREENSHOT_DIR`` set, the test copies it there as
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import os
 import re
@@ -659,19 +660,15 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def flight(assembled, request, tmp_path_factory) -> dict:
-    """FlightGear flies the assembled folder once; what the tests check is recorded here.
-
-    The phases, in simulated time (8 times real time): the start, frozen, as FlightGear
-    initialized it; 60 s hands off with the controls at the set file's trim; then the
-    climb pilot holds 113 KCAS with the elevator, the power lever held, while the ice of
-    the paper's case 2 (wing 0.7, tail 0.4, written to /fdm/jsbsim/icing/*/severity-final)
-    and then case 1 (1.0 and 1.0, through the dialog's Nasal command) settle for 75 s
-    each; last, the controls, the instruments, the dialog and a boot cycle."""
+@contextlib.contextmanager
+def flying(out: Path, start, request, tmp_path_factory, options: tuple[str, ...] = ()):
+    """FlightGear flying the aircraft folder below ``out`` from ``start`` (its altitude and
+    calibrated airspeed), headless, frozen until told; yields ``(client, process, record)``,
+    ``record`` holding the command, the log's path and the screenshot folder, and, once the
+    block has left, the log, the return code and the time it all took. FlightGear is asked to
+    exit at the end (the block's ``client.exit()``), else terminated."""
     cache = getattr(request.config, "cache", None)
     home = cache.mkdir("flightgear-home") if cache is not None else tmp_path_factory.mktemp("fg-home")
-    out = assembled.folder.parent
     port = _free_port()
     command = [
         "dbus-run-session",
@@ -681,8 +678,9 @@ def flight(assembled, request, tmp_path_factory) -> dict:
         "-s",
         f"-screen 0 {SCREEN[0]}x{SCREEN[1]}x24",
         str(FGFS),
-        *fgfs_command(out, assembled.start)[1:],
+        *fgfs_command(out, start)[1:],
         *FGFS_OPTIONS,
+        *options,
         f"--props=socket,bi,60,,{port},tcp",
     ]
     log_path = tmp_path_factory.mktemp("fg-log") / "fgfs.log"
@@ -710,102 +708,8 @@ def flight(assembled, request, tmp_path_factory) -> dict:
                     time.sleep(0.5)
             client.wait_for("/c208b/ready", lambda v: v in ("1", "true"), timeout_sec=120)
             record["ready_after_sec"] = time.monotonic() - started
-            for key in ("/sim/flight-model", "/sim/aero", "/sim/fdm-initialized", "/sim/hud/path[1]"):
-                record[key] = client.get(key)
-            record["bindings"] = {
-                kind: [
-                    tuple(client.get_many([f"{base}/flightgear", f"{base}/model", f"{base}/ok"]))
-                    for base in (f"/c208b/bindings/{kind}[{i}]" for i in range(len(table)))
-                ]
-                for kind, table in (("control", ENGINE_CONTROLS), ("instrument", ENGINE_INSTRUMENTS))
-            }
-            names = list(SAMPLED)
-
-            def sample() -> dict:
-                return dict(zip(names, client.get_floats(list(SAMPLED.values())), strict=True))
-
-            record["start"] = sample()
-            throttle = client.get_float("/fdm/jsbsim/fcs/throttle-cmd-norm")
-            record["throttle"] = throttle
-            client.set("/sim/speed-up", SPEED_UP)
-            client.set("/sim/freeze/clock", False)
-            client.set("/sim/freeze/master", False)
-
-            def fly(seconds: float) -> list[dict]:
-                rows = [sample()]
-                while rows[-1]["t"] < rows[0]["t"] + seconds:
-                    time.sleep(0.05)
-                    rows.append(sample())
-                    if process.poll() is not None:
-                        raise RuntimeError(f"FlightGear exited; see {log_path}")
-                return rows
-
-            record["hold"] = fly(HOLD_SEC)
-            for name, value in CLIMB_PILOT.items():
-                client.set(f"/fdm/jsbsim/pilot/climb/{name}", value)
-            client.set("/fdm/jsbsim/pilot/climb/target-kcas", 113.0)
-            client.set("/fdm/jsbsim/pilot/climb/engage", 1)
-            client.set("/fdm/jsbsim/icing/wing/severity-final", 0.7)
-            client.set("/fdm/jsbsim/icing/tail/severity-final", 0.4)
-            record["case2"] = fly(SETTLE_SEC)
-            record["nasal_ice"] = client.run("nasal", script="c208b.ice(1.0,1.0,0)")
-            record["case1"] = fly(SETTLE_SEC)
-            record["flown_after_sec"] = time.monotonic() - started
-
-            # The airplane in flight, seen from outside (the simulation frozen meanwhile).
-            record["screenshot"] = _screenshot(client)
-            record["screenshot_sec"] = time.monotonic() - started - record["flown_after_sec"]
-
-            # The controls and the instruments, the climb pilot off.
-            client.set("/fdm/jsbsim/pilot/climb/engage", 0)
-            controls = {
-                "/controls/flight/elevator": 0.05,
-                "/controls/flight/elevator-trim": -0.02,
-                "/controls/flight/aileron": 0.1,
-                "/controls/flight/rudder": 0.1,
-                "/controls/flight/flaps": 0.5,
-                "/controls/engines/engine[0]/throttle": 0.5,
-                "/controls/engines/engine[0]/propeller-pitch": 0.0,
-            }
-            for path, value in controls.items():
-                client.set(path, value)
-            fly(3.0)
-            model_inputs = [
-                "fcs/elevator-cmd-norm", "fcs/pitch-trim-cmd-norm", "fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm",
-                "fcs/flap-cmd-norm", "fcs/throttle-cmd-norm", "fcs/advance-cmd-norm", "powerplant/throttle-norm",
-                "powerplant/prop-rpm",
-            ]  # fmt: skip
-            record["controls"] = dict(
-                zip(model_inputs, client.get_floats([f"/fdm/jsbsim/{m}" for m in model_inputs]), strict=True)
-            )
-            record["instruments"] = {
-                b.flightgear: tuple(client.get_many([b.flightgear, model])) for b, (_, model, _) in
-                zip(ENGINE_INSTRUMENTS, record["bindings"]["instrument"], strict=True) if model
-            }  # fmt: skip
-
-            client.set("/controls/engines/engine[0]/feather", True)
-            fly(0.5)
-            record["feather"] = client.get_many(
-                ["/fdm/jsbsim/fcs/feather-cmd-norm", "/fdm/jsbsim/powerplant/feather/command-norm"]
-            )
-            client.set("/controls/engines/engine[0]/feather", False)
-
-            # The dialog, and the boots of the wing cycled through its Nasal command.
-            record["dialog"] = client.run("dialog-show", dialog_name="c208b-icing")
-            before = sample()
-            record["boot_command"] = client.run("nasal", script='c208b.boot_cycle("wing")')
-            record["boot_time"] = client.get_float("/fdm/jsbsim/icing/wing/boot-time-sec")
-            record["boot_read_at"] = sample()["t"]  # FlightGear flew on meanwhile, in real time
-            record["boots"] = (before, fly(2.0)[-1])
-            # The dialog's "One boot failed": each half-wing its own ice, through Nasal.
-            record["halves_command"] = client.run("nasal", script="c208b.ice_halves(1.0,0.3,0)")
-            fly(1.0)
-            halves = ["icing/wing/asymmetric", "icing/left-wing/severity", "icing/right-wing/severity"]
-            halves.append("icing/wing/severity")
-            record["halves"] = dict(zip(halves, client.get_floats([f"/fdm/jsbsim/{h}" for h in halves]), strict=True))
-
-            record["crashed"] = client.get("/sim/crashed")
-            client.exit()
+            record["started"] = started
+            yield client, process, record
         finally:
             if client is not None:
                 try:
@@ -824,6 +728,115 @@ def flight(assembled, request, tmp_path_factory) -> dict:
     record["log"] = log_path.read_text(encoding="utf-8", errors="replace")
     record["returncode"] = process.returncode
     record["total_sec"] = time.monotonic() - started
+
+
+@pytest.fixture(scope="module")
+def flight(assembled, request, tmp_path_factory) -> dict:
+    """FlightGear flies the assembled folder once; what the tests check is recorded here.
+
+    The phases, in simulated time (8 times real time): the start, frozen, as FlightGear
+    initialized it; 60 s hands off with the controls at the set file's trim; then the
+    climb pilot holds 113 KCAS with the elevator, the power lever held, while the ice of
+    the paper's case 2 (wing 0.7, tail 0.4, written to /fdm/jsbsim/icing/*/severity-final)
+    and then case 1 (1.0 and 1.0, through the dialog's Nasal command) settle for 75 s
+    each; last, the controls, the instruments, the dialog and a boot cycle."""
+    with flying(assembled.folder.parent, assembled.start, request, tmp_path_factory) as (client, process, record):
+        for key in ("/sim/flight-model", "/sim/aero", "/sim/fdm-initialized", "/sim/hud/path[1]"):
+            record[key] = client.get(key)
+        record["bindings"] = {
+            kind: [
+                tuple(client.get_many([f"{base}/flightgear", f"{base}/model", f"{base}/ok"]))
+                for base in (f"/c208b/bindings/{kind}[{i}]" for i in range(len(table)))
+            ]
+            for kind, table in (("control", ENGINE_CONTROLS), ("instrument", ENGINE_INSTRUMENTS))
+        }
+        names = list(SAMPLED)
+
+        def sample() -> dict:
+            return dict(zip(names, client.get_floats(list(SAMPLED.values())), strict=True))
+
+        record["start"] = sample()
+        throttle = client.get_float("/fdm/jsbsim/fcs/throttle-cmd-norm")
+        record["throttle"] = throttle
+        client.set("/sim/speed-up", SPEED_UP)
+        client.set("/sim/freeze/clock", False)
+        client.set("/sim/freeze/master", False)
+
+        def fly(seconds: float) -> list[dict]:
+            rows = [sample()]
+            while rows[-1]["t"] < rows[0]["t"] + seconds:
+                time.sleep(0.05)
+                rows.append(sample())
+                if process.poll() is not None:
+                    raise RuntimeError(f"FlightGear exited; see {record['log_path']}")
+            return rows
+
+        record["hold"] = fly(HOLD_SEC)
+        for name, value in CLIMB_PILOT.items():
+            client.set(f"/fdm/jsbsim/pilot/climb/{name}", value)
+        client.set("/fdm/jsbsim/pilot/climb/target-kcas", 113.0)
+        client.set("/fdm/jsbsim/pilot/climb/engage", 1)
+        client.set("/fdm/jsbsim/icing/wing/severity-final", 0.7)
+        client.set("/fdm/jsbsim/icing/tail/severity-final", 0.4)
+        record["case2"] = fly(SETTLE_SEC)
+        record["nasal_ice"] = client.run("nasal", script="c208b.ice(1.0,1.0,0)")
+        record["case1"] = fly(SETTLE_SEC)
+        record["flown_after_sec"] = time.monotonic() - record["started"]
+
+        # The airplane in flight, seen from outside (the simulation frozen meanwhile).
+        record["screenshot"] = _screenshot(client)
+        record["screenshot_sec"] = time.monotonic() - record["started"] - record["flown_after_sec"]
+
+        # The controls and the instruments, the climb pilot off.
+        client.set("/fdm/jsbsim/pilot/climb/engage", 0)
+        controls = {
+            "/controls/flight/elevator": 0.05,
+            "/controls/flight/elevator-trim": -0.02,
+            "/controls/flight/aileron": 0.1,
+            "/controls/flight/rudder": 0.1,
+            "/controls/flight/flaps": 0.5,
+            "/controls/engines/engine[0]/throttle": 0.5,
+            "/controls/engines/engine[0]/propeller-pitch": 0.0,
+        }
+        for path, value in controls.items():
+            client.set(path, value)
+        fly(3.0)
+        model_inputs = [
+            "fcs/elevator-cmd-norm", "fcs/pitch-trim-cmd-norm", "fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm",
+            "fcs/flap-cmd-norm", "fcs/throttle-cmd-norm", "fcs/advance-cmd-norm", "powerplant/throttle-norm",
+            "powerplant/prop-rpm",
+        ]  # fmt: skip
+        record["controls"] = dict(
+            zip(model_inputs, client.get_floats([f"/fdm/jsbsim/{m}" for m in model_inputs]), strict=True)
+        )
+        record["instruments"] = {
+            b.flightgear: tuple(client.get_many([b.flightgear, model])) for b, (_, model, _) in
+            zip(ENGINE_INSTRUMENTS, record["bindings"]["instrument"], strict=True) if model
+        }  # fmt: skip
+
+        client.set("/controls/engines/engine[0]/feather", True)
+        fly(0.5)
+        record["feather"] = client.get_many(
+            ["/fdm/jsbsim/fcs/feather-cmd-norm", "/fdm/jsbsim/powerplant/feather/command-norm"]
+        )
+        client.set("/controls/engines/engine[0]/feather", False)
+
+        # The dialog, and the boots of the wing cycled through its Nasal command.
+        record["dialog"] = client.run("dialog-show", dialog_name="c208b-icing")
+        before = sample()
+        record["boot_command"] = client.run("nasal", script='c208b.boot_cycle("wing")')
+        record["boot_time"] = client.get_float("/fdm/jsbsim/icing/wing/boot-time-sec")
+        record["boot_read_at"] = sample()["t"]  # FlightGear flew on meanwhile, in real time
+        record["boots"] = (before, fly(2.0)[-1])
+        # The dialog's "One boot failed": each half-wing its own ice, through Nasal.
+        record["halves_command"] = client.run("nasal", script="c208b.ice_halves(1.0,0.3,0)")
+        fly(1.0)
+        halves = ["icing/wing/asymmetric", "icing/left-wing/severity", "icing/right-wing/severity"]
+        halves.append("icing/wing/severity")
+        record["halves"] = dict(zip(halves, client.get_floats([f"/fdm/jsbsim/{h}" for h in halves]), strict=True))
+
+        record["crashed"] = client.get("/sim/crashed")
+        client.exit()
     return record
 
 

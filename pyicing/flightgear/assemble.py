@@ -15,8 +15,10 @@ Around the JSBSim files: the set file (``c208b-set.xml``), the 3D model
 (``Models/c208b.ac`` and its animation file, built by :mod:`.geometry` from the
 dimensions :mod:`.airframe` reads), the thumbnail, the Nasal script that joins the engine
 levers and instruments to the powerplant system (:mod:`.bindings`) and carries the ice
-commands, the icing dialog, a HUD, and the license (no ICTS pushover: FlightGear 2020.3's
-JSBSim cannot trim this model after a reset, docs/flightgear.md). The templates are in
+commands, the icing dialog, a HUD, and the license. Assembled for an ICTS pushover
+scenario (:mod:`.scenarios`), the folder starts at the scenario script's trim and its Nasal
+flies the script's push (a start-up scenario: FlightGear 2020.3's JSBSim cannot trim this
+model after a mid-flight reset, docs/flightgear.md). The templates are in
 ``pyicing/templates/flightgear/``.
 """
 
@@ -42,6 +44,7 @@ from .ac3d import METRES_PER_INCH, ac3d_text
 from .airframe import read_airframe
 from .bindings import ENGINE_CONTROLS, ENGINE_INSTRUMENTS, nasal_table, set_file_aliases
 from .geometry import Shape, build_shape
+from .scenarios import Scenario, hinge_every_frames, menu_items, nasal_push, read_scenario
 from .thumbnail import write_thumbnail
 
 TEMPLATES = "templates/flightgear"
@@ -290,7 +293,9 @@ def _copy(source: Path, target: Path) -> Path:
     return write_atomic(target, lambda tmp: shutil.copyfile(source, tmp))
 
 
-def assemble(out_dir: Path | str, root: Path | str | None = None, start: TrimRequest | None = None) -> Assembled:
+def assemble(
+    out_dir: Path | str, root: Path | str | None = None, start: TrimRequest | None = None, scenario: str | None = None
+) -> Assembled:
     """Write the FlightGear aircraft folder ``out_dir/c208b`` from the JSBSim model.
 
     Parameters
@@ -301,6 +306,10 @@ def assemble(out_dir: Path | str, root: Path | str | None = None, start: TrimReq
         The JSBSim root holding the model (default: pyicing's own). Only read.
     start : TrimRequest, optional
         The trimmed start the set file holds (default: :func:`default_start`).
+    scenario : str, optional
+        An ICTS pushover scenario (:func:`.scenarios.scenario_names`): the start is its
+        script's (``start`` must then be None), the script's ice, tab and flaps are preset
+        and the Nasal command ``c208b.pushover()`` flies its push.
 
     Returns
     -------
@@ -314,6 +323,9 @@ def assemble(out_dir: Path | str, root: Path | str | None = None, start: TrimReq
         this function, or cannot be written.
     TrimError
         The start cannot be trimmed.
+    ValueError
+        Both ``start`` and ``scenario``, an unknown scenario, or a scenario script that is
+        not the model's trim (written from another model: regenerate the scripts).
     """
     root = Path(root) if root is not None else jsbsim_root()
     out = check_output_dir(out_dir)
@@ -325,9 +337,19 @@ def assemble(out_dir: Path | str, root: Path | str | None = None, start: TrimReq
     targets = {name: Path(path).stem for name, path in systems.items()}
     if len(set(targets.values())) != len(targets):
         raise ValueError(f"two system files of {source_xml.name} share a name: {sorted(targets.values())}")
-    request = start if start is not None else default_start()
+    if scenario is not None and start is not None:
+        raise ValueError("give a start or a scenario, not both: a scenario starts at its script's trim")
+    pushover = read_scenario(root, scenario) if scenario is not None else None
+    request = start if start is not None else default_start() if pushover is None else scenario_request(pushover)
     model = C208B(root)
+    presets = {} if pushover is None else pushover.presets
+    for name, value in presets.items():
+        model.set(name, value)
+    flaps_norm = 0.0 if pushover is None else pushover.flaps_norm
+    model.set(P.FLAP_CMD, flaps_norm)
     result = trim(model, request)
+    if pushover is not None:
+        _check_scenario_trim(pushover, result)
     cg_x_in = model.get(P.CG_X)
 
     folder.mkdir(parents=True, exist_ok=True)
@@ -342,7 +364,7 @@ def assemble(out_dir: Path | str, root: Path | str | None = None, start: TrimReq
 
     shape = build_shape(read_airframe(source_xml, systems_path(systems, "pt6a-114a")))
     version = package_version()
-    label = start_label(request)
+    label = start_label(request) if pushover is None else f"{start_label(request)}; {pushover.name} ({pushover.label})"
     eye_x, eye_y, eye_z = shape.airframe.eyepoint
     fields = {
         "version": version,
@@ -363,11 +385,23 @@ def assemble(out_dir: Path | str, root: Path | str | None = None, start: TrimReq
         "weight_lbs": _number(request.weight_lbs, 3),
         "cg_fraction": _number(request.cg_fraction, 6),
         "engine_controls": nasal_table(ENGINE_CONTROLS),
-        "control_aliases": set_file_aliases(ENGINE_CONTROLS),
+        "control_aliases": set_file_aliases(ENGINE_CONTROLS, values=presets),
+        "flaps_norm": _number(flaps_norm, 12),
+        "pushover_nasal": nasal_push(pushover, hinge_every_frames(systems_path(systems, "c208b-elevator"))),
+        "pushover_menu": menu_items(pushover),
         "engine_instruments": nasal_table(ENGINE_INSTRUMENTS),
         "animations": _animations(shape),
         "labels": _hud_labels(),
     }
+    if pushover is not None:  # the script's own numbers, exactly (the trim agrees to their printing)
+        values = pushover.values
+        fields.update(
+            pitch_deg=repr(pushover.initial["alpha_deg"] + pushover.initial["gamma_deg"]),
+            alpha_deg=repr(pushover.initial["alpha_deg"]),
+            vc_kts=repr(pushover.initial["calibrated_airspeed_kts"]),
+            elevator_cmd_norm=repr(values[P.ELEVATOR_CMD.name]),
+            throttle_norm=repr(values[P.THROTTLE_CMD.name]),
+        )
     for name in (
         SET_FILE,
         "Nasal/c208b.nas",
@@ -381,6 +415,51 @@ def assemble(out_dir: Path | str, root: Path | str | None = None, start: TrimReq
     record = provenance({"command": "flightgear", "start": label}, root)
     written.append(write_thumbnail(folder / "thumbnail.png", shape, record))
     return Assembled(folder, tuple(written), result, systems)
+
+
+def scenario_request(scenario: Scenario) -> TrimRequest:
+    """The trim request of a scenario's start: its reset file's altitude, calibrated airspeed
+    and flight path, its script's loading.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        As :func:`.scenarios.read_scenario` gives it.
+
+    Returns
+    -------
+    TrimRequest
+        What pyicing trims the set file's start at.
+    """
+    values = scenario.values
+    return TrimRequest(
+        altitude_ft=scenario.initial["altitude_ft"],
+        airspeed_kts=scenario.initial["calibrated_airspeed_kts"],
+        weight_lbs=values[P.GROSS_WEIGHT.name],
+        cg_fraction=values[P.CG_FRACTION.name],
+        airspeed_type="calibrated",
+        gamma_deg=scenario.initial["gamma_deg"],
+    )
+
+
+# How closely pyicing's trim of a scenario's start must give the script's numbers: the
+# script prints them to 9 digits (alpha in the reset file, the controls in <run>), and the
+# trim is deterministic, so a difference beyond the printing means another model wrote them.
+SCENARIO_TRIM_TOLERANCE = 1e-8
+
+
+def _check_scenario_trim(scenario: Scenario, result: TrimResult) -> None:
+    values = scenario.values
+    pairs = {
+        "alpha_deg": (result.alpha_deg, scenario.initial["alpha_deg"]),
+        P.ELEVATOR_CMD.name: (result.elevator_cmd_norm, values[P.ELEVATOR_CMD.name]),
+        P.THROTTLE_CMD.name: (result.throttle_norm, values[P.THROTTLE_CMD.name]),
+    }
+    off = {k: v for k, v in pairs.items() if abs(v[0] - v[1]) > SCENARIO_TRIM_TOLERANCE * max(1.0, abs(v[1]))}
+    if off:
+        raise ValueError(
+            f"{scenario.name}: the script is not this model's trim ({off}: trim, script); regenerate the scripts"
+        )
 
 
 def systems_path(systems: dict[str, Path], stem: str) -> Path:

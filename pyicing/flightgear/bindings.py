@@ -101,11 +101,13 @@ ENGINE_INSTRUMENTS: tuple[Binding, ...] = (
 )
 
 
-def set_file_aliases(bindings: tuple[Binding, ...], indent: str = "      ") -> str:
+def set_file_aliases(
+    bindings: tuple[Binding, ...], indent: str = "      ", values: dict[str, float] | None = None
+) -> str:
     """XML for the set file's ``<fdm><jsbsim>`` section: each binding's first model
     property made an alias of its FlightGear property before the FDM loads (JSBSim then
     finds the node defined and reads through it from its first frame, its own trim
-    included).
+    included), and each of ``values`` preset (JSBSim keeps the value of a node it finds).
 
     Parameters
     ----------
@@ -113,20 +115,34 @@ def set_file_aliases(bindings: tuple[Binding, ...], indent: str = "      ") -> s
         The bindings to alias (the model properties' folders become nested elements).
     indent : str, optional
         Prefix of every line, to sit inside the set file's ``<jsbsim>``.
+    values : dict of str to float, optional
+        Model properties (below ``/fdm/jsbsim``) and their preset values, in the same tree
+        as the aliases (FlightGear would number a folder written twice as two nodes).
 
     Returns
     -------
     str
-        One ``<leaf alias="/flightgear/path"/>`` element per binding, nested in its folders,
-        no trailing newline.
+        One ``<leaf alias="/flightgear/path"/>`` element per binding and one
+        ``<leaf type="double">value</leaf>`` per value, nested in their folders, no
+        trailing newline.
+
+    Raises
+    ------
+    ValueError
+        A value for a property that is also an alias, or a folder that is also a leaf.
     """
     tree: dict = {}
-    for b in bindings:
-        *folders, leaf = b.model[0].split("/")
+    leaves = [(b.model[0], b.flightgear) for b in bindings] + [(k, float(v)) for k, v in (values or {}).items()]
+    for name, leaf_value in leaves:
+        *folders, leaf = name.split("/")
         node = tree
         for folder in folders:
             node = node.setdefault(folder, {})
-        node[leaf] = b.flightgear
+            if not isinstance(node, dict):
+                raise ValueError(f"{name}: {folder} is a property, not a folder")
+        if leaf in node:
+            raise ValueError(f"{name} is set twice in the set file")
+        node[leaf] = leaf_value
 
     def render(node: dict, depth: int) -> list[str]:
         pad = indent + "  " * depth
@@ -134,6 +150,8 @@ def set_file_aliases(bindings: tuple[Binding, ...], indent: str = "      ") -> s
         for name, value in node.items():
             if isinstance(value, dict):
                 lines += [f"{pad}<{name}>", *render(value, depth + 1), f"{pad}</{name}>"]
+            elif isinstance(value, float):
+                lines.append(f'{pad}<{name} type="double">{value!r}</{name}>')
             else:
                 lines.append(f'{pad}<{name} alias="{value}"/>')
         return lines

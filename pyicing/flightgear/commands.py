@@ -7,6 +7,7 @@ import shlex
 from pathlib import Path
 
 from .assemble import AIRCRAFT_NAME, assemble, default_start, fgfs_command
+from .scenarios import scenario_names
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -41,6 +42,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--cg-fraction-mac", type=float, default=start.cg_fraction, help="CG of the start, fraction of the chord"
     )
+    p.add_argument(
+        "--scenario",
+        choices=scenario_names(),
+        help="start at this ICTS pushover script's trim instead (its flaps, tail ice and tab); the menu's "
+        "'ICTS pushover: push' (Nasal c208b.pushover()) flies the script's push (docs/flightgear.md)",
+    )
     p.set_defaults(func=_cmd_flightgear)
 
 
@@ -51,7 +58,14 @@ def _cmd_flightgear(args: argparse.Namespace) -> int:
         weight_lbs=args.weight_lbs,
         cg_fraction=args.cg_fraction_mac,
     )
-    done = assemble(Path(args.out), root=args.root, start=start)
+    if args.scenario is not None:
+        if start != default_start():
+            raise ValueError(
+                "--scenario starts at its script's trim: give no --altitude-ft, --airspeed-kts, "
+                "--weight-lbs or --cg-fraction-mac with it"
+            )
+        start = None
+    done = assemble(Path(args.out), root=args.root, start=start, scenario=args.scenario)
     trim = done.start
     print(f"wrote {done.folder} ({len(done.files)} files)")
     print(

@@ -100,7 +100,7 @@
               <command>nasal</command>
               <script>c208b.ice(0, 0, 0)</script>
             </binding>
-          </item>
+          </item>${pushover_menu}
         </menu>
       </default>
     </menubar>
@@ -117,7 +117,7 @@
       <elevator-trim type="double">0</elevator-trim>
       <aileron type="double">0</aileron>
       <rudder type="double">0</rudder>
-      <flaps type="double">0</flaps>
+      <flaps type="double">${flaps_norm}</flaps>
     </flight>
     <engines>
       <engine n="0">

@@ -124,6 +124,7 @@ var boots_every = func(surface, period_sec) {
     }
 }
 
+${pushover_nasal}
 setlistener("/sim/signals/fdm-initialized", func(node) {
     if (!node.getBoolValue()) return;
     bind(ENGINE_CONTROLS, "control", 1);
