@@ -134,9 +134,10 @@ def test_the_set_file_names_jsbsim_the_aero_the_author_and_the_license(folder):
 
 
 def test_the_folder_offers_no_icts_pushover(folder):
-    # FlightGear 2020.3's JSBSim cannot run the pushover's trim after its reset in
-    # FlightGear's atmosphere (docs/flightgear.md, "The ICTS pushover is not offered"): the
-    # folder has no pushover dialog, no menu item for it and no Nasal pushover function.
+    # The pushover is a start-up scenario of a folder assembled for it (--scenario,
+    # tests/test_flightgear_pushover.py): FlightGear 2020.3's JSBSim cannot run the trim a
+    # pushover from mid-flight needs after its reset (docs/flightgear.md, "The ICTS
+    # pushover"). The default folder has no pushover dialog, menu item or Nasal function.
     assert not (folder / "gui" / "dialogs" / "c208b-pushover.xml").exists()
     labels = [item.findtext("label") or "" for item in _set(folder).iter("item")]
     assert labels and not any("pushover" in label.lower() for label in labels)

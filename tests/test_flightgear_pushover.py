@@ -8,7 +8,8 @@ script's pilot input, timed in the model's frames as the script's (checked again
 refused before anything is written.
 
 Slow, where FlightGear 2020.3 is installed: FlightGear starts the folder of the full-flaps,
-full-tail-ice pushover, flies 2 s hands off, then the menu's Nasal command flies the push;
+full-tail-ice pushover (and then of flaps 20 clean), flies 2 s hands off, then the menu's
+Nasal command flies the push;
 FlightGear's samples are compared with the committed script's flight (jsbsim 1.3) at the same
 frames of the push.
 """
@@ -216,13 +217,21 @@ SAMPLED = {
 PUSH_INFO = ("command-sec", "command-frame", "start-sec", "start-frame")
 
 
-@pytest.fixture(scope="module")
-def pushover_flight(assembled, scenario, request, tmp_path_factory) -> dict:
-    """FlightGear starts the scenario folder (frozen), flies HOLD_SEC hands off in real time
+CLEAN = "pushover-flaps20-clean"
+FLOWN = (ICED, CLEAN)  # full flaps with full tail ice (the reversal), flaps 20 clean (push to 0 g)
+
+
+@pytest.fixture(scope="module", params=FLOWN)
+def pushover_flight(request, tmp_path_factory) -> dict:
+    """FlightGear starts the scenario's folder (frozen), flies HOLD_SEC hands off in real time
     (so that the property server's samples, one a frame, resolve the push), then the menu's
     Nasal command c208b.pushover(); sampled until the script's END_SEC of the push."""
+    name = request.param
+    scenario = read_scenario(REPO, name)
+    assembled = assemble(tmp_path_factory.mktemp(f"fg-{name}") / "aircraft", scenario=name)
     names = list(SAMPLED)
     with flying(assembled.folder.parent, assembled.start, request, tmp_path_factory) as (client, process, record):
+        record.update(name=name, scenario=scenario, assembled=assembled)
 
         def sample() -> dict:
             if process.poll() is not None:
@@ -271,21 +280,23 @@ def _script_frames(name: str, end_sec: float) -> pd.DataFrame:
 
 @pytest.mark.slow
 @flightgear
-def test_flightgear_starts_the_scenario_at_the_scripts_state(pushover_flight, assembled, scenario):
+def test_flightgear_starts_the_scenario_at_the_scripts_state(pushover_flight):
     """FlightGear's start: the script's true airspeed (pyicing's trim, to 1e-3 ft/s) and angle
     of attack (the set file's 9 decimals), the flaps at 30 deg, the tail iced, the script's
     tab, the column force zero and the engine at the script's thrust (within 1 lbf: after a
     mid-flight reset it was at -22 lbf, flight idle). FlightGear's start-up trim of JSBSim
     ends "Failed" here (its air is not JSBSim's standard atmosphere: docs/flightgear.md) and
     FlightGear keeps the initial condition, which is the script's."""
+    scenario, assembled = pushover_flight["scenario"], pushover_flight["assembled"]
     assert pushover_flight["returncode"] == 0 and pushover_flight["crashed"] in ("false", "0", "")
     bad = [line for line in pushover_flight["log"].splitlines() if BAD_LOG_LINES.search(line)]
     assert not bad, bad[:10]
     start = pushover_flight["start"]
-    script = _script_frames(ICED, 0.1)
+    script = _script_frames(pushover_flight["name"], 0.1)
     assert start["vt"] == pytest.approx(assembled.start.true_airspeed_fps, abs=1e-3)
     assert start["alpha"] == pytest.approx(scenario.initial["alpha_deg"], abs=1e-8)
-    assert start["flaps"] == 30.0 and start["tail"] == 1.0
+    assert start["flaps"] == scenario.flaps_norm * 30.0
+    assert start["tail"] == scenario.values["icing/tail/severity-final"]
     assert start["tab"] == scenario.values["fcs/elevator-tab-cmd-deg"]
     assert abs(start["force"]) < 0.01
     assert start["thrust"] == pytest.approx(script.loc[0, "thrust"], abs=1.0)
@@ -313,8 +324,8 @@ PUSH_AGREEMENT = {"force": 0.5, "nz": 0.01, "tail_alpha": 0.05}
 
 @pytest.mark.slow
 @flightgear
-def test_flightgears_pushover_flies_as_the_script(pushover_flight, scenario):
-    info = pushover_flight["push_info"]
+def test_flightgears_pushover_flies_as_the_script(pushover_flight):
+    info, scenario = pushover_flight["push_info"], pushover_flight["scenario"]
     assert pushover_flight["command"]
     # The push starts the script's 60 frames after the command and at most 11 more, at the
     # script's phase in the hinge moment's 12-frame schedule.
@@ -324,7 +335,7 @@ def test_flightgears_pushover_flies_as_the_script(pushover_flight, scenario):
     assert (info["start-frame"] - scenario.push_start_frame) % every == 0
     rows = pd.DataFrame(pushover_flight["push"])
     rows["script_frame"] = (rows["frame"] - info["start-frame"] + scenario.push_start_frame).astype(int)
-    script = _script_frames(ICED, END_SEC)
+    script = _script_frames(pushover_flight["name"], END_SEC)
     rows = rows[rows["script_frame"].between(0, script.index.max())]
     assert len(rows) >= 8, len(rows)  # a sample every 0.3 s of the push at least
     difference = {
@@ -335,15 +346,23 @@ def test_flightgears_pushover_flies_as_the_script(pushover_flight, scenario):
 
 @pytest.mark.slow
 @flightgear
-def test_flightgears_pushover_reverses_the_force_before_zero_g_at_the_iced_tails_stall(pushover_flight):
+def test_flightgears_pushover_reverses_the_iced_force_before_zero_g_and_not_the_clean_one(pushover_flight):
     """The iced reversal in FlightGear: the push felt, then the force through zero with nz
     still above 0, the tail's angle at the reversal (between the last pushing and the first
-    reversed sample) within 1 deg of the iced tail's stall angle (the model's, read in flight)."""
+    reversed sample) within 1 deg of the iced tail's stall angle (the model's, read in flight);
+    flaps 20 clean: a push (force above FELT_FORCE_LBS) at every sample from the push felt to
+    the first at or below 0 g, as AC 23.1419-2's pushover asks of a clean tail."""
     rows = pd.DataFrame(pushover_flight["push"])
     start = pushover_flight["push_info"]["start-sec"]
     felt = rows[(rows["t"] > start) & (rows["force"] > FELT_FORCE_LBS)]
     assert not felt.empty
     after = rows[rows["t"] > felt["t"].iloc[0]]
+    if pushover_flight["name"] == CLEAN:
+        zero_g = after.index[after["nz"] <= 0.0]
+        assert len(zero_g), rows  # 0 g reached within the push flown
+        pushing = after.loc[: zero_g[0] - 1, "force"]
+        assert len(pushing) >= 3 and (pushing > FELT_FORCE_LBS).all(), rows
+        return
     reversed_at = after.index[after["force"] <= 0.0]
     assert len(reversed_at), rows
     first = rows.loc[reversed_at[0]]

@@ -44,7 +44,15 @@ from .ac3d import METRES_PER_INCH, ac3d_text
 from .airframe import read_airframe
 from .bindings import ENGINE_CONTROLS, ENGINE_INSTRUMENTS, nasal_table, set_file_aliases
 from .geometry import Shape, build_shape
-from .scenarios import Scenario, hinge_every_frames, menu_items, nasal_push, read_scenario
+from .scenarios import (
+    check_scenario_trim,
+    hinge_every_frames,
+    menu_items,
+    nasal_push,
+    read_scenario,
+    scenario_request,
+    start_fields,
+)
 from .thumbnail import write_thumbnail
 
 TEMPLATES = "templates/flightgear"
@@ -349,7 +357,7 @@ def assemble(
     model.set(P.FLAP_CMD, flaps_norm)
     result = trim(model, request)
     if pushover is not None:
-        _check_scenario_trim(pushover, result)
+        check_scenario_trim(pushover, result)
     cg_x_in = model.get(P.CG_X)
 
     folder.mkdir(parents=True, exist_ok=True)
@@ -393,15 +401,8 @@ def assemble(
         "animations": _animations(shape),
         "labels": _hud_labels(),
     }
-    if pushover is not None:  # the script's own numbers, exactly (the trim agrees to their printing)
-        values = pushover.values
-        fields.update(
-            pitch_deg=repr(pushover.initial["alpha_deg"] + pushover.initial["gamma_deg"]),
-            alpha_deg=repr(pushover.initial["alpha_deg"]),
-            vc_kts=repr(pushover.initial["calibrated_airspeed_kts"]),
-            elevator_cmd_norm=repr(values[P.ELEVATOR_CMD.name]),
-            throttle_norm=repr(values[P.THROTTLE_CMD.name]),
-        )
+    if pushover is not None:
+        fields.update(start_fields(pushover))
     for name in (
         SET_FILE,
         "Nasal/c208b.nas",
@@ -415,51 +416,6 @@ def assemble(
     record = provenance({"command": "flightgear", "start": label}, root)
     written.append(write_thumbnail(folder / "thumbnail.png", shape, record))
     return Assembled(folder, tuple(written), result, systems)
-
-
-def scenario_request(scenario: Scenario) -> TrimRequest:
-    """The trim request of a scenario's start: its reset file's altitude, calibrated airspeed
-    and flight path, its script's loading.
-
-    Parameters
-    ----------
-    scenario : Scenario
-        As :func:`.scenarios.read_scenario` gives it.
-
-    Returns
-    -------
-    TrimRequest
-        What pyicing trims the set file's start at.
-    """
-    values = scenario.values
-    return TrimRequest(
-        altitude_ft=scenario.initial["altitude_ft"],
-        airspeed_kts=scenario.initial["calibrated_airspeed_kts"],
-        weight_lbs=values[P.GROSS_WEIGHT.name],
-        cg_fraction=values[P.CG_FRACTION.name],
-        airspeed_type="calibrated",
-        gamma_deg=scenario.initial["gamma_deg"],
-    )
-
-
-# How closely pyicing's trim of a scenario's start must give the script's numbers: the
-# script prints them to 9 digits (alpha in the reset file, the controls in <run>), and the
-# trim is deterministic, so a difference beyond the printing means another model wrote them.
-SCENARIO_TRIM_TOLERANCE = 1e-8
-
-
-def _check_scenario_trim(scenario: Scenario, result: TrimResult) -> None:
-    values = scenario.values
-    pairs = {
-        "alpha_deg": (result.alpha_deg, scenario.initial["alpha_deg"]),
-        P.ELEVATOR_CMD.name: (result.elevator_cmd_norm, values[P.ELEVATOR_CMD.name]),
-        P.THROTTLE_CMD.name: (result.throttle_norm, values[P.THROTTLE_CMD.name]),
-    }
-    off = {k: v for k, v in pairs.items() if abs(v[0] - v[1]) > SCENARIO_TRIM_TOLERANCE * max(1.0, abs(v[1]))}
-    if off:
-        raise ValueError(
-            f"{scenario.name}: the script is not this model's trim ({off}: trim, script); regenerate the scripts"
-        )
 
 
 def systems_path(systems: dict[str, Path], stem: str) -> Path:

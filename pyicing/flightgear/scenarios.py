@@ -34,6 +34,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..core.paths import AIRCRAFT_NAME
+from ..flight.trim import TrimRequest, TrimResult
 from ..jsbsim import properties as P
 
 # The reset file's elements (pyicing.flight.script_files.reset_file_text writes them): the
@@ -187,6 +188,91 @@ def read_scenario(root: Path | str, name: str) -> Scenario:
     tail = values.get("icing/tail/severity-final", 0.0)
     label = f"flaps {flaps:g}, " + (f"tail ice {tail:g}" if tail else "clean")
     return Scenario(name, label, initial, tuple(run), dt_sec)
+
+
+def scenario_request(scenario: Scenario) -> TrimRequest:
+    """The trim request of a scenario's start: its reset file's altitude, calibrated airspeed
+    and flight path, its script's loading.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        As :func:`.scenarios.read_scenario` gives it.
+
+    Returns
+    -------
+    TrimRequest
+        What pyicing trims the set file's start at.
+    """
+    values = scenario.values
+    return TrimRequest(
+        altitude_ft=scenario.initial["altitude_ft"],
+        airspeed_kts=scenario.initial["calibrated_airspeed_kts"],
+        weight_lbs=values[P.GROSS_WEIGHT.name],
+        cg_fraction=values[P.CG_FRACTION.name],
+        airspeed_type="calibrated",
+        gamma_deg=scenario.initial["gamma_deg"],
+    )
+
+
+# How closely pyicing's trim of a scenario's start must give the script's numbers: the
+# script prints them to 9 digits (alpha in the reset file, the controls in <run>), and the
+# trim is deterministic, so a difference beyond the printing means another model wrote them.
+SCENARIO_TRIM_TOLERANCE = 1e-8
+
+
+def check_scenario_trim(scenario: Scenario, result: TrimResult) -> None:
+    """Refuse a scenario whose script is not ``result``, pyicing's trim of its start.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+    result : TrimResult
+        pyicing's trim at :func:`scenario_request` with the scenario's presets and flaps.
+
+    Raises
+    ------
+    ValueError
+        The trim's alpha, elevator or power lever differs from the script's by more than
+        :data:`SCENARIO_TRIM_TOLERANCE` (relative, at least absolute).
+    """
+    values = scenario.values
+    pairs = {
+        "alpha_deg": (result.alpha_deg, scenario.initial["alpha_deg"]),
+        P.ELEVATOR_CMD.name: (result.elevator_cmd_norm, values[P.ELEVATOR_CMD.name]),
+        P.THROTTLE_CMD.name: (result.throttle_norm, values[P.THROTTLE_CMD.name]),
+    }
+    off = {k: v for k, v in pairs.items() if abs(v[0] - v[1]) > SCENARIO_TRIM_TOLERANCE * max(1.0, abs(v[1]))}
+    if off:
+        raise ValueError(
+            f"{scenario.name}: the script is not this model's trim ({off}: trim, script); regenerate the scripts"
+        )
+
+
+def start_fields(scenario: Scenario) -> dict[str, str]:
+    """The set file's start fields of a scenario, each the script's own number exactly (the
+    trim of the start agrees with them to their printing, :func:`check_scenario_trim`).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+
+    Returns
+    -------
+    dict of str to str
+        The template fields ``pitch_deg``, ``alpha_deg``, ``vc_kts``, ``elevator_cmd_norm``
+        and ``throttle_norm``, as Python's shortest round-trip text of each double.
+    """
+    values = scenario.values
+    return {
+        "pitch_deg": repr(scenario.initial["alpha_deg"] + scenario.initial["gamma_deg"]),
+        "alpha_deg": repr(scenario.initial["alpha_deg"]),
+        "vc_kts": repr(scenario.initial["calibrated_airspeed_kts"]),
+        "elevator_cmd_norm": repr(values[P.ELEVATOR_CMD.name]),
+        "throttle_norm": repr(values[P.THROTTLE_CMD.name]),
+    }
 
 
 def _finite(what: str, value: float) -> float:
