@@ -338,8 +338,7 @@ def nasal_push(scenario: Scenario | None, hinge_frames: int = 1) -> str:
     if scenario is None:
         return ""
     rows = ",\n".join(f'    ["{name}", {float(value)!r}]' for name, value in scenario.push.items())
-    return f"""
-# The ICTS pushover of pyicing's scripts/{scenario.name}.xml ({scenario.label}): this folder
+    return f"""# The ICTS pushover of pyicing's scripts/{scenario.name}.xml ({scenario.label}): this folder
 # starts at the script's trim; c208b.pushover() flies the script's push, the pilot system's
 # elevator input, its start time moved to JSBSim's clock: the script's {scenario.push_start_frame} steps after
 # the command, and up to {hinge_frames - 1} more, to the script's phase in the hinge moment's schedule

@@ -124,8 +124,7 @@ var boots_every = func(surface, period_sec) {
     }
 }
 
-${pushover_nasal}
-setlistener("/sim/signals/fdm-initialized", func(node) {
+${pushover_nasal}setlistener("/sim/signals/fdm-initialized", func(node) {
     if (!node.getBoolValue()) return;
     bind(ENGINE_CONTROLS, "control", 1);
     bind(ENGINE_INSTRUMENTS, "instrument", 0);
