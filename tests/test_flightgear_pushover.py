@@ -32,6 +32,7 @@ from test_flightgear import BAD_LOG_LINES, flightgear, flying
 from pyicing.core.errors import EnvelopeWarning
 from pyicing.flight.tailplane import FELT_FORCE_LBS
 from pyicing.flightgear import assemble, register
+from pyicing.flightgear.bindings import ENGINE_CONTROLS, set_file_aliases
 from pyicing.flightgear.scenarios import (
     FLIGHTGEAR_CONTROLS,
     LEFT_TO_THE_MODEL,
@@ -193,6 +194,17 @@ def test_the_command_assembles_a_scenario_and_says_how_to_fly_it(tmp_path, capsy
     # The script's start: 5,000 ft and 130 KCAS at flaps 0 (pyicing.flight.tailplane).
     assert "--altitude=5000" in out and "--vc=130" in out
     assert float(_set(tmp_path / "c208b").findtext("controls/flight/flaps")) == 0.0
+
+
+def test_a_preset_the_set_file_would_write_twice_is_refused():
+    # FlightGear would read a folder written twice as two numbered nodes, and a property
+    # cannot also be a folder: both refused when the set file's tree is built.
+    with pytest.raises(ValueError, match="set twice"):
+        set_file_aliases(ENGINE_CONTROLS, values={ENGINE_CONTROLS[0].model[0]: 0.5})
+    with pytest.raises(ValueError, match="is a property, not a folder"):
+        set_file_aliases((), values={"icing/tail": 1.0, "icing/tail/severity-final": 1.0})
+    text = set_file_aliases(ENGINE_CONTROLS, values={"fcs/elevator-tab-cmd-deg": 0.715446316})
+    assert text.count("<fcs>") == 1 and '<elevator-tab-cmd-deg type="double">0.715446316</elevator-tab-cmd-deg>' in text
 
 
 # --- FlightGear ------------------------------------------------------------------------------

@@ -5,7 +5,9 @@
 file with a trimmed start, a 3D model and thumbnail generated from the model's own
 geometry (:mod:`.airframe`, :mod:`.meshes`, :mod:`.geometry`, :mod:`.ac3d`,
 :mod:`.thumbnail`), the icing dialog, HUD and Nasal script (templates in
-``pyicing/templates/flightgear/``), and the license. The bindings between FlightGear's
+``pyicing/templates/flightgear/``), and the license; assembled for an ICTS pushover script
+(:mod:`.scenarios`), it starts at that script's trim and its Nasal flies the script's push.
+The bindings between FlightGear's
 controls and instruments and the model's properties are tables in :mod:`.bindings`.
 :class:`~.telnet.PropertyClient` scripts a running FlightGear over its property server.
 docs/flightgear.md describes it all.
