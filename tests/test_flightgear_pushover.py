@@ -210,6 +210,11 @@ def test_a_preset_the_set_file_would_write_twice_is_refused():
 # --- FlightGear ------------------------------------------------------------------------------
 
 HOLD_SEC = 2.0  # hands off at the start, before the push
+# The push flown at a quarter of real time (JSBSim's step stays 1/120 s), so that the
+# property server's samples, one a frame, resolve it on a loaded machine: measured at a load
+# of 20 on 2 cores, 14-21 samples in the push's 3.1 s at real time (one run of several with
+# fewer than 8), 80 at a quarter.
+PUSH_SPEED_UP = 0.25
 END_SEC = 3.1  # of the script's clock: at full flaps the push leaves the data's alpha at 3.2 s
 SAMPLED = {
     "t": "/fdm/jsbsim/simulation/sim-time-sec",
@@ -235,9 +240,9 @@ FLOWN = (ICED, CLEAN)  # full flaps with full tail ice (the reversal), flaps 20 
 
 @pytest.fixture(scope="module", params=FLOWN)
 def pushover_flight(request, tmp_path_factory) -> dict:
-    """FlightGear starts the scenario's folder (frozen), flies HOLD_SEC hands off in real time
-    (so that the property server's samples, one a frame, resolve the push), then the menu's
-    Nasal command c208b.pushover(); sampled until the script's END_SEC of the push."""
+    """FlightGear starts the scenario's folder (frozen), flies HOLD_SEC hands off in real time,
+    then the menu's Nasal command c208b.pushover() at PUSH_SPEED_UP; sampled until the
+    script's END_SEC of the push."""
     name = request.param
     scenario = read_scenario(REPO, name)
     assembled = assemble(tmp_path_factory.mktemp(f"fg-{name}") / "aircraft", scenario=name)
@@ -258,6 +263,7 @@ def pushover_flight(request, tmp_path_factory) -> dict:
         while rows[-1]["t"] < rows[0]["t"] + HOLD_SEC:
             rows.append(sample())
         record["hold"] = rows
+        client.set("/sim/speed-up", PUSH_SPEED_UP)
         record["command"] = client.run("nasal", script="c208b.pushover()")
         record["push_info"] = dict(
             zip(PUSH_INFO, client.get_floats([f"/c208b/pushover/{k}" for k in PUSH_INFO]), strict=True)
@@ -349,7 +355,7 @@ def test_flightgears_pushover_flies_as_the_script(pushover_flight):
     rows["script_frame"] = (rows["frame"] - info["start-frame"] + scenario.push_start_frame).astype(int)
     script = _script_frames(pushover_flight["name"], END_SEC)
     rows = rows[rows["script_frame"].between(0, script.index.max())]
-    assert len(rows) >= 8, len(rows)  # a sample every 0.3 s of the push at least
+    assert len(rows) >= 10, len(rows)  # a sample every 0.3 s of the push at least
     difference = {
         c: float((rows[c] - script.loc[rows["script_frame"], c].to_numpy()).abs().max()) for c in PUSH_AGREEMENT
     }
