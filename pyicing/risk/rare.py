@@ -261,6 +261,11 @@ def estimate(
                 "levels": int(algo.getStepsNumber()),
                 "thresholds": [float(v) for v in algo.getThresholdPerStep()],
                 "level_probabilities": [float(v) for v in algo.getProbabilityEstimatePerStep()],
+                # OpenTURNS' cumulative coefficient of variation after each level, and each
+                # level's chain-correlation factor gamma (Au & Beck 2001, eq. 29)
+                "coefficient_of_variation_per_level": [float(v) for v in algo.getCoefficientOfVariationPerStep()],
+                "gammas": [float(v) for v in algo.getGammaPerStep()],
+                "samples_per_level": samples,
                 "conditional_probability": CONDITIONAL_PROBABILITY,
             }
         else:
