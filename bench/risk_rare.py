@@ -12,7 +12,8 @@ loss of control within 25 s, level 0; E4, the deep one, level -5). Brute force i
 run``, its resumable store at ``<out>/brute``: a killed bench resumes it, and a store with
 more runs is read, not flown again) counted below the level, with its Clopper-Pearson
 interval; subset simulation (OpenTURNS, ``--samples`` runs per level) runs once per seed at
-the level and at the deep level, with OpenTURNS' interval; ``--importance-seed`` above 0
+the level and at the deep level, with its log-normal interval (OpenTURNS' normal one
+beside it, ``pyicing.risk.rare.subset_interval``); ``--importance-seed`` above 0
 adds FORM + importance sampling at the level. Prints one line per estimate (the estimate,
 its 95 % interval, the runs and the wall time) and whether each subset estimate lies in
 brute force's interval and brute force's in the subset's; writes ``<out>/rare.json``.
@@ -32,10 +33,14 @@ from pyicing.risk.campaign import Campaign, run_campaign
 
 
 def _line(name: str, result, wall_sec: float) -> str:
-    return (
+    line = (
         f"{name:28s} P = {result.probability:.3e}  95 %: [{result.low:.3e}, {result.high:.3e}]"
         f"  runs {result.runs:6d}  {wall_sec:7.0f} s"
     )
+    if "normal_interval" in result.details:  # subset simulation: OpenTURNS' normal interval beside it
+        low, high = result.details["normal_interval"]
+        line += f"  (OpenTURNS' normal: [{low:.3e}, {high:.3e}])"
+    return line
 
 
 def _timed(fn, *args, **kwargs):

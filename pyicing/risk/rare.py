@@ -18,9 +18,12 @@ interval; one campaign answers every level, and it resumes after a kill).
 
 A run without a margin (NaN: not trimmed) counts as no loss of control, as its ``loc``
 does in a campaign (OpenTURNS gets +inf; ``details["runs_without_margin"]`` counts them).
-The interval is OpenTURNS' (``getProbabilityDistribution()``: a normal of the estimate's
-standard deviation, for subset simulation with its chains' correlation; its bilateral
-95 % interval, the low end clipped at 0). The seed is OpenTURNS' random generator's,
+The interval of importance sampling and Monte Carlo is OpenTURNS'
+(``getProbabilityDistribution()``: a normal of the estimate's standard deviation, its
+bilateral 95 % interval, the low end clipped at 0). Subset simulation's is log-normal, its
+coefficient of variation OpenTURNS' (the chains' correlation counted) with the first
+level's variance added, which OpenTURNS leaves out (:func:`subset_interval`); OpenTURNS'
+normal interval is kept in ``details["normal_interval"]``. The seed is OpenTURNS' random generator's,
 set before the run: the same seed, the same estimate bit for bit. Runs are evaluated in
 blocks (``block_size``) on a resident flight in this process (``workers=1``) or on a
 local pool or a Dask cluster (:func:`pyicing.risk.campaign.fly_chunk`).
@@ -44,6 +47,64 @@ CONDITIONAL_PROBABILITY = 0.1  # subset simulation's level probability (Au & Bec
 # loc_margin is at most 1 (every axis margin is 1 at its reference and less elsewhere,
 # pyicing.risk.envelopes), so loc_margin < 1 holds in (almost) every run: no rare event.
 MARGIN_MAX = 1.0
+
+
+def subset_interval(
+    probability: float,
+    coefficient_of_variation: float,
+    first_level_probability: float,
+    samples: int,
+    levels: int,
+    confidence: float = CONFIDENCE,
+) -> tuple[float, float, float]:
+    """Subset simulation's log-normal interval, with the first level's variance counted.
+
+    Au & Beck (2001, Probabilistic Engineering Mechanics 16, 263-277, eqs. 19 and 29) give
+    the estimate's squared coefficient of variation as the sum over every level of
+    ``(1 + gamma_i) delta_i^2``, the first (Monte Carlo) level's ``delta_1^2 = (1 - p_1) /
+    (p_1 N)`` with ``gamma_1 = 0``. OpenTURNS' ``SubsetSampling`` (1.28) sums the
+    conditional levels only (its first level's entry in ``getCoefficientOfVariationPerStep``
+    is 0 whenever a second level follows), so ``delta_1^2`` is added here. The estimate is
+    a product of the levels' estimates; its logarithm, a sum, is taken as normal of variance
+    ``sigma^2 = ln(1 + delta^2)`` (the log-normal of that coefficient of variation), so the
+    interval is ``P exp(-z sigma) .. P exp(z sigma)``: positive, and skewed as the
+    estimate's spread is (docs/risk.md, "Rare events": its coverage on the stand-in).
+
+    Parameters
+    ----------
+    probability : float
+        The subset estimate ``P``.
+    coefficient_of_variation : float
+        OpenTURNS' coefficient of variation of it (the conditional levels' sum).
+    first_level_probability : float
+        The first level's estimate ``p_1`` (about the conditional probability).
+    samples : int
+        Runs per level, ``N``.
+    levels : int
+        Levels run (1: the first level was already the event: a plain Monte Carlo estimate,
+        whose coefficient of variation OpenTURNS gives whole, nothing is added).
+    confidence : float, optional
+        The interval's coverage (default 0.95).
+
+    Returns
+    -------
+    tuple of float
+        ``(low, high, delta)``: the interval and the coefficient of variation ``delta`` it
+        uses; ``(0, inf, inf)`` for an estimate of 0 (no event in the last level).
+    """
+    from scipy.stats import norm
+
+    whole("samples", samples, 1)
+    whole("levels", levels, 1)
+    alpha = 1.0 - finite("confidence", confidence, bounds=(0.0, 1.0))
+    if not probability > 0.0:
+        return 0.0, float("inf"), float("inf")
+    delta2 = float(coefficient_of_variation) ** 2
+    if levels > 1:
+        delta2 += (1.0 - first_level_probability) / (first_level_probability * samples)
+    sigma = float(np.sqrt(np.log1p(delta2)))
+    z = float(norm.ppf(1.0 - alpha / 2.0))
+    return probability * float(np.exp(-z * sigma)), probability * float(np.exp(z * sigma)), float(np.sqrt(delta2))
 
 
 def check_level(level) -> float:
@@ -83,7 +144,8 @@ class RareResult:
     low, high : float
         Its 95 % interval (module docstring).
     coefficient_of_variation : float
-        The estimate's standard deviation over it.
+        The estimate's standard deviation over it (subset simulation: with the first level's
+        variance, :func:`subset_interval`).
     runs : int
         Flights evaluated.
     seed : int
@@ -299,12 +361,22 @@ def estimate(
         evaluator.close()
     p = float(result.getProbabilityEstimate())
     interval = result.getProbabilityDistribution().computeBilateralConfidenceInterval(CONFIDENCE)
-    low, high = float(interval.getLowerBound()[0]), float(interval.getUpperBound()[0])
+    low, high = max(0.0, float(interval.getLowerBound()[0])), float(interval.getUpperBound()[0])
     cov = float(result.getCoefficientOfVariation()) if p > 0 else float("inf")
+    if method == "subset":
+        # OpenTURNS' normal interval is kept in the details; the result's is the log-normal one
+        details["normal_interval"] = [low, high]
+        details["openturns_coefficient_of_variation"] = cov
+        low, high, cov = subset_interval(
+            p, cov, details["level_probabilities"][0], samples, details["levels"], CONFIDENCE
+        )
+        details["interval"] = "log-normal (first level counted)"
+    else:
+        details["interval"] = "normal (OpenTURNS), low end clipped at 0"
     details["flight"] = flight_name(flight)
     details["runs_without_margin"] = evaluator.not_ok
     details["level"] = level
-    return RareResult(method, p, max(0.0, low), high, cov, evaluator.runs, seed, details)
+    return RareResult(method, p, low, high, cov, evaluator.runs, seed, details)
 
 
 def from_campaign(table, level: float = 0.0, seed: int | None = None) -> RareResult:

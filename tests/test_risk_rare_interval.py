@@ -1,0 +1,76 @@
+"""Subset simulation's interval (issue 25): the first level's variance, and the log-normal form.
+
+OpenTURNS' ``SubsetSampling`` sums the coefficient of variation over the conditional levels
+only; Au & Beck (2001, eqs. 19 and 29) sum it over every level, the first (Monte Carlo)
+one's ``(1 - p_1) / (p_1 N)`` included. ``rare.subset_interval`` adds it and makes the
+interval log-normal. The checks: the formula against a hand computation, OpenTURNS'
+omission recomputed from its own per-level outputs, and the coverage of the 95 % interval
+on the analytic stand-in, whose probability is exact (docs/risk.md, "Rare events").
+"""
+
+from __future__ import annotations
+
+import math
+from functools import partial
+
+import pytest
+from scipy.stats import binom, norm
+
+from pyicing.risk import rare
+from pyicing.risk.standin import BETA_1E3, AnalyticFlight, exact_probability
+
+pytest.importorskip("openturns")
+
+
+def test_the_interval_adds_the_first_level_and_is_log_normal():
+    # Au & Beck's sum with the first level: delta^2 = 0.35^2 + (1 - 0.1) / (0.1 * 1000) =
+    # 0.1315; sigma = sqrt(ln 1.1315) = 0.351489; z = 1.959964; P exp(-/+ z sigma) =
+    # 5.0213e-5, 1.9915e-4 (a calculator's, to the 5 digits written: rel 1e-4)
+    low, high, delta = rare.subset_interval(1e-4, 0.35, 0.1, 1000, 4)
+    assert delta == pytest.approx(math.sqrt(0.1315), rel=1e-12)
+    assert low == pytest.approx(5.0213e-5, rel=1e-4) and high == pytest.approx(1.9915e-4, rel=1e-4)
+    assert low * high == pytest.approx(1e-8, rel=1e-12)  # symmetric in log space about P
+    # one level: the first level was the event, a Monte Carlo estimate whose coefficient of
+    # variation OpenTURNS already gives whole: nothing is added
+    _, _, delta = rare.subset_interval(0.2, 0.05, 0.2, 1000, 1)
+    assert delta == 0.05
+    assert rare.subset_interval(0.0, math.inf, 0.1, 1000, 3) == (0.0, math.inf, math.inf)
+    with pytest.raises(ValueError, match="samples"):
+        rare.subset_interval(1e-4, 0.3, 0.1, 0, 4)
+
+
+def test_openturns_leaves_the_first_level_out_and_the_result_puts_it_back():
+    # Au & Beck's sum recomputed from OpenTURNS' own per-level outputs: its conditional
+    # probabilities q_i (the ratios of its cumulative estimates) and gammas; OpenTURNS'
+    # coefficient of variation equals the sum over levels 2.. only (to rounding), and the
+    # result's adds level 1. Were OpenTURNS to count the first level itself, this would fail
+    # (and the interval would count it twice).
+    samples = 300
+    result = rare.estimate("subset", samples=samples, seed=41, flight=partial(AnalyticFlight, beta=BETA_1E3))
+    d = result.details
+    assert d["levels"] >= 2 and d["coefficient_of_variation_per_level"][0] == 0.0
+    cumulative = d["level_probabilities"]
+    q = [cumulative[0]] + [cumulative[i] / cumulative[i - 1] for i in range(1, len(cumulative))]
+    later = sum((1 + g) * (1 - qi) / (qi * samples) for g, qi in zip(d["gammas"][1:], q[1:], strict=True))
+    first = (1 - q[0]) / (q[0] * samples)
+    assert d["openturns_coefficient_of_variation"] ** 2 == pytest.approx(later, rel=1e-9)
+    assert result.coefficient_of_variation**2 == pytest.approx(later + first, rel=1e-9)
+    assert tuple(d["normal_interval"]) != (result.low, result.high)
+
+
+@pytest.mark.slow
+def test_the_log_normal_interval_covers_the_exact_value_as_a_95_percent_interval_should():
+    # 200 repetitions on the stand-in at P = 1e-3, 500 runs per level (three levels), fresh
+    # seeds 2001-2200 (docs/risk.md gives this and the 1e-4 study). With a true coverage of
+    # 95 %, 180 or more of 200 hold the exact value with probability 0.9996 (binomial), so the
+    # test fails by chance once in about 2,500 correct implementations; a coverage of 88 %
+    # (the normal interval's order on the stand-in) passes it with probability about 0.2.
+    assert binom.sf(179, 200, 0.95) > 0.999
+    beta = BETA_1E3
+    flight = partial(AnalyticFlight, beta=beta)
+    exact = exact_probability(beta)
+    results = [rare.estimate("subset", samples=500, seed=seed, flight=flight) for seed in range(2001, 2201)]
+    held = sum(r.low <= exact <= r.high for r in results)
+    assert held >= 180, held
+    assert all(r.low > 0 for r in results)  # never clipped at 0
+    assert norm.cdf(-beta) == pytest.approx(1e-3)
