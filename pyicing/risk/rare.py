@@ -92,19 +92,80 @@ def subset_interval(
         ``(low, high, delta)``: the interval and the coefficient of variation ``delta`` it
         uses; ``(0, inf, inf)`` for an estimate of 0 (no event in the last level).
     """
-    from scipy.stats import norm
-
     whole("samples", samples, 1)
     whole("levels", levels, 1)
-    alpha = 1.0 - finite("confidence", confidence, bounds=(0.0, 1.0))
     if not probability > 0.0:
         return 0.0, float("inf"), float("inf")
     delta2 = float(coefficient_of_variation) ** 2
     if levels > 1:
         delta2 += (1.0 - first_level_probability) / (first_level_probability * samples)
-    sigma = float(np.sqrt(np.log1p(delta2)))
+    delta = float(np.sqrt(delta2))
+    return (*log_normal_interval(probability, delta, confidence), delta)
+
+
+def level_coefficients_of_variation(level_probabilities, gammas, samples: int) -> list[float]:
+    """Each subset level's coefficient of variation, ``delta_i`` (Au & Beck 2001, eq. 29).
+
+    Parameters
+    ----------
+    level_probabilities : sequence of float
+        OpenTURNS' cumulative estimates after each level (``getProbabilityEstimatePerStep``);
+        the conditional probabilities ``q_i`` are their ratios.
+    gammas : sequence of float
+        Each level's chain-correlation factor (``getGammaPerStep``; 0 for the first).
+    samples : int
+        Runs per level, ``N``.
+
+    Returns
+    -------
+    list of float
+        ``delta_i = sqrt((1 + gamma_i) (1 - q_i) / (q_i N))``, the first level's with
+        ``gamma_1 = 0`` (plain Monte Carlo).
+
+    Raises
+    ------
+    ValueError
+        Lengths that differ, or a level probability not in (0, 1].
+    """
+    whole("samples", samples, 1)
+    cumulative = [float(v) for v in level_probabilities]
+    gammas = [float(v) for v in gammas]
+    if len(cumulative) != len(gammas) or not cumulative:
+        raise ValueError(
+            f"level_probabilities and gammas must have one entry per level, got {len(cumulative)} and {len(gammas)}"
+        )
+    q = [cumulative[0]] + [cumulative[i] / cumulative[i - 1] for i in range(1, len(cumulative))]
+    if not all(0.0 < v <= 1.0 for v in q):
+        raise ValueError(f"each level's conditional probability must be in (0, 1], got {q}")
+    gammas[0] = 0.0
+    return [float(np.sqrt((1.0 + g) * (1.0 - v) / (v * samples))) for g, v in zip(gammas, q, strict=True)]
+
+
+def log_normal_interval(probability: float, delta: float, confidence: float = CONFIDENCE) -> tuple[float, float]:
+    """``P exp(-/+ z sigma)``, ``sigma^2 = ln(1 + delta^2)``: the log-normal interval of an estimate.
+
+    Parameters
+    ----------
+    probability : float
+        The estimate ``P`` (0 gives ``(0, inf)``: no upper end from it).
+    delta : float
+        Its coefficient of variation.
+    confidence : float, optional
+        The coverage (default 0.95).
+
+    Returns
+    -------
+    tuple of float
+        ``(low, high)``.
+    """
+    from scipy.stats import norm
+
+    alpha = 1.0 - finite("confidence", confidence, bounds=(0.0, 1.0))
+    if not probability > 0.0:
+        return 0.0, float("inf")
+    sigma = float(np.sqrt(np.log1p(float(delta) ** 2)))
     z = float(norm.ppf(1.0 - alpha / 2.0))
-    return probability * float(np.exp(-z * sigma)), probability * float(np.exp(z * sigma)), float(np.sqrt(delta2))
+    return probability * float(np.exp(-z * sigma)), probability * float(np.exp(z * sigma))
 
 
 def check_level(level) -> float:
@@ -371,6 +432,14 @@ def estimate(
             p, cov, details["level_probabilities"][0], samples, details["levels"], CONFIDENCE
         )
         details["interval"] = "log-normal (first level counted)"
+        # Au & Beck's upper bound on the coefficient of variation, the levels' estimates fully
+        # correlated: delta <= sum of delta_i (their lower bound, uncorrelated, is the one above)
+        bound = float("inf")
+        if p > 0:
+            deltas = level_coefficients_of_variation(details["level_probabilities"], details["gammas"], samples)
+            bound = sum(deltas)
+        details["bound_coefficient_of_variation"] = bound
+        details["bound_interval"] = list(log_normal_interval(p, bound, CONFIDENCE))
     else:
         details["interval"] = "normal (OpenTURNS), low end clipped at 0"
     details["flight"] = flight_name(flight)
