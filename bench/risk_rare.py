@@ -13,7 +13,7 @@ run``, its resumable store at ``<out>/brute``: a killed bench resumes it, and a 
 more runs is read, not flown again) counted below the level, with its Clopper-Pearson
 interval; subset simulation (OpenTURNS, ``--samples`` runs per level) runs once per seed at
 the level and at the deep level, with its log-normal interval (OpenTURNS' normal one
-beside it, ``pyicing.risk.rare.subset_interval``); ``--importance-seed`` above 0
+beside it, ``pyicing.risk.rare.log_normal_interval``); ``--importance-seed`` above 0
 adds FORM + importance sampling at the level. Prints one line per estimate (the estimate,
 its 95 % interval, the runs and the wall time) and whether each subset estimate lies in
 brute force's interval and brute force's in the subset's; writes ``<out>/rare.json``.

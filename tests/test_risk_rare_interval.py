@@ -2,10 +2,11 @@
 
 OpenTURNS' ``SubsetSampling`` sums the coefficient of variation over the conditional levels
 only; Au & Beck (2001, eqs. 19 and 29) sum it over every level, the first (Monte Carlo)
-one's ``(1 - p_1) / (p_1 N)`` included. ``rare.subset_interval`` adds it and makes the
-interval log-normal. The checks: the formula against a hand computation, OpenTURNS'
-omission recomputed from its own per-level outputs, and the coverage of the 95 % interval
-on the analytic stand-in, whose probability is exact (docs/risk.md, "Rare events").
+one's ``(1 - p_1) / (p_1 N)`` included. ``rare.estimate`` sums every level
+(``rare.level_coefficients_of_variation``) and makes the interval log-normal. The checks:
+the formula against a hand computation, OpenTURNS' omission recomputed from its own
+per-level outputs, and the coverage of the 95 % interval on the analytic stand-in, whose
+probability is exact (docs/risk.md, "Rare events").
 """
 
 from __future__ import annotations
@@ -23,20 +24,20 @@ pytest.importorskip("openturns")
 
 
 def test_the_interval_adds_the_first_level_and_is_log_normal():
-    # Au & Beck's sum with the first level: delta^2 = 0.35^2 + (1 - 0.1) / (0.1 * 1000) =
-    # 0.1315; sigma = sqrt(ln 1.1315) = 0.351489; z = 1.959964; P exp(-/+ z sigma) =
+    # levels 0.1, 0.1 of it, then 0.1 of that, 500 runs per level, gammas 0 (the first), 2, 1.5:
+    # delta_i^2 = 0.9 / 50 = 0.018, 3 * 0.018 = 0.054, 2.5 * 0.018 = 0.045 (by hand)
+    deltas = rare.level_coefficients_of_variation([0.1, 0.01, 0.001], [0.0, 2.0, 1.5], 500)
+    assert [d * d for d in deltas] == pytest.approx([0.018, 0.054, 0.045], rel=1e-12)
+    # delta^2 = 0.1315: sigma = sqrt(ln 1.1315) = 0.351489; z = 1.959964; P exp(-/+ z sigma) =
     # 5.0213e-5, 1.9915e-4 (a calculator's, to the 5 digits written: rel 1e-4)
-    low, high, delta = rare.subset_interval(1e-4, 0.35, 0.1, 1000, 4)
-    assert delta == pytest.approx(math.sqrt(0.1315), rel=1e-12)
+    low, high = rare.log_normal_interval(1e-4, math.sqrt(0.1315))
     assert low == pytest.approx(5.0213e-5, rel=1e-4) and high == pytest.approx(1.9915e-4, rel=1e-4)
     assert low * high == pytest.approx(1e-8, rel=1e-12)  # symmetric in log space about P
-    # one level: the first level was the event, a Monte Carlo estimate whose coefficient of
-    # variation OpenTURNS already gives whole: nothing is added
-    _, _, delta = rare.subset_interval(0.2, 0.05, 0.2, 1000, 1)
-    assert delta == 0.05
-    assert rare.subset_interval(0.0, math.inf, 0.1, 1000, 3) == (0.0, math.inf, math.inf)
+    assert rare.log_normal_interval(0.0, math.inf) == (0.0, math.inf)  # no event: no upper end
     with pytest.raises(ValueError, match="samples"):
-        rare.subset_interval(1e-4, 0.3, 0.1, 0, 4)
+        rare.level_coefficients_of_variation([0.1], [0.0], 0)
+    with pytest.raises(ValueError, match="one entry per level"):
+        rare.level_coefficients_of_variation([0.1, 0.01], [0.0], 500)
 
 
 def test_openturns_leaves_the_first_level_out_and_the_result_puts_it_back():

@@ -20,10 +20,11 @@ A run without a margin (NaN: not trimmed) counts as no loss of control, as its `
 does in a campaign (OpenTURNS gets +inf; ``details["runs_without_margin"]`` counts them).
 The interval of importance sampling and Monte Carlo is OpenTURNS'
 (``getProbabilityDistribution()``: a normal of the estimate's standard deviation, its
-bilateral 95 % interval, the low end clipped at 0). Subset simulation's is log-normal, its
-coefficient of variation OpenTURNS' (the chains' correlation counted) with the first
-level's variance added, which OpenTURNS leaves out (:func:`subset_interval`); OpenTURNS'
-normal interval is kept in ``details["normal_interval"]``. The seed is OpenTURNS' random generator's,
+bilateral 95 % interval, the low end clipped at 0). Subset simulation's is log-normal
+(:func:`log_normal_interval`), its coefficient of variation Au & Beck's over every level,
+the chains' correlation counted (:func:`level_coefficients_of_variation`: OpenTURNS leaves
+the first level out); OpenTURNS' normal interval is kept in ``details["normal_interval"]``
+and Au & Beck's upper bound in ``details["bound_interval"]``. The seed is OpenTURNS' random generator's,
 set before the run: the same seed, the same estimate bit for bit. Runs are evaluated in
 blocks (``block_size``) on a resident flight in this process (``workers=1``) or on a
 local pool or a Dask cluster (:func:`pyicing.risk.campaign.fly_chunk`).
@@ -49,62 +50,15 @@ CONDITIONAL_PROBABILITY = 0.1  # subset simulation's level probability (Au & Bec
 MARGIN_MAX = 1.0
 
 
-def subset_interval(
-    probability: float,
-    coefficient_of_variation: float,
-    first_level_probability: float,
-    samples: int,
-    levels: int,
-    confidence: float = CONFIDENCE,
-) -> tuple[float, float, float]:
-    """Subset simulation's log-normal interval, with the first level's variance counted.
-
-    Au & Beck (2001, Probabilistic Engineering Mechanics 16, 263-277, eqs. 19 and 29) give
-    the estimate's squared coefficient of variation as the sum over every level of
-    ``(1 + gamma_i) delta_i^2``, the first (Monte Carlo) level's ``delta_1^2 = (1 - p_1) /
-    (p_1 N)`` with ``gamma_1 = 0``. OpenTURNS' ``SubsetSampling`` (1.28) sums the
-    conditional levels only (its first level's entry in ``getCoefficientOfVariationPerStep``
-    is 0 whenever a second level follows), so ``delta_1^2`` is added here. The estimate is
-    a product of the levels' estimates; its logarithm, a sum, is taken as normal of variance
-    ``sigma^2 = ln(1 + delta^2)`` (the log-normal of that coefficient of variation), so the
-    interval is ``P exp(-z sigma) .. P exp(z sigma)``: positive, and skewed as the
-    estimate's spread is (docs/risk.md, "Rare events": its coverage on the stand-in).
-
-    Parameters
-    ----------
-    probability : float
-        The subset estimate ``P``.
-    coefficient_of_variation : float
-        OpenTURNS' coefficient of variation of it (the conditional levels' sum).
-    first_level_probability : float
-        The first level's estimate ``p_1`` (about the conditional probability).
-    samples : int
-        Runs per level, ``N``.
-    levels : int
-        Levels run (1: the first level was already the event: a plain Monte Carlo estimate,
-        whose coefficient of variation OpenTURNS gives whole, nothing is added).
-    confidence : float, optional
-        The interval's coverage (default 0.95).
-
-    Returns
-    -------
-    tuple of float
-        ``(low, high, delta)``: the interval and the coefficient of variation ``delta`` it
-        uses; ``(0, inf, inf)`` for an estimate of 0 (no event in the last level).
-    """
-    whole("samples", samples, 1)
-    whole("levels", levels, 1)
-    if not probability > 0.0:
-        return 0.0, float("inf"), float("inf")
-    delta2 = float(coefficient_of_variation) ** 2
-    if levels > 1:
-        delta2 += (1.0 - first_level_probability) / (first_level_probability * samples)
-    delta = float(np.sqrt(delta2))
-    return (*log_normal_interval(probability, delta, confidence), delta)
-
-
 def level_coefficients_of_variation(level_probabilities, gammas, samples: int) -> list[float]:
     """Each subset level's coefficient of variation, ``delta_i`` (Au & Beck 2001, eq. 29).
+
+    Au & Beck (2001, Probabilistic Engineering Mechanics 16, 263-277, eqs. 19 and 29) give
+    the estimate's squared coefficient of variation as the sum of ``delta_i^2`` over every
+    level (the levels' estimates taken as uncorrelated: the lower bound; the upper, fully
+    correlated, is ``(sum delta_i)^2``). OpenTURNS' ``SubsetSampling`` (1.28) sums the
+    conditional levels only (its first entry in ``getCoefficientOfVariationPerStep`` is 0
+    whenever a second level follows), so :func:`estimate` sums these instead.
 
     Parameters
     ----------
@@ -205,8 +159,8 @@ class RareResult:
     low, high : float
         Its 95 % interval (module docstring).
     coefficient_of_variation : float
-        The estimate's standard deviation over it (subset simulation: with the first level's
-        variance, :func:`subset_interval`).
+        The estimate's standard deviation over it (subset simulation: every level's,
+        :func:`level_coefficients_of_variation`).
     runs : int
         Flights evaluated.
     seed : int
@@ -425,21 +379,18 @@ def estimate(
     low, high = max(0.0, float(interval.getLowerBound()[0])), float(interval.getUpperBound()[0])
     cov = float(result.getCoefficientOfVariation()) if p > 0 else float("inf")
     if method == "subset":
-        # OpenTURNS' normal interval is kept in the details; the result's is the log-normal one
+        # the result's interval is log-normal, every level counted (OpenTURNS leaves out the
+        # first); OpenTURNS' normal one is kept, and Au & Beck's upper bound (sum of delta_i)
         details["normal_interval"] = [low, high]
         details["openturns_coefficient_of_variation"] = cov
-        low, high, cov = subset_interval(
-            p, cov, details["level_probabilities"][0], samples, details["levels"], CONFIDENCE
-        )
-        details["interval"] = "log-normal (first level counted)"
-        # Au & Beck's upper bound on the coefficient of variation, the levels' estimates fully
-        # correlated: delta <= sum of delta_i (their lower bound, uncorrelated, is the one above)
-        bound = float("inf")
+        deltas = [float("inf")]
         if p > 0:
             deltas = level_coefficients_of_variation(details["level_probabilities"], details["gammas"], samples)
-            bound = sum(deltas)
-        details["bound_coefficient_of_variation"] = bound
-        details["bound_interval"] = list(log_normal_interval(p, bound, CONFIDENCE))
+        cov = float(np.sqrt(np.sum(np.square(deltas))))
+        low, high = log_normal_interval(p, cov, CONFIDENCE)
+        details["interval"] = "log-normal, every level counted"
+        details["bound_coefficient_of_variation"] = float(np.sum(deltas))
+        details["bound_interval"] = list(log_normal_interval(p, float(np.sum(deltas)), CONFIDENCE))
     else:
         details["interval"] = "normal (OpenTURNS), low end clipped at 0"
     details["flight"] = flight_name(flight)
