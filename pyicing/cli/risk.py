@@ -241,6 +241,9 @@ def cmd_rare(args: argparse.Namespace) -> int:
         f"{event} = {result.probability:.4g}  95 %: [{result.low:.4g}, {result.high:.4g}]"
         f"  ({result.method}, {result.runs} runs)"
     )
+    if "bound_interval" in result.details:  # subset simulation: the conservative interval too
+        low, high = result.details["bound_interval"]
+        print(f"  95 % with the levels fully correlated (Au & Beck's bound): [{low:.4g}, {high:.4g}]")
     return 0
 
 
