@@ -18,9 +18,13 @@ interval; one campaign answers every level, and it resumes after a kill).
 
 A run without a margin (NaN: not trimmed) counts as no loss of control, as its ``loc``
 does in a campaign (OpenTURNS gets +inf; ``details["runs_without_margin"]`` counts them).
-The interval is OpenTURNS' (``getProbabilityDistribution()``: a normal of the estimate's
-standard deviation, for subset simulation with its chains' correlation; its bilateral
-95 % interval, the low end clipped at 0). The seed is OpenTURNS' random generator's,
+The interval of importance sampling and Monte Carlo is OpenTURNS'
+(``getProbabilityDistribution()``: a normal of the estimate's standard deviation, its
+bilateral 95 % interval, the low end clipped at 0). Subset simulation's is log-normal
+(:func:`log_normal_interval`), its coefficient of variation Au & Beck's over every level,
+the chains' correlation counted (:func:`level_coefficients_of_variation`: OpenTURNS leaves
+the first level out); OpenTURNS' normal interval is kept in ``details["normal_interval"]``
+and Au & Beck's upper bound in ``details["bound_interval"]``. The seed is OpenTURNS' random generator's,
 set before the run: the same seed, the same estimate bit for bit. Runs are evaluated in
 blocks (``block_size``) on a resident flight in this process (``workers=1``) or on a
 local pool or a Dask cluster (:func:`pyicing.risk.campaign.fly_chunk`).
@@ -44,6 +48,78 @@ CONDITIONAL_PROBABILITY = 0.1  # subset simulation's level probability (Au & Bec
 # loc_margin is at most 1 (every axis margin is 1 at its reference and less elsewhere,
 # pyicing.risk.envelopes), so loc_margin < 1 holds in (almost) every run: no rare event.
 MARGIN_MAX = 1.0
+
+
+def level_coefficients_of_variation(level_probabilities, gammas, samples: int) -> list[float]:
+    """Each subset level's coefficient of variation, ``delta_i`` (Au & Beck 2001, eq. 29).
+
+    Au & Beck (2001, Probabilistic Engineering Mechanics 16, 263-277, eqs. 19 and 29) give
+    the estimate's squared coefficient of variation as the sum of ``delta_i^2`` over every
+    level (the levels' estimates taken as uncorrelated: the lower bound; the upper, fully
+    correlated, is ``(sum delta_i)^2``). OpenTURNS' ``SubsetSampling`` (1.28) sums the
+    conditional levels only (its first entry in ``getCoefficientOfVariationPerStep`` is 0
+    whenever a second level follows), so :func:`estimate` sums these instead.
+
+    Parameters
+    ----------
+    level_probabilities : sequence of float
+        OpenTURNS' cumulative estimates after each level (``getProbabilityEstimatePerStep``);
+        the conditional probabilities ``q_i`` are their ratios.
+    gammas : sequence of float
+        Each level's chain-correlation factor (``getGammaPerStep``; 0 for the first).
+    samples : int
+        Runs per level, ``N``.
+
+    Returns
+    -------
+    list of float
+        ``delta_i = sqrt((1 + gamma_i) (1 - q_i) / (q_i N))``, the first level's with
+        ``gamma_1 = 0`` (plain Monte Carlo).
+
+    Raises
+    ------
+    ValueError
+        Lengths that differ, or a level probability not in (0, 1].
+    """
+    whole("samples", samples, 1)
+    cumulative = [float(v) for v in level_probabilities]
+    gammas = [float(v) for v in gammas]
+    if len(cumulative) != len(gammas) or not cumulative:
+        raise ValueError(
+            f"level_probabilities and gammas must have one entry per level, got {len(cumulative)} and {len(gammas)}"
+        )
+    q = [cumulative[0]] + [cumulative[i] / cumulative[i - 1] for i in range(1, len(cumulative))]
+    if not all(0.0 < v <= 1.0 for v in q):
+        raise ValueError(f"each level's conditional probability must be in (0, 1], got {q}")
+    gammas[0] = 0.0
+    return [float(np.sqrt((1.0 + g) * (1.0 - v) / (v * samples))) for g, v in zip(gammas, q, strict=True)]
+
+
+def log_normal_interval(probability: float, delta: float, confidence: float = CONFIDENCE) -> tuple[float, float]:
+    """``P exp(-/+ z sigma)``, ``sigma^2 = ln(1 + delta^2)``: the log-normal interval of an estimate.
+
+    Parameters
+    ----------
+    probability : float
+        The estimate ``P`` (0 gives ``(0, inf)``: no upper end from it).
+    delta : float
+        Its coefficient of variation.
+    confidence : float, optional
+        The coverage (default 0.95).
+
+    Returns
+    -------
+    tuple of float
+        ``(low, high)``.
+    """
+    from scipy.stats import norm
+
+    alpha = 1.0 - finite("confidence", confidence, bounds=(0.0, 1.0))
+    if not probability > 0.0:
+        return 0.0, float("inf")
+    sigma = float(np.sqrt(np.log1p(float(delta) ** 2)))
+    z = float(norm.ppf(1.0 - alpha / 2.0))
+    return probability * float(np.exp(-z * sigma)), probability * float(np.exp(z * sigma))
 
 
 def check_level(level) -> float:
@@ -83,7 +159,8 @@ class RareResult:
     low, high : float
         Its 95 % interval (module docstring).
     coefficient_of_variation : float
-        The estimate's standard deviation over it.
+        The estimate's standard deviation over it (subset simulation: every level's,
+        :func:`level_coefficients_of_variation`).
     runs : int
         Flights evaluated.
     seed : int
@@ -261,6 +338,11 @@ def estimate(
                 "levels": int(algo.getStepsNumber()),
                 "thresholds": [float(v) for v in algo.getThresholdPerStep()],
                 "level_probabilities": [float(v) for v in algo.getProbabilityEstimatePerStep()],
+                # OpenTURNS' cumulative coefficient of variation after each level, and each
+                # level's chain-correlation factor gamma (Au & Beck 2001, eq. 29)
+                "coefficient_of_variation_per_level": [float(v) for v in algo.getCoefficientOfVariationPerStep()],
+                "gammas": [float(v) for v in algo.getGammaPerStep()],
+                "samples_per_level": samples,
                 "conditional_probability": CONDITIONAL_PROBABILITY,
             }
         else:
@@ -294,12 +376,27 @@ def estimate(
         evaluator.close()
     p = float(result.getProbabilityEstimate())
     interval = result.getProbabilityDistribution().computeBilateralConfidenceInterval(CONFIDENCE)
-    low, high = float(interval.getLowerBound()[0]), float(interval.getUpperBound()[0])
+    low, high = max(0.0, float(interval.getLowerBound()[0])), float(interval.getUpperBound()[0])
     cov = float(result.getCoefficientOfVariation()) if p > 0 else float("inf")
+    if method == "subset":
+        # the result's interval is log-normal, every level counted (OpenTURNS leaves out the
+        # first); OpenTURNS' normal one is kept, and Au & Beck's upper bound (sum of delta_i)
+        details["normal_interval"] = [low, high]
+        details["openturns_coefficient_of_variation"] = cov
+        deltas = [float("inf")]
+        if p > 0:
+            deltas = level_coefficients_of_variation(details["level_probabilities"], details["gammas"], samples)
+        cov = float(np.sqrt(np.sum(np.square(deltas))))
+        low, high = log_normal_interval(p, cov, CONFIDENCE)
+        details["interval"] = "log-normal, every level counted"
+        details["bound_coefficient_of_variation"] = float(np.sum(deltas))
+        details["bound_interval"] = list(log_normal_interval(p, float(np.sum(deltas)), CONFIDENCE))
+    else:
+        details["interval"] = "normal (OpenTURNS), low end clipped at 0"
     details["flight"] = flight_name(flight)
     details["runs_without_margin"] = evaluator.not_ok
     details["level"] = level
-    return RareResult(method, p, max(0.0, low), high, cov, evaluator.runs, seed, details)
+    return RareResult(method, p, low, high, cov, evaluator.runs, seed, details)
 
 
 def from_campaign(table, level: float = 0.0, seed: int | None = None) -> RareResult:
