@@ -191,6 +191,57 @@ def test_after_a_departure_a_stall_is_not_reported_but_divergence_is():
     assert monitor.status == "diverged" and monitor.first_exit_time_sec == 1.0
 
 
+def test_the_worst_values_are_the_extremes_of_the_finite_samples():
+    # Independent computation: Python's max and min over each signal's finite samples, which
+    # keep the first of equal values (so -0.0 before 0.0 stays -0.0; repr tells them apart).
+    # The samples hold a NaN first (no worst yet), the tie of -0.0 and 0.0 as the alpha's
+    # peak, an infinity (left out of the worst values; the run is diverged) and a later extreme.
+    fdm = _FakeFDM()
+    monitor = EnvelopeMonitor(fdm)
+    alphas = [math.nan, -0.0, 0.0, -7.5, -2.0, math.inf, -3.25]
+    margins = [8.0, 0.0, -0.0, math.nan, 3.0, -1.5, -1.5]
+    vcs = [113.0, 120.5, 120.5, 90.0, math.nan, 140.25, 100.0]
+    for t, (alpha, margin, vc) in enumerate(zip(alphas, margins, vcs, strict=True)):
+        fdm.values.update(CALM)
+        fdm.values.update(
+            {
+                "simulation/sim-time-sec": float(t),
+                "aero/alpha-deg": alpha,
+                "aero/wf/stall-margin-deg": margin,
+                "velocities/vc-kts": vc,
+            }
+        )
+        monitor.update()
+
+    def finite(values):
+        return [v for v in values if math.isfinite(v)]
+
+    w = monitor.worst
+    assert repr(w["peak_alpha_deg"]) == repr(max(finite(alphas))) == "-0.0"
+    assert w["min_alpha_deg"] == min(finite(alphas))
+    assert w["min_wing_stall_margin_deg"] == min(finite(margins))
+    assert w["max_calibrated_airspeed_kts"] == max(finite(vcs))
+    assert monitor.status == "diverged" and monitor.message == "aero/alpha-deg is nan at t = 0.0 s"
+
+
+def test_a_sentence_is_formatted_only_for_a_sample_that_is_reported(monkeypatch):
+    # The monitor runs about 1,000 times per 100 s risk run: inside the limits it formats no
+    # message; a stall formats its sentence once (only the first is kept), a departure once.
+    import pyicing.jsbsim.envelope as envelope
+
+    calls = []
+    real = envelope._at
+    monkeypatch.setattr(envelope, "_at", lambda t: calls.append(t) or real(t))
+    fdm = _FakeFDM()
+    monitor = EnvelopeMonitor(fdm)
+    stall = {"aero/wf/stall-margin-deg": -2.0}
+    samples = [{}] * 50 + [stall] * 20 + [{}] * 10 + [{"aero/alpha-deg": 31.0}] + [{}] * 10
+    _timeline(monitor, fdm, samples)
+    assert calls == [50.0, 80.0]
+    assert monitor.first["stalled"] == "wing stall margin -2.00 deg below zero at t = 50.0 s"
+    assert monitor.message == "alpha 31.0 deg above the data's 30 deg at t = 80.0 s"
+
+
 def test_a_stall_inside_the_data_passes_check():
     monitor = EnvelopeMonitor(_FakeFDM(**{"aero/wf/stall-margin-deg": -1.0}))
     monitor.update()

@@ -150,3 +150,49 @@ def test_a_requests_fields_given_loose_are_refused_saying_how_to_ask(model):
     error naming the fields and the way to ask, before anything is written to the model."""
     with pytest.raises(TypeError, match=r"not its fields \(airspeed_kts, altitude_ft\): trim\(model, TrimRequest"):
         trim(model, conditions.condition("FC1"), altitude_ft=15000.0, airspeed_kts=113.0)
+
+
+def test_the_trims_evaluations_are_those_of_the_checked_writes_by_name():
+    # trim writes its evaluations' property nodes directly (C208B.state_evaluator). Replaying
+    # every evaluation it made on a second model, by name through C208B.set and
+    # C208B.evaluate (the checked path of every other write), must give the same outputs,
+    # bit for bit: the same doubles written in the same order, the same evaluation.
+    from pyicing.jsbsim.model import C208B
+
+    solver, replay = C208B(), C208B()
+    calls = []
+    real = solver.state_evaluator
+
+    def recording(inputs, outputs):
+        evaluate = real(inputs, outputs)
+
+        def recorded(values):
+            out = evaluate(values)
+            calls.append((inputs, outputs, tuple(values), out))
+            return out
+
+        return recorded
+
+    solver.state_evaluator = recording
+    # A true airspeed: the trim writes nothing to the initial condition before its
+    # evaluations (a calibrated one is converted through it first, which the replay would
+    # have to repeat).
+    request = TrimRequest(altitude_ft=15000.0, airspeed_kts=130.0, weight_lbs=8000.0, cg_fraction=0.25, gamma_deg=2.0)
+    trim(solver, request)
+    assert len(calls) > 10  # the solver's evaluations went through the node writes
+    replay.set_loading(request.weight_lbs, request.cg_fraction)
+    for k, (inputs, outputs, values, out) in enumerate(calls):
+        for prop, value in zip(inputs, values, strict=True):
+            replay.set(prop, value)
+        replay.evaluate()
+        assert tuple(replay.get(prop) for prop in outputs) == out, f"evaluation {k}"
+
+
+def test_a_trim_evaluation_out_of_an_inputs_bounds_is_refused_before_it_is_written(model):
+    # The checked write's bounds stay on the direct node writes: 700 kn true at 5,000 ft is
+    # 1,181 ft/s, beyond ic/vt-fps's 662 ft/s (properties.py: 240 KEAS at 30,000 ft).
+    from pyicing.core.errors import OutOfBoundsError
+
+    request = TrimRequest(altitude_ft=5000.0, airspeed_kts=700.0, weight_lbs=8000.0, cg_fraction=0.25, gamma_deg=0.0)
+    with pytest.raises(OutOfBoundsError, match="ic/vt-fps"):
+        trim(model, request)

@@ -356,14 +356,37 @@ def _set_state(model: C208B, vt_fps: float, altitude_ft: float, alpha: float, ga
     model.set(P.IC_ALPHA, alpha)
 
 
-def _residuals(model: C208B) -> np.ndarray:
-    """Scaled (V-dot / g, alpha-dot, q-dot) from JSBSim's body accelerations."""
-    u, w = model.get(P.U_BODY), model.get(P.W_BODY)
-    udot, wdot = model.get(P.UDOT), model.get(P.WDOT)
+# The symmetric trim's evaluation: what each residual evaluation writes, in this order (the
+# controls, then the initial condition as _set_state writes it), and what it reads back.
+_TRIM_INPUTS = (
+    P.ELEVATOR_CMD,
+    P.PITCH_TRIM_CMD,
+    P.THROTTLE_CMD,
+    P.IC_ALTITUDE,
+    P.IC_TRUE_AIRSPEED,
+    P.IC_BETA,
+    P.IC_PHI,
+    P.IC_P,
+    P.IC_Q,
+    P.IC_R,
+    P.IC_GAMMA,
+    P.IC_ALPHA,
+)
+_TRIM_OUTPUTS = (P.U_BODY, P.W_BODY, P.UDOT, P.WDOT, P.QDOT)
+
+
+def _scaled(u: float, w: float, udot: float, wdot: float, qdot: float) -> np.ndarray:
+    """Scaled (V-dot / g, alpha-dot, q-dot) from JSBSim's body velocities and accelerations
+    (ft/s, ft/s^2, rad/s^2)."""
     v = math.hypot(u, w)
     vdot = (u * udot + w * wdot) / v
     alphadot = (u * wdot - w * udot) / (v * v)
-    return np.array([vdot / G_FTPS2, alphadot, model.get(P.QDOT)])
+    return np.array([vdot / G_FTPS2, alphadot, qdot])
+
+
+def _residuals(model: C208B) -> np.ndarray:
+    """Scaled (V-dot / g, alpha-dot, q-dot) from JSBSim's body accelerations."""
+    return _scaled(*(model.get(name) for name in _TRIM_OUTPUTS))
 
 
 def true_airspeed_fps(model: C208B, airspeed_kts: float, airspeed_type: AirspeedType, altitude_ft: float) -> float:
@@ -580,19 +603,16 @@ def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400, *
         "throttle": throttle,
     }
     solve_gamma = throttle is not None
-
-    def apply(x: np.ndarray) -> None:
-        alpha, elevator, third = x
-        gamma = third if solve_gamma else math.radians(gamma_deg)
-        model.set(P.ELEVATOR_CMD, elevator)
-        model.set(P.PITCH_TRIM_CMD, 0.0)
-        model.set(P.THROTTLE_CMD, throttle if solve_gamma else third)
-        _set_state(model, vt, altitude_ft, alpha, gamma)
-        model.evaluate()
+    gamma_fixed = None if solve_gamma else math.radians(gamma_deg)
+    # Each evaluation writes the property nodes directly, each value checked against its
+    # input's bounds (C208B.state_evaluator: the checks of C208B.set, the names resolved
+    # once), and evaluates as C208B.evaluate does: the same writes, in _set_state's order.
+    evaluate = model.state_evaluator(_TRIM_INPUTS, _TRIM_OUTPUTS)
 
     def fun(x: np.ndarray) -> np.ndarray:
-        apply(x)
-        return _residuals(model)
+        alpha, elevator, third = x
+        gamma, power = (third, throttle) if solve_gamma else (gamma_fixed, third)
+        return _scaled(*evaluate((elevator, 0.0, power, altitude_ft, vt, 0.0, 0.0, 0.0, 0.0, 0.0, gamma, alpha)))
 
     x0 = np.array([INITIAL_ALPHA_RAD, INITIAL_ELEVATOR_CMD, INITIAL_GAMMA_RAD if solve_gamma else INITIAL_THROTTLE])
     third_bounds = GAMMA_BOUNDS_RAD if solve_gamma else THROTTLE_BOUNDS
@@ -608,8 +628,7 @@ def trim(model: C208B, request: TrimRequest, /, *, max_evaluations: int = 400, *
         gtol=SOLVER_TOLERANCE,
         max_nfev=max_evaluations,
     )
-    apply(sol.x)
-    res = _residuals(model)
+    res = fun(sol.x)
     worst = float(np.max(np.abs(res)))
     if not worst < TOLERANCE:
         names = ("vdot_g", "alphadot_rad_sec", "qdot_rad_sec2")

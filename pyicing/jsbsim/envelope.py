@@ -48,6 +48,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from math import isfinite
 
 STATUSES = ("ok", "stalled", "departed", "diverged", "failed")
 # A long run checks the envelope every 12 JSBSim steps (10 Hz at 120 Hz): the rate the
@@ -56,6 +57,11 @@ STATUSES = ("ok", "stalled", "departed", "diverged", "failed")
 # runs whose peaks are sharp (overshoots) check every step.
 SAMPLE_EVERY_STEPS = 12
 _RANK = {status: rank for rank, status in enumerate(STATUSES)}
+
+
+def _at(t: float) -> str:
+    """When, in a message: ``at t = 12.3 s`` (formatted only for a sample that is reported)."""
+    return f"at t = {t:.1f} s"
 
 
 def worse(a: str, b: str) -> str:
@@ -227,20 +233,36 @@ class EnvelopeMonitor:
         self._flag("failed", message)
 
     def _track(self, v: dict) -> None:
+        # A value replaces the worst so far when it is finite and the worst is NaN or beaten:
+        # ``not value <= worst`` is ``max(worst, value)``'s choice, NaN's first fill included
+        # (max keeps its first argument on a tie, so a tie keeps the worst as it is).
         w = self.worst
-        for key, value, pick in (
-            ("peak_alpha_deg", v["alpha"], max),
-            ("min_alpha_deg", v["alpha"], min),
-            ("peak_abs_beta_deg", abs(v["beta"]), max),
-            ("peak_abs_tail_alpha_deg", abs(math.degrees(v["tail_alpha"])), max),
-            ("min_wing_stall_margin_deg", v["wing_margin"], min),
-            ("min_tail_stall_margin_deg", v["tail_margin"], min),
-            ("max_load_factor_g", v["nz"], max),
-            ("min_load_factor_g", v["nz"], min),
-            ("max_calibrated_airspeed_kts", v["vc"], max),
-        ):
-            if math.isfinite(value):
-                w[key] = value if math.isnan(w[key]) else pick(w[key], value)
+        alpha, nz = v["alpha"], v["nz"]
+        if isfinite(alpha):
+            if not alpha <= w["peak_alpha_deg"]:
+                w["peak_alpha_deg"] = alpha
+            if not alpha >= w["min_alpha_deg"]:
+                w["min_alpha_deg"] = alpha
+        value = abs(v["beta"])
+        if isfinite(value) and not value <= w["peak_abs_beta_deg"]:
+            w["peak_abs_beta_deg"] = value
+        value = abs(math.degrees(v["tail_alpha"]))
+        if isfinite(value) and not value <= w["peak_abs_tail_alpha_deg"]:
+            w["peak_abs_tail_alpha_deg"] = value
+        value = v["wing_margin"]
+        if isfinite(value) and not value >= w["min_wing_stall_margin_deg"]:
+            w["min_wing_stall_margin_deg"] = value
+        value = v["tail_margin"]
+        if isfinite(value) and not value >= w["min_tail_stall_margin_deg"]:
+            w["min_tail_stall_margin_deg"] = value
+        if isfinite(nz):
+            if not nz <= w["max_load_factor_g"]:
+                w["max_load_factor_g"] = nz
+            if not nz >= w["min_load_factor_g"]:
+                w["min_load_factor_g"] = nz
+        value = v["vc"]
+        if isfinite(value) and not value <= w["max_calibrated_airspeed_kts"]:
+            w["max_calibrated_airspeed_kts"] = value
 
     @property
     def inside(self) -> bool:
@@ -265,12 +287,11 @@ class EnvelopeMonitor:
         v = {key: node.get_double_value() for key, node in self._nodes}
         self.samples += 1
         t = v["time"]
-        at = f"at t = {t:.1f} s"
         self._track(v)
-        reason = self._divergence(v, at)
+        reason = self._divergence(v, t)
         status = "diverged"
         if not reason:
-            reason, status = self._departure(v, at), "departed"
+            reason, status = self._departure(v, t), "departed"
         if reason:
             self._flag(status, reason)
             if math.isnan(self.first_exit_time_sec):
@@ -278,55 +299,56 @@ class EnvelopeMonitor:
             return False
         if not self.inside:
             return False  # back within the limits, but not back in the model's data
-        for surface in ("wing", "tail"):
-            margin = v[f"{surface}_margin"]
+        for surface, margin in (("wing", v["wing_margin"]), ("tail", v["tail_margin"])):
             if margin < 0.0:
-                self._flag("stalled", f"{surface} stall margin {margin:.2f} deg below zero {at}")
+                if "stalled" not in self.first:  # only the first stall's sentence is kept
+                    self._flag("stalled", f"{surface} stall margin {margin:.2f} deg below zero {_at(t)}")
                 if math.isnan(self.first_stall_time_sec):
                     self.first_stall_time_sec = t
                 break
         return True
 
-    def _divergence(self, v: dict, at: str) -> str:
-        """Why this sample is numerically meaningless, as a sentence ('' if it is not)."""
+    def _divergence(self, v: dict, t: float) -> str:
+        """Why this sample (at time ``t``, s) is numerically meaningless, as a sentence ('' if it is not)."""
         lim = self.limits
-        for key, value in v.items():
-            if not math.isfinite(value):
-                return f"{_NODES[key]} is {value} {at}"
+        if not all(map(isfinite, v.values())):
+            key, value = next((key, value) for key, value in v.items() if not isfinite(value))
+            return f"{_NODES[key]} is {value} {_at(t)}"
         if v["vt"] > lim.true_airspeed_max_fps:
-            return f"true airspeed {v['vt']:.0f} ft/s above {lim.true_airspeed_max_fps:g} ft/s {at}"
+            return f"true airspeed {v['vt']:.0f} ft/s above {lim.true_airspeed_max_fps:g} ft/s {_at(t)}"
         rate = max(abs(v["p"]), abs(v["q"]), abs(v["r"]))
         if rate > lim.body_rate_max_rad_sec:
-            return f"body rate {rate:.1f} rad/s above {lim.body_rate_max_rad_sec:g} rad/s {at}"
+            return f"body rate {rate:.1f} rad/s above {lim.body_rate_max_rad_sec:g} rad/s {_at(t)}"
         lo, hi = lim.altitude_bounds_ft
         if not lo <= v["h_sl"] <= hi:
-            return f"altitude {v['h_sl']:.0f} ft outside [{lo:g}, {hi:g}] ft {at}"
+            return f"altitude {v['h_sl']:.0f} ft outside [{lo:g}, {hi:g}] ft {_at(t)}"
         return ""
 
-    def _departure(self, v: dict, at: str) -> str:
-        """The first limit of :attr:`limits` this sample is outside, as a sentence ('' if none)."""
+    def _departure(self, v: dict, t: float) -> str:
+        """The first limit of :attr:`limits` this sample (at time ``t``, s) is outside, as a
+        sentence ('' if none)."""
         lim = self.limits
         tail_deg = abs(math.degrees(v["tail_alpha"]))
         if v["alpha"] > lim.alpha_max_deg:
-            return f"alpha {v['alpha']:.1f} deg above the data's {lim.alpha_max_deg:g} deg {at}"
+            return f"alpha {v['alpha']:.1f} deg above the data's {lim.alpha_max_deg:g} deg {_at(t)}"
         if v["alpha"] < lim.alpha_min_deg:
-            return f"alpha {v['alpha']:.1f} deg below the data's {lim.alpha_min_deg:g} deg {at}"
+            return f"alpha {v['alpha']:.1f} deg below the data's {lim.alpha_min_deg:g} deg {_at(t)}"
         if tail_deg > lim.tail_alpha_max_deg:
-            return f"tail angle of attack {tail_deg:.1f} deg beyond the data's {lim.tail_alpha_max_deg:g} deg {at}"
+            return f"tail angle of attack {tail_deg:.1f} deg beyond the data's {lim.tail_alpha_max_deg:g} deg {_at(t)}"
         if abs(v["beta"]) > lim.beta_max_deg:
-            return f"sideslip {v['beta']:.1f} deg beyond the data's {lim.beta_max_deg:g} deg {at}"
+            return f"sideslip {v['beta']:.1f} deg beyond the data's {lim.beta_max_deg:g} deg {_at(t)}"
         if v["nz"] > lim.load_factor_max_g:
-            return f"load factor {v['nz']:.2f} g above the {lim.load_factor_max_g:g} g limit {at}"
+            return f"load factor {v['nz']:.2f} g above the {lim.load_factor_max_g:g} g limit {_at(t)}"
         if v["nz"] < lim.load_factor_min_g:
-            return f"load factor {v['nz']:.2f} g below the {lim.load_factor_min_g:g} g limit {at}"
+            return f"load factor {v['nz']:.2f} g below the {lim.load_factor_min_g:g} g limit {_at(t)}"
         if v["vc"] > lim.vmo_kcas:
-            return f"calibrated airspeed {v['vc']:.1f} kt above Vmo {lim.vmo_kcas:g} kt {at}"
+            return f"calibrated airspeed {v['vc']:.1f} kt above Vmo {lim.vmo_kcas:g} kt {_at(t)}"
         if v["wow"] > 0.5 or v["h_agl"] < lim.gear_height_ft:
-            return f"on the ground (height {v['h_agl']:.1f} ft, gear {lim.gear_height_ft:.2f} ft) {at}"
+            return f"on the ground (height {v['h_agl']:.1f} ft, gear {lim.gear_height_ft:.2f} ft) {_at(t)}"
         if v["beta_blade"] > 0.0:
             return (
                 f"propeller blades in BETA or reverse in flight (powerplant/beta/blade-norm {v['beta_blade']:.2f}; "
-                f"the POH prohibits it, and the model's reverse thrust is a static calibration) {at}"
+                f"the POH prohibits it, and the model's reverse thrust is a static calibration) {_at(t)}"
             )
         return ""
 
