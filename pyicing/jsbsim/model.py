@@ -329,8 +329,8 @@ class C208B:
         self, inputs: Sequence[str | P.Prop], outputs: Sequence[str | P.Prop], alphadot_iterations: int = 8
     ):
         """:meth:`evaluate_states` for one state at a time, its per-call overhead removed (the
-        recursive estimator's three evaluations per update): the inputs are resolved once, and
-        each call's values checked against each input's bounds by two comparisons (what
+        recursive estimator's three evaluations per update, the wings-level trim's residuals): the inputs are resolved
+        once, and each call's values checked against each input's bounds by two comparisons (what
         :meth:`check_write` checks for a continuous input without loading limits: finite and
         within the bounds; a value that fails is handed to the full check, which raises), then
         written in ``inputs``' order and evaluated as :meth:`evaluate_states` does, bit for bit.
