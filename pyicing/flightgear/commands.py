@@ -46,7 +46,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--scenario",
         choices=scenario_names(),
         help="start at this ICTS pushover script's trim instead (its flaps, tail ice and tab); the menu's "
-        "'ICTS pushover: push' (Nasal c208b.pushover()) flies the script's push (docs/flightgear.md)",
+        "'ICTS pushover: push' (Nasal c208b.pushover()) flies the script's push (docs/flightgear.md) "
+        "(default: none, the trimmed start of the options above)",
     )
     p.set_defaults(func=_cmd_flightgear)
 
