@@ -81,6 +81,61 @@ INTEGRATORS: Mapping[str, float] = MappingProxyType(
 FORCE_X, FORCE_Z, WEIGHT = "forces/fbx-total-lbs", "forces/fbz-total-lbs", P.WEIGHT.name
 
 
+class _SpecificForce:
+    """A specific force's reader, ``sign * force / weight`` in g: the two properties' nodes bound
+    on the first read of each run (the doubles ``fdm[name]`` reads, without a name's look-up
+    per sample). A recorder holds its run's ``fdm`` until it starts on the next, so two runs
+    read by one recorder never share an ``id``."""
+
+    def __init__(self, force: str, sign: float) -> None:
+        self.force, self.sign = force, sign
+        self._bound: tuple | None = None
+
+    def __call__(self, fdm) -> float:
+        if self._bound is None or self._bound[0] != id(fdm):
+            manager = fdm.get_property_manager()
+            nodes = (manager.get_node(self.force).get_double_value, manager.get_node(WEIGHT).get_double_value)
+            self._bound = (id(fdm), *nodes)
+        _, force, weight = self._bound
+        return self.sign * force() / weight()  # the sign's product exact: -F / W as written
+
+
+def replay_each_step(elevator: ElevatorTable, duration_sec: float) -> Callable:
+    """The elevator table's replay, as :meth:`pyicing.flight.inputs.ElevatorTable.each_step`
+    writes it (``pilot/replay/elevator-deg`` at the simulation time plus one step, linearly
+    interpolated by ``numpy.interp``), with the values at the times a run from t = 0 asks
+    for interpolated at once: JSBSim's clock adds its step to the time before each frame, so
+    those times are known before the run. A time not among them (a run whose clock differs)
+    is interpolated as ``each_step`` interpolates it: the same value bit for bit either way.
+
+    Parameters
+    ----------
+    elevator : ElevatorTable
+        The table flown.
+    duration_sec : float
+        The run's length, seconds (the times asked before it).
+
+    Returns
+    -------
+    callable
+        ``replay(fdm)``, called before every step.
+    """
+    times, history = np.asarray(elevator.time_sec), np.asarray(elevator.pilot_elevator_deg)
+    asked, clock = [], 0.0
+    for _ in range(round(duration_sec / DT_S) + 2):
+        asked.append(clock + DT_S)
+        clock += DT_S
+    table = dict(zip(asked, np.interp(np.asarray(asked), times, history).tolist(), strict=True))
+    name = P.REPLAY_ELEVATOR.name
+
+    def replay(fdm) -> None:
+        at = fdm.get_sim_time() + fdm.get_delta_t()
+        value = table.get(at)
+        fdm[name] = value if value is not None else float(np.interp(at, times, history))
+
+    return replay
+
+
 def check_rate(rate_hz: float) -> int:
     """``rate_hz`` as the number of JSBSim steps between two samples; it must divide 120 Hz.
 
@@ -124,9 +179,9 @@ def recorder(every: int) -> Recorder:
     columns: dict = {TIME_INDEX: lambda fdm: fdm.get_sim_time()}
     for caption, prop in SENSED:
         if caption == "nx_g":
-            columns[caption] = lambda fdm: fdm[FORCE_X] / fdm[WEIGHT]
+            columns[caption] = _SpecificForce(FORCE_X, 1.0)
         elif caption == "nz_g":
-            columns[caption] = lambda fdm: -fdm[FORCE_Z] / fdm[WEIGHT]
+            columns[caption] = _SpecificForce(FORCE_Z, -1.0)
         else:
             columns[caption] = prop
     columns.update(TRUTH)
@@ -190,7 +245,7 @@ def fly(
         duration_sec=float(duration_sec),
         extra=extra,
         properties={**INTEGRATORS, **(properties or {})},
-        each_step=elevator.each_step() if elevator is not None else each_step,
+        each_step=replay_each_step(elevator, duration_sec) if elevator is not None else each_step,
         recorders=[sensed],
     )
     frame = sensed.frame().set_index(TIME_INDEX)
