@@ -133,6 +133,7 @@ def replay_each_step(elevator: ElevatorTable, duration_sec: float) -> Callable:
         value = table.get(at)
         fdm[name] = value if value is not None else float(np.interp(at, times, history))
 
+    replay.precomputed = table  # the times interpolated before the run (for the tests)
     return replay
 
 
