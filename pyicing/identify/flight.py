@@ -9,8 +9,9 @@ from inside the run, at the rate asked: it flies the trim exactly as
 run by :func:`pyicing.jsbsim.runs.run_script`: linted, every write through the model's one write
 check, the envelope sampled, the output checked), with one more
 :class:`~pyicing.jsbsim.recording.Recorder` (:func:`recorder`) sampled by the run's one flight
-loop before every step it is due, the elevator history replayed by
-:meth:`pyicing.flight.inputs.ElevatorTable.each_step`.
+loop before every step it is due, the elevator history replayed as
+:meth:`pyicing.flight.inputs.ElevatorTable.each_step` replays it (:func:`replay_each_step`:
+interpolated once per flight).
 Python computes no force.
 
 The specific forces (what an accelerometer at the CG senses) are JSBSim's total
