@@ -785,6 +785,8 @@ class _PriorFit:
         a = j / self.noise(e)
         eye = np.eye(len(u))
         inverse = np.linalg.inv(np.einsum("ink,jnk->ij", a, j) + eye)
-        colored = solver._colored_information(a, e, self.mask, max_lag=max(1, e.shape[0] // 2))
+        colored = solver._colored_information(
+            a, e, self.mask, max_lag=max(1, e.shape[0] // 2), leverage=(j, inverse), prior=True
+        )
         out = inverse @ (colored + eye) @ inverse
         return 0.5 * (out + out.T)

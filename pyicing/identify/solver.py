@@ -49,6 +49,9 @@ STEP_TOLERANCE = 1e-4  # converged when no severity moves more than this
 # A channel's noise floor relative to its signal, so that a noise-free experiment's
 # near-zero residuals still give finite weights.
 RELATIVE_FLOOR = 1e-9
+# The terms of the leverage correction's Neumann series (_unbiased_correlations): measured on
+# synthetic AR(1) residuals within 0.5 % of the series' limit (docs/identify-method.md, "Uncertainty").
+LEVERAGE_TERMS = 11
 
 
 @dataclass(frozen=True)
@@ -114,18 +117,89 @@ def _correlations(x: np.ndarray, y: np.ndarray, max_lag: int) -> np.ndarray:
     return c[np.arange(-max_lag, max_lag + 1) % size]
 
 
-def _colored_information(a: np.ndarray, e: np.ndarray, mask: np.ndarray, max_lag: int) -> np.ndarray:
+def _colored_information(
+    a: np.ndarray,
+    e: np.ndarray,
+    mask: np.ndarray,
+    max_lag: int,
+    leverage: tuple[np.ndarray, np.ndarray] | None = None,
+    prior: bool = False,
+) -> np.ndarray:
     """sum_i sum_j a(i)' Rvv(i - j) a(j), Rvv from ``e`` (zeros where masked), Bartlett-tapered; ``a``
-    (p, N, K) is R^-1 J. Every lag's Rvv and sum_n a(n)' . a(n + lag) at once (the pairs' counts rounded)."""
+    (p, N, K) is R^-1 J. Every lag's Rvv and sum_n a(n)' . a(n + lag) at once (the pairs' counts rounded).
+    ``leverage`` = (J, M^-1): Rvv corrected for the fit's leverage (:func:`_unbiased_correlations`;
+    ``prior``: M includes a unit prior's information)."""
     p, n, k = a.shape
     max_lag = min(max_lag, n - 1)
     pairs = np.rint(_correlations(mask.astype(float), mask.astype(float), max_lag))
     rvv = _correlations(e, e, max_lag) / np.maximum(pairs, 1.0)
+    weight = 1.0 - np.abs(np.arange(-max_lag, max_lag + 1)) / (max_lag + 1.0)
+    if leverage is not None:
+        rvv = _unbiased_correlations(rvv, weight, *leverage, a, mask, pairs, prior)
     flat = a.transpose(1, 0, 2).reshape(n, p * k)  # column i * K + k is a[i, :, k]
     c = _correlations(flat, flat, max_lag).reshape(2 * max_lag + 1, p, k, p, k)
-    weight = 1.0 - np.abs(np.arange(-max_lag, max_lag + 1)) / (max_lag + 1.0)
     g = np.einsum("xikjl,xkl,x->ij", c, rvv, weight)
     return 0.5 * (g + g.T)
+
+
+def _unbiased_correlations(
+    rvv: np.ndarray,
+    weight: np.ndarray,
+    j: np.ndarray,
+    inverse: np.ndarray,
+    a: np.ndarray,
+    mask: np.ndarray,
+    pairs: np.ndarray,
+    prior: bool = False,
+) -> np.ndarray:
+    """The residuals' correlations Rvv (per lag, (2 L + 1, K, K)) corrected for the fit's leverage.
+
+    The residuals are e = Q v, v the residual process, Q = I - W, W = P + J M^-1 A' (A = R^-1 J;
+    P each channel's mean, the bias projected out). So E[Rvv(lag)] is the lag's average of
+    Q S Q' over the pairs, not S(lag): short by the average of B[S] = W S + S W' - W S W'
+    (the fit takes out of the residuals what the sensitivities can explain; for white residuals
+    it is the familiar N / (N - p) at lag 0; Morelli & Klein 1997 neglect it). The correlations
+    returned solve the estimating equation Rvv = X - B[w X] (X what the record's correlations
+    would be without the fit, w the Bartlett taper: S the covariance the colored information
+    stands for) by its Neumann series to :data:`LEVERAGE_TERMS` terms. With a unit prior
+    (``prior``: M = J' R^-1 J + I, the parameters drawn from it) the residuals also carry
+    J M^-1 u, u the draw: its J M^-2 J' is taken off.
+
+    W has rank K + p (W = L R', L = [E, J], R = [E, A M^-1], E the channels' indicators, over
+    their counts on the right), so each term costs a few FFTs, not an (N K)^2 product."""
+    p, n, k = a.shape
+    max_lag = (rvv.shape[0] - 1) // 2
+    counts = np.maximum(mask.sum(axis=0), 1)
+    maskf = mask.astype(float)
+    eye = np.eye(k)
+    left = np.stack([maskf * eye[c] for c in range(k)] + list(j), axis=-1)  # (N, K, r)
+    right = np.stack([maskf * eye[c] / counts[c] for c in range(k)] + list(np.einsum("ij,jnk->ink", inverse, a)), -1)
+    size = 1 << (n + 2 * max_lag).bit_length()  # >= N + 2 L + 1: the circular products are the linear ones
+    lags = np.arange(-max_lag, max_lag + 1) % size
+    f_right = np.fft.rfft(right, size, axis=0)
+    f_left = np.fft.rfft(left, size, axis=0)
+    conj_left, left_t = np.conj(f_left), np.swapaxes(f_left, 1, 2)
+    fixed = np.zeros_like(rvv)  # what the prior's draw adds to the residuals' correlations
+    if prior:
+        columns = np.einsum("ink,ij->nkj", j, inverse)  # the columns of J M^-1
+        f = np.fft.rfft(columns, size, axis=0)
+        fixed = np.fft.irfft(np.conj(f) @ np.swapaxes(f, 1, 2), size, axis=0)[lags]
+
+    def bias(x: np.ndarray) -> np.ndarray:  # B[w x], each lag's sum over the pairs
+        kernel = np.zeros((size, k, k))
+        kernel[(-np.arange(-max_lag, max_lag + 1)) % size] = weight[:, None, None] * x  # (S y)(n) = sum h(lag) y(n + lag)
+        sr = np.fft.irfft(np.fft.rfft(kernel, axis=0) @ f_right, size, axis=0)[:n]
+        sr = sr * maskf[:, :, None]  # S R, (N, K, r)
+        middle = right.reshape(n * k, -1).T @ sr.reshape(n * k, -1)  # R' S R
+        f_sr = np.fft.rfft(sr, size, axis=0)
+        # L (S R)' + (S R) L' - L (R' S R) L', each a sum over the r columns of their lags' products
+        product = conj_left @ np.swapaxes(f_sr, 1, 2) + (np.conj(f_sr) - conj_left @ middle) @ left_t
+        return np.fft.irfft(product, size, axis=0)[lags] - fixed
+
+    x = rvv
+    for _ in range(LEVERAGE_TERMS - 1):
+        x = rvv + bias(x) / np.maximum(pairs, 1.0)
+    return x
 
 
 def _bounded_step(theta: np.ndarray, info: np.ndarray, grad: np.ndarray) -> np.ndarray:
@@ -371,7 +445,8 @@ def _covariance(problem: _Problem, e: np.ndarray, j: np.ndarray):
     r = problem.noise(e)
     a = j / r
     inverse, unbounded = _inverse(np.einsum("ink,jnk->ij", a, j))
-    colored = _colored_information(a, e, problem.mask, max_lag=max(1, problem.z0.shape[0] // 2))
+    max_lag = max(1, problem.z0.shape[0] // 2)
+    colored = _colored_information(a, e, problem.mask, max_lag, leverage=(j, inverse))
     return r, a, inverse @ colored @ inverse, inverse, unbounded
 
 
