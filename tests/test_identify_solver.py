@@ -174,3 +174,89 @@ def test_a_bad_linearization_start_is_refused_before_any_prediction(start):
 
     with pytest.raises(ValueError, match="start must be two severities"):
         solver.linearized(no_work, _affine((0.3, 0.7)), start)
+
+
+def _leverage_problem():
+    rng = np.random.default_rng(11)
+    n, k, p, max_lag = 40, 3, 2, 20
+    mask = np.ones((n, k), dtype=bool)
+    mask[1::3, 2] = False  # a slower channel
+    j = np.where(mask, rng.normal(size=(p, n, k)), 0.0)
+    a = j / np.array([1.0, 2.0, 0.5])  # R^-1 J, R per channel
+    e = np.where(mask, rng.normal(size=(n, k)), 0.0)
+    pairs = np.rint(solver._correlations(mask.astype(float), mask.astype(float), max_lag))
+    rvv = solver._correlations(e, e, max_lag) / np.maximum(pairs, 1.0)
+    return n, k, p, max_lag, mask, j, a, rvv, pairs
+
+
+@pytest.mark.parametrize("prior", [False, True])
+def test_the_leverage_correction_is_the_dense_product_it_stands_for(prior, monkeypatch):
+    # Independent: the first term of the correction written out with the (N K)^2 matrices: S the
+    # Bartlett-tapered correlations as a matrix, W = P + J M^-1 A' (P each channel's mean over its
+    # samples), Q = I - W; the correction is each lag's average over the pairs of S - Q S Q' (less
+    # J M^-2 J' with a prior, M = J' R^-1 J + I). The solver's is low-rank products by FFT: equal to
+    # the round-off (1e-16 of terms of order 0.1 here), so 1e-12 still fails for any term wrong.
+    n, k, p, max_lag, mask, j, a, rvv, pairs = _leverage_problem()
+    information = np.einsum("ink,jnk->ij", a, j) + (np.eye(p) if prior else 0.0)
+    inverse = np.linalg.inv(information)
+    weight = 1.0 - np.abs(np.arange(-max_lag, max_lag + 1)) / (max_lag + 1.0)
+    index = [(t, c) for t in range(n) for c in range(k)]
+    s = np.zeros((n * k, n * k))
+    means = np.zeros((n * k, n * k))
+    for x, (t, c) in enumerate(index):
+        for y, (u, d) in enumerate(index):
+            if mask[t, c] and mask[u, d]:
+                if abs(u - t) <= max_lag:
+                    s[x, y] = weight[u - t + max_lag] * rvv[u - t + max_lag, c, d]
+                if c == d:
+                    means[x, y] = 1.0 / mask[:, c].sum()
+    jj, aa = j.reshape(p, n * k).T, a.reshape(p, n * k).T
+    q = np.eye(n * k) - means - jj @ inverse @ aa.T
+    t_matrix = s - q @ s @ q.T - (jj @ inverse @ inverse @ jj.T if prior else 0.0)
+    expected = np.zeros_like(rvv)
+    for lag in range(-max_lag, max_lag + 1):
+        for c in range(k):
+            for d in range(k):
+                total = sum(
+                    t_matrix[t * k + c, (t + lag) * k + d]
+                    for t in range(n)
+                    if 0 <= t + lag < n and mask[t, c] and mask[t + lag, d]
+                )
+                expected[lag + max_lag, c, d] = total / max(pairs[lag + max_lag, c, d], 1.0)
+    monkeypatch.setattr(solver, "LEVERAGE_TERMS", 2)  # the series' first correction only
+    got = solver._unbiased_correlations(rvv, weight, j, inverse, a, mask, pairs, prior) - rvv
+    assert np.allclose(got, expected, rtol=1e-12, atol=1e-12 * np.abs(expected).max())
+
+
+@pytest.mark.parametrize("phi", [0.0, 0.5])
+def test_the_colored_covariance_holds_on_a_short_record(phi):
+    # Independent: for an affine model, one channel (so that R cancels) and a residual of known
+    # covariance S (AR(1), coefficient phi), the estimate's covariance is exactly
+    # (J'J)^-1 J' S J (J'J)^-1 (J with its mean removed: the bias). Over 200 draws of the residual
+    # the solver's reported variances must average to it. Without the leverage correction they
+    # average to 0.52 / 0.68 of it at phi = 0.5 and 0.58 / 0.72 for white residuals (measured on
+    # these draws): the fit takes out of the residuals what the sensitivities explain, and with it
+    # the correlations the covariance is made of. With it, 0.86 / 0.95 and 0.95 / 1.00: what is left
+    # is the Bartlett taper's (the correction's series itself converges to 0.5 %), and a mean of
+    # 200 draws has a standard error of 2-3 %. So [0.80, 1.05]: main's code fails by 0.12 or more.
+    n, draws = 60, 200
+    t = np.linspace(0.0, 10.0, n)
+    sensitivity = 0.1 * np.column_stack([np.sin(0.9 * t) + 0.2 * t, np.sin(1.7 * t + 0.4) + 0.3 * np.sin(0.9 * t)])
+
+    def affine(theta):
+        return (sensitivity @ np.asarray(theta) + 2.0)[:, None]
+
+    j = _demeaned(sensitivity)
+    s = 1e-4 * phi ** np.abs(np.subtract.outer(np.arange(n), np.arange(n)))
+    inverse = np.linalg.inv(j.T @ j)
+    exact = np.diag(inverse @ j.T @ s @ j @ inverse)
+    root = np.linalg.cholesky(s)
+    rng = np.random.default_rng(5)
+    reported = np.mean(
+        [
+            np.diag(solver.solve(affine, affine((0.4, 0.6)) + root @ rng.normal(size=(n, 1)), (0.5, 0.5)).covariance)
+            for _ in range(draws)
+        ],
+        axis=0,
+    )
+    assert np.all(reported / exact >= 0.80) and np.all(reported / exact <= 1.05), reported / exact

@@ -167,7 +167,7 @@ def _unbiased_correlations(
 
     W has rank K + p (W = L R', L = [E, J], R = [E, A M^-1], E the channels' indicators, over
     their counts on the right), so each term costs a few FFTs, not an (N K)^2 product."""
-    p, n, k = a.shape
+    n, k = a.shape[1:]
     max_lag = (rvv.shape[0] - 1) // 2
     counts = np.maximum(mask.sum(axis=0), 1)
     maskf = mask.astype(float)
@@ -187,7 +187,8 @@ def _unbiased_correlations(
 
     def bias(x: np.ndarray) -> np.ndarray:  # B[w x], each lag's sum over the pairs
         kernel = np.zeros((size, k, k))
-        kernel[(-np.arange(-max_lag, max_lag + 1)) % size] = weight[:, None, None] * x  # (S y)(n) = sum h(lag) y(n + lag)
+        # (S y)(n) = sum over the lags of h(lag) y(n + lag), a convolution with g(d) = h(-d)
+        kernel[(-np.arange(-max_lag, max_lag + 1)) % size] = weight[:, None, None] * x
         sr = np.fft.irfft(np.fft.rfft(kernel, axis=0) @ f_right, size, axis=0)[:n]
         sr = sr * maskf[:, :, None]  # S R, (N, K, r)
         middle = right.reshape(n * k, -1).T @ sr.reshape(n * k, -1)  # R' S R
