@@ -4,6 +4,8 @@ subset simulation at or below 1e-4 (docs/risk.md, "Rare events on the airplane")
     python bench/risk_rare.py [--brute-runs 12000] [--brute-seed 7001] [--duration-sec 25]
                               [--level 0] [--deep-level -5] [--samples 500]
                               [--subset-seeds 101 102] [--deep-seeds 201 202] [--importance-seed 0]
+                              [--short-seeds 207 208] [--short-duration-sec 18] [--short-level -6]
+                              [--short-samples 1000]
                               [--out /tmp/risk-rare-bench] [--brute-store DIR]
 
 The event is ``loc_margin < level`` in the first ``--duration-sec`` of the paper's climb, every
@@ -14,7 +16,10 @@ more runs is read, not flown again) counted below the level, with its Clopper-Pe
 interval; subset simulation (OpenTURNS, ``--samples`` runs per level) runs once per seed at
 the level and at the deep level, with its log-normal interval (OpenTURNS' normal one
 beside it, ``pyicing.risk.rare.log_normal_interval``); ``--importance-seed`` above 0
-adds FORM + importance sampling at the level. Prints one line per estimate (the estimate,
+adds FORM + importance sampling at the level; ``--short-seeds`` (none by default: about
+6,000 runs each) adds E7, the departure within the first ``--short-duration-sec`` (18 s,
+``loc_margin < --short-level``, -6), by subset simulation with ``--short-samples`` runs per
+level (1,000), the pre-registered runs of docs/risk.md. Prints one line per estimate (the estimate,
 its 95 % interval, the runs and the wall time) and whether each subset estimate lies in
 brute force's interval and brute force's in the subset's; writes ``<out>/rare.json``.
 Everything runs in this process, one flight (``--workers 1``): the times are of a shared
@@ -28,6 +33,7 @@ import json
 import time
 from pathlib import Path
 
+from pyicing.core.checks import finite
 from pyicing.risk import rare
 from pyicing.risk.campaign import Campaign, run_campaign
 
@@ -60,11 +66,16 @@ def main() -> None:
     parser.add_argument("--subset-seeds", type=int, nargs="*", default=[101, 102])
     parser.add_argument("--deep-seeds", type=int, nargs="*", default=[201, 202])
     parser.add_argument("--importance-seed", type=int, default=0)
+    parser.add_argument("--short-seeds", type=int, nargs="*", default=[])
+    parser.add_argument("--short-duration-sec", type=float, default=18.0)
+    parser.add_argument("--short-level", type=float, default=-6.0)
+    parser.add_argument("--short-samples", type=int, default=1000)
     parser.add_argument("--out", default="/tmp/risk-rare-bench")
     parser.add_argument("--brute-store", help="the brute-force campaign's store (default <out>/brute)")
     args = parser.parse_args()
-    for level in (args.level, args.deep_level):
+    for level in (args.level, args.deep_level, args.short_level):
         rare.check_level(level)  # before any run
+    finite("--short-duration-sec", args.short_duration_sec, positive=True)
     campaign = Campaign(runs=args.brute_runs, seed=args.brute_seed, duration_sec=args.duration_sec, chunk_size=100)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -94,6 +105,12 @@ def main() -> None:
     for seed in args.deep_seeds:
         deep, wall = _timed(rare.estimate, "subset", seed=seed, level=args.deep_level, **common)
         keep(f"subset deep, seed {seed}", deep, wall)
+    short = {"samples": args.short_samples, "duration_sec": args.short_duration_sec}
+    for seed in args.short_seeds:
+        result, wall = _timed(rare.estimate, "subset", seed=seed, level=args.short_level, **short)
+        keep(f"subset short, seed {seed}", result, wall)
+        low, high = result.details["bound_interval"]
+        print(f"  Au & Beck's bound: [{low:.3e}, {high:.3e}]")
     (out / "rare.json").write_text(json.dumps(report, indent=1, sort_keys=True, default=str))
 
 
