@@ -118,13 +118,22 @@ class PilotParameters:
 class _LeadLag:
     """``K (T_L s + 1) / (T_I s + 1)``, discretized with an exact first-order lag at ``dt``:
     ``K (r e + (1 - r) x)``, ``r = T_L / T_I``, ``x`` the lag of ``e`` (``x += alpha (e - x)``);
-    a gain when T_I = 0. Its constants and state; :meth:`CrossoverPilot.step` applies it."""
+    a gain when T_I = 0. Its constants and state; :meth:`command` is one axis's sample."""
 
     def __init__(self, gain: float, lead_sec: float, lag_sec: float, dt_sec: float) -> None:
         self.gain = gain
         self.ratio = lead_sec / lag_sec if lag_sec > 0.0 else 1.0
         self.alpha = 1.0 - math.exp(-dt_sec / lag_sec) if lag_sec > 0.0 else 1.0
         self.x = 0.0  # the pilot starts at the trim, where every error is zero
+
+    def command(self, error: float, trim: float, previous: float, step: float, travel: float) -> float:
+        """The axis's command after one sample of ``error``: the equalizer's output added to
+        the trim, moved from ``previous`` by at most ``step`` and clipped to +/- ``travel``
+        (normalized; the comparisons written out, one Python call per axis and sample)."""
+        self.x += self.alpha * (error - self.x)
+        change = trim + self.gain * (self.ratio * error + (1.0 - self.ratio) * self.x) - previous
+        moved = previous + (step if change > step else (-step if change < -step else change))
+        return travel if moved > travel else (-travel if moved < -travel else moved)
 
 
 class CrossoverPilot:
@@ -203,8 +212,8 @@ class CrossoverPilot:
         else:
             seen.append(now)
         theta, phi, speed = seen[0]
-        # The equalizers (_LeadLag), then each command moved by at most a step toward its
-        # target and clipped to the travel, written out: one Python call per sample.
+        # The equalizers (_LeadLag.command), each command moved by at most a step toward its
+        # target and clipped to the travel.
         error_kt = speed - self.target_kcas
         self._speed_integral += error_kt * self.dt_sec
         offset = self._speed_gain * error_kt + self._speed_integral_gain * self._speed_integral
@@ -215,17 +224,7 @@ class CrossoverPilot:
         elevator_trim, aileron_trim = self.trim
         previous_elevator, previous_aileron = self.commands
         # nose above the command: push (elevator +); right wing down (phi > 0): left aileron (-)
-        f = self._pitch
-        e = theta - theta_cmd
-        f.x += f.alpha * (e - f.x)
-        change = elevator_trim + f.gain * (f.ratio * e + (1.0 - f.ratio) * f.x) - previous_elevator
-        moved = previous_elevator + (step if change > step else (-step if change < -step else change))
-        elevator = travel if moved > travel else (-travel if moved < -travel else moved)
-        f = self._roll
-        e = phi_cmd_deg - phi
-        f.x += f.alpha * (e - f.x)
-        change = aileron_trim + f.gain * (f.ratio * e + (1.0 - f.ratio) * f.x) - previous_aileron
-        moved = previous_aileron + (step if change > step else (-step if change < -step else change))
-        aileron = travel if moved > travel else (-travel if moved < -travel else moved)
+        elevator = self._pitch.command(theta - theta_cmd, elevator_trim, previous_elevator, step, travel)
+        aileron = self._roll.command(phi_cmd_deg - phi, aileron_trim, previous_aileron, step, travel)
         self.commands = (elevator, aileron)
         return self.commands
