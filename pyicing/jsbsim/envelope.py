@@ -47,8 +47,11 @@ The stall margins are the model's published outputs, computed at 10 Hz
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from math import isfinite
+
+import numpy as np
 
 STATUSES = ("ok", "stalled", "departed", "diverged", "failed")
 # A long run checks the envelope every 12 JSBSim steps (10 Hz at 120 Hz): the rate the
@@ -150,7 +153,8 @@ class Limits:
 
 LIMITS = Limits()
 
-# Node names read each step (JSBSim's own outputs and the model's published ones).
+# Node names read each step (JSBSim's own outputs and the model's published ones); the
+# keys name the samples of status_of.
 _NODES = {
     "time": "simulation/sim-time-sec",
     "alpha": "aero/alpha-deg",
@@ -169,6 +173,8 @@ _NODES = {
     "wow": "gear/wow",
     "beta_blade": "powerplant/beta/blade-norm",
 }
+
+SAMPLE_NODES = dict(_NODES)  # what a monitor reads: the sample's key -> the property it is read from
 
 _WORST_KEYS = (
     "peak_alpha_deg",
@@ -377,3 +383,74 @@ class EnvelopeMonitor:
 
         if _RANK[self.status] >= _RANK["departed"]:
             raise EnvelopeError(self.message, self.first_exit_time_sec, self.status)
+
+
+def status_of(samples: Mapping[str, np.ndarray], limits: Limits = LIMITS) -> str:
+    """The status :class:`EnvelopeMonitor` reaches over recorded samples, at once.
+
+    The same as calling :meth:`EnvelopeMonitor.update` at each sample in turn and reading
+    :attr:`EnvelopeMonitor.status` (``tests/test_envelope.py`` holds the two equal): a
+    sample not finite or beyond the numeric bounds makes the run ``diverged``; else one
+    outside the limits ``departed``; else a stall margin below zero ``stalled`` (a stall
+    after a departure is not one, but the departure outranks it); the worst wins. Its
+    comparisons are the monitor's, on the same doubles (the tail angle converted to
+    degrees by the same product as :func:`math.degrees`), so the status is the same bit
+    for bit. A flight that needs only the status records the samples (a
+    :class:`pyicing.jsbsim.recording.Recorder` of :data:`SAMPLE_NODES`) and calls this
+    after it: the risk flight's 500 samples a run at a small part of the monitor's cost.
+
+    Parameters
+    ----------
+    samples : mapping of str to numpy.ndarray
+        For every key of :data:`SAMPLE_NODES`, the samples of its property in time order,
+        all one length (at least one sample).
+    limits : Limits, optional
+        The envelope (default :data:`LIMITS`).
+
+    Returns
+    -------
+    str
+        ``ok``, ``stalled``, ``departed`` or ``diverged``.
+
+    Raises
+    ------
+    ValueError
+        A key of :data:`SAMPLE_NODES` missing, or the samples not one-dimensional arrays
+        of one non-zero length.
+    """
+    missing = [key for key in _NODES if key not in samples]
+    if missing:
+        raise ValueError(f"status_of needs the samples of {', '.join(missing)}")
+    v = {key: np.asarray(samples[key], dtype=float) for key in _NODES}
+    shapes = {a.shape for a in v.values()}
+    if len(shapes) != 1 or len(next(iter(shapes))) != 1 or not next(iter(shapes))[0]:
+        raise ValueError(f"status_of needs one-dimensional samples of one non-zero length, got shapes {sorted(shapes)}")
+    lim = limits
+    lo, hi = lim.altitude_bounds_ft
+    rate = np.maximum(np.maximum(np.abs(v["p"]), np.abs(v["q"])), np.abs(v["r"]))
+    diverged = (
+        ~np.logical_and.reduce([np.isfinite(a) for a in v.values()])
+        | (v["vt"] > lim.true_airspeed_max_fps)
+        | (rate > lim.body_rate_max_rad_sec)
+        | ~((lo <= v["h_sl"]) & (v["h_sl"] <= hi))
+    )
+    if diverged.any():
+        return "diverged"
+    alpha, nz = v["alpha"], v["nz"]
+    departed = (
+        (alpha > lim.alpha_max_deg)
+        | (alpha < lim.alpha_min_deg)
+        | (np.abs(np.degrees(v["tail_alpha"])) > lim.tail_alpha_max_deg)
+        | (np.abs(v["beta"]) > lim.beta_max_deg)
+        | (nz > lim.load_factor_max_g)
+        | (nz < lim.load_factor_min_g)
+        | (v["vc"] > lim.vmo_kcas)
+        | (v["wow"] > 0.5)
+        | (v["h_agl"] < lim.gear_height_ft)
+        | (v["beta_blade"] > 0.0)
+    )
+    if departed.any():
+        return "departed"
+    if ((v["wing_margin"] < 0.0) | (v["tail_margin"] < 0.0)).any():
+        return "stalled"
+    return "ok"

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from functools import partial
+from operator import call
 
 import jsbsim
 import numpy as np
@@ -90,9 +91,11 @@ class Recorder:
 
     def sample(self) -> None:
         """Append one row: every column read now."""
-        if self._readers is None:
+        readers = self._readers
+        if readers is None:
             raise RuntimeError("a recorder samples only once started (Recorder.start, or fly_steps)")
-        self.rows.append([read() for read in self._readers])
+        # Each reader called in the columns' order from C (map), no Python frame per column.
+        self.rows.append(list(map(call, readers)))
 
     def array(self) -> np.ndarray:
         """The rows so far.
@@ -177,35 +180,29 @@ def fly_steps(
         The steps flown, the final time and whether JSBSim stopped the flight.
     """
     whole("frames_per_step", frames_per_step, 1)
-    if frames_per_step == 1:
-        run = fdm.run
-    else:
-        frames = range(frames_per_step)
-        step = fdm.run
-
-        def run() -> bool:  # stops at the first frame JSBSim says to stop at
-            for _ in frames:
-                if not step():
-                    return False
-            return True
-
+    step = fdm.run
+    frames = range(frames_per_step)
     active = list(recorders)
     for recorder in active:
         recorder.start(fdm)
-    sampling = [(recorder.every, recorder.sample) for recorder in active]
+    # Each recorder's sample (Recorder.sample) done here in place, with no call per sample:
+    # its row appended to its rows, every reader called in order (the same reads, in the
+    # same order, as the method makes).
+    plan = [(recorder.every, recorder.rows.append, recorder._readers) for recorder in active]
     k = 0
     stopped = False
     while steps is None or k < steps:
-        for every, sample in sampling:
-            if k % every == 0:
-                sample()
+        for every, append, readers in plan:
+            if not k % every:
+                append(list(map(call, readers)))
         if each_step is not None:
             each_step(fdm)
         k += 1
-        if not run():
-            stopped = True
-            break
-        if end_time_sec is not None and fdm.get_sim_time() >= end_time_sec - 1e-9:
+        for _ in frames:  # stops at the first frame JSBSim says to stop at
+            if not step():
+                stopped = True
+                break
+        if stopped or (end_time_sec is not None and fdm.get_sim_time() >= end_time_sec - 1e-9):
             break
     for recorder in active:
         if recorder.final:

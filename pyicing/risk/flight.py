@@ -31,7 +31,7 @@ from ..core.errors import TrimError
 from ..flight.trim import trim
 from ..jsbsim import properties as P
 from ..jsbsim.envelope import LIMITS as MODEL_LIMITS
-from ..jsbsim.envelope import EnvelopeMonitor
+from ..jsbsim.envelope import SAMPLE_NODES, status_of
 from ..jsbsim.model import C208B
 from ..jsbsim.recording import Recorder, fly_steps
 from . import phases
@@ -102,6 +102,11 @@ _RECORDED = {
     "height_agl_ft": "position/h-agl-ft",
 }
 _COLUMN = {caption: k for k, caption in enumerate(_RECORDED)}  # caption -> its column in a recorded row
+# The model envelope's samples (pyicing.jsbsim.envelope.status_of, the monitor's status at
+# MONITOR_RATE_HZ): those the run records for the envelopes are taken from its rows, the
+# others recorded at the monitor's rate by a second recorder.
+_SHARED = {key: caption for key, name in SAMPLE_NODES.items() for caption, n in _RECORDED.items() if n == name}
+_WATCHED = {key: name for key, name in SAMPLE_NODES.items() if key not in _SHARED}
 # The envelopes' signals recorded in radians.
 _DEGREES = {
     "wing_alpha_stall_deg": "wing_alpha_stall_rad",
@@ -273,15 +278,14 @@ class RiskFlight:
             aileron(a)
             count += 1
 
-        monitor = EnvelopeMonitor(fdm)
         every = round(pilot_rate_hz / MONITOR_RATE_HZ)
-        watch = Recorder({"inside": lambda _fdm: monitor.update()}, every=every)
+        watch = Recorder(_WATCHED, every=every)
         samples = round(duration_sec * pilot_rate_hz)  # the duration in the pilot's samples
         fly_steps(fdm, [signals, watch], steps=samples, each_step=each_sample, frames_per_step=frames)
         costs["flight_sec"] = time.perf_counter() - clock
         clock = time.perf_counter()
         array = signals.array()
-        row = _metric_row(array, monitor.status)
+        row = _metric_row(array, _model_envelope(array, watch.array(), every))
         costs["metric_sec"] = time.perf_counter() - clock
         costs[CPU_KEY] = time.process_time() - cpu
         row.update(costs)
@@ -296,6 +300,19 @@ def _no_trim_row(costs: dict) -> dict:
         row.update({name: False, f"{name}_sec": 0.0, f"{name}_margin": math.nan})
     row.update(costs)
     return row
+
+
+def _model_envelope(array: np.ndarray, watched: np.ndarray, every: int) -> str:
+    """The model envelope's status (:func:`pyicing.jsbsim.envelope.status_of`) over the
+    monitor's samples: every ``every``-th recorded row and the final one, with ``watched``
+    (the rows of :data:`_WATCHED`, recorded at those samples)."""
+    flown = array.shape[0] - 1  # the recorded rows: one before each step flown, and the final state
+    at = [*range(0, flown, every), flown]
+    if len(at) != watched.shape[0]:
+        raise RuntimeError(f"{watched.shape[0]} envelope samples for {len(at)} sampling times")  # not reached
+    samples = {key: array[at, _COLUMN[caption]] for key, caption in _SHARED.items()}
+    samples.update({key: watched[:, k] for k, key in enumerate(_WATCHED)})
+    return status_of(samples)
 
 
 def _metric_row(array: np.ndarray, model_envelope: str) -> dict:
