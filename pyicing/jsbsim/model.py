@@ -139,7 +139,9 @@ class C208B:
         UnknownPropertyError
             The model does not define ``name`` (JSBSim would create it silently).
         """
-        return float(self.fdm[self._check(name)])
+        # The node, looked up once per name (_node): the value fdm[name] reads, which looks
+        # the path up in the property tree at every read.
+        return self._node(name).get_double_value()
 
     def check_write(self, name: str | P.Prop, value: float) -> float:
         """The value a write of ``value`` to ``name`` would store, or an error.
@@ -199,7 +201,9 @@ class C208B:
             As :meth:`check_write`; nothing is written.
         """
         key = str(name)
-        self.fdm[key] = self.check_write(key, value)
+        # Through the node (looked up once per name): what fdm[key] = value writes, without
+        # its look-up of the path at every write.
+        self._node(key).set_double_value(self.check_write(key, value))
 
     __getitem__ = get
     __setitem__ = set

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from functools import partial
+from itertools import chain
 from operator import call
 
 import jsbsim
@@ -105,7 +106,11 @@ class Recorder:
         numpy.ndarray
             One row per sample, one column per caption, in the order given.
         """
-        return np.array(self.rows, dtype=float).reshape(len(self.rows), len(self.columns))
+        # The floats taken one by one in row order (np.fromiter: no search of the rows' shape
+        # and types, which np.array makes of a list of lists); the same doubles.
+        width = len(self.columns)
+        values = np.fromiter(chain.from_iterable(self.rows), dtype=float, count=len(self.rows) * width)
+        return values.reshape(len(self.rows), width)
 
     def frame(self) -> pd.DataFrame:
         """The rows so far as a DataFrame.
