@@ -153,8 +153,7 @@ class Limits:
 
 LIMITS = Limits()
 
-# Node names read each step (JSBSim's own outputs and the model's published ones); the
-# keys name the samples of status_of.
+# Node names read each step (JSBSim's own outputs and the model's published ones).
 _NODES = {
     "time": "simulation/sim-time-sec",
     "alpha": "aero/alpha-deg",
@@ -386,24 +385,20 @@ class EnvelopeMonitor:
 
 
 def status_of(samples: Mapping[str, np.ndarray], limits: Limits = LIMITS) -> str:
-    """The status :class:`EnvelopeMonitor` reaches over recorded samples, at once.
-
-    The same as calling :meth:`EnvelopeMonitor.update` at each sample in turn and reading
-    :attr:`EnvelopeMonitor.status` (``tests/test_envelope.py`` holds the two equal): a
-    sample not finite or beyond the numeric bounds makes the run ``diverged``; else one
-    outside the limits ``departed``; else a stall margin below zero ``stalled`` (a stall
-    after a departure is not one, but the departure outranks it); the worst wins. Its
-    comparisons are the monitor's, on the same doubles (the tail angle converted to
-    degrees by the same product as :func:`math.degrees`), so the status is the same bit
-    for bit. A flight that needs only the status records the samples (a
-    :class:`pyicing.jsbsim.recording.Recorder` of :data:`SAMPLE_NODES`) and calls this
-    after it: the risk flight's 500 samples a run at a small part of the monitor's cost.
+    """The status :class:`EnvelopeMonitor` reaches over recorded samples, at once: what
+    :meth:`EnvelopeMonitor.update` at each sample in turn leaves in its ``status``
+    (``tests/test_risk_speed.py`` holds the two equal). A sample not finite or beyond the
+    numeric bounds makes the run ``diverged``; else one outside the limits ``departed``;
+    else a stall margin below zero ``stalled`` (a stall after a departure is none, but the
+    departure outranks it). The comparisons are the monitor's on the same doubles (the
+    tail angle in degrees by :func:`math.degrees`' product), so the status is the same bit
+    for bit. The risk flight records :data:`SAMPLE_NODES` at 5 Hz and calls this after the
+    flight, at a small part of the monitor's cost.
 
     Parameters
     ----------
     samples : mapping of str to numpy.ndarray
-        For every key of :data:`SAMPLE_NODES`, the samples of its property in time order,
-        all one length (at least one sample).
+        For each key of :data:`SAMPLE_NODES`, its property's samples in time order (one length).
     limits : Limits, optional
         The envelope (default :data:`LIMITS`).
 
@@ -415,8 +410,7 @@ def status_of(samples: Mapping[str, np.ndarray], limits: Limits = LIMITS) -> str
     Raises
     ------
     ValueError
-        A key of :data:`SAMPLE_NODES` missing, or the samples not one-dimensional arrays
-        of one non-zero length.
+        A key of :data:`SAMPLE_NODES` missing, or the samples not 1-D of one non-zero length.
     """
     missing = [key for key in _NODES if key not in samples]
     if missing:
@@ -425,8 +419,7 @@ def status_of(samples: Mapping[str, np.ndarray], limits: Limits = LIMITS) -> str
     shapes = {a.shape for a in v.values()}
     if len(shapes) != 1 or len(next(iter(shapes))) != 1 or not next(iter(shapes))[0]:
         raise ValueError(f"status_of needs one-dimensional samples of one non-zero length, got shapes {sorted(shapes)}")
-    lim = limits
-    lo, hi = lim.altitude_bounds_ft
+    lim, (lo, hi) = limits, limits.altitude_bounds_ft
     rate = np.maximum(np.maximum(np.abs(v["p"]), np.abs(v["q"])), np.abs(v["r"]))
     diverged = (
         ~np.logical_and.reduce([np.isfinite(a) for a in v.values()])
