@@ -203,3 +203,37 @@ def test_the_early_stopping_passes_give_every_passs_outputs_bit_for_bit():
         assert evaluate(state) == tuple(reference[k]), k
         passes.append(counting.runs - before)
     assert max(passes) <= 8 and min(passes) < 8, passes
+
+
+def test_fly_steps_samples_in_place_what_sample_records_and_calls_a_subclasss_own_sample():
+    # fly_steps appends a plain Recorder's rows itself (no call per sample); the rows must be
+    # those Recorder.sample makes (the same reads in the same order), and a subclass that
+    # samples its own way must still be called. Independent computation: the same frames
+    # flown on a second model with Recorder.sample called by hand before each step.
+    columns = {"t": P.SIM_TIME, "alpha": "aero/alpha-deg", "q": "velocities/q-rad_sec"}
+
+    class Counting(Recorder):
+        calls = 0
+
+        def sample(self) -> None:
+            Counting.calls += 1
+            super().sample()
+
+    models = [C208B(dt_s=1.0 / 60.0) for _ in range(2)]
+    for model in models:
+        model.set(P.IC_ALTITUDE, 15000.0)
+        model.set(P.IC_TRUE_AIRSPEED, 220.0)
+        model.set(P.ELEVATOR_CMD, 0.1)
+        model.fdm.run_ic()
+    plain, counting = Recorder(columns), Counting(columns, every=2)
+    fly_steps(models[0].fdm, [plain, counting], steps=9, frames_per_step=3)
+    by_hand = Recorder(columns)
+    by_hand.start(models[1].fdm)
+    for _ in range(9):
+        by_hand.sample()
+        for _ in range(3):
+            models[1].run()
+    by_hand.sample()
+    assert plain.rows == by_hand.rows
+    assert counting.rows == by_hand.rows[0:9:2] + by_hand.rows[-1:]
+    assert Counting.calls == 6  # steps 0, 2, 4, 6, 8 and the final state

@@ -192,14 +192,22 @@ def fly_steps(
         recorder.start(fdm)
     # Each recorder's sample (Recorder.sample) done here in place, with no call per sample:
     # its row appended to its rows, every reader called in order (the same reads, in the
-    # same order, as the method makes).
-    plan = [(recorder.every, recorder.rows.append, recorder._readers) for recorder in active]
+    # same order, as the method makes); a subclass's own sample is called as it is.
+    plan = [
+        (recorder.every, recorder.rows.append, recorder._readers)
+        if type(recorder).sample is Recorder.sample
+        else (recorder.every, None, recorder.sample)
+        for recorder in active
+    ]
     k = 0
     stopped = False
     while steps is None or k < steps:
         for every, append, readers in plan:
             if not k % every:
-                append(list(map(call, readers)))
+                if append is None:
+                    readers()  # the subclass's sample
+                else:
+                    append(list(map(call, readers)))
         if each_step is not None:
             each_step(fdm)
         k += 1
