@@ -176,7 +176,7 @@ def calm_both():
 
 def test_bad_input_is_refused_before_any_work(monkeypatch, calm_both):
     monkeypatch.setattr(output_error_module, "trim", _no_work)
-    monkeypatch.setattr(output_error_module, "fly", _no_work)
+    monkeypatch.setattr(output_error_module, "fly_trimmed", _no_work)
     monkeypatch.setattr(experiment_module, "trim", _no_work)
     measurements = calm_both.measurements
     longer = pd.concat([measurements, measurements.set_axis(measurements.index + 10.025)])

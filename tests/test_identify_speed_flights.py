@@ -67,13 +67,13 @@ def test_a_flight_is_flown_once_and_a_shifted_airplane_flies_its_own(calm, monke
     oe = OutputError.__new__(OutputError)
     oe.__dict__.update({**calm[2].__dict__, "_flown": {}})
     flights = []
-    original = output_error_module.fly
+    original = output_error_module.fly_trimmed
 
     def counted(*args, **kwargs):
         flights.append(1)
         return original(*args, **kwargs)
 
-    monkeypatch.setattr(output_error_module, "fly", counted)
+    monkeypatch.setattr(output_error_module, "fly_trimmed", counted)
     first = oe.predict((0.4, 0.6))
     again = oe.predict((0.4, 0.6))
     assert len(flights) == 1 and np.array_equal(first, again)
@@ -101,17 +101,17 @@ def test_the_considered_calibration_errors_by_quantity_agree_with_the_joint_erro
     base = solver.solve(oe.predict, oe.measured, theta, confirm=False)
     with_joint = solver.solve(oe.predict, oe.measured, theta, confirm=False, consider=joint)
     flights = {"n": 0}
-    original = output_error_module.fly
+    original = output_error_module.fly_trimmed
 
     def counted(*args, **kwargs):
         flights["n"] += 1
         return original(*args, **kwargs)
 
-    output_error_module.fly = counted
+    output_error_module.fly_trimmed = counted
     try:
         with_quantity = solver.solve(oe.predict, oe.measured, theta, confirm=False, consider=by_quantity)
     finally:
-        output_error_module.fly = original
+        output_error_module.fly_trimmed = original
     assert with_quantity.theta == with_joint.theta == base.theta  # the consider moves no estimate
     assert flights["n"] <= 6  # the airspeed's, four factors', the elevator skew's (the others re-time no input)
 

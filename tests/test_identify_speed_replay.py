@@ -63,8 +63,19 @@ def test_the_replay_precomputes_every_time_a_run_asks_and_falls_back_off_the_clo
         def get_delta_t(self):
             return flight_module.DT_S
 
-        def __setitem__(self, name, value):
-            written[name] = value
+        def get_property_manager(self):  # the replay writes through the node, as fdm[name] = value does
+            class Node:
+                def __init__(self, name):
+                    self.name = name
+
+                def set_double_value(self, value):
+                    written[self.name] = value
+
+            class Manager:
+                def get_node(self, name):
+                    return Node(name)
+
+            return Manager()
 
     clock, on_clock = 0.0, []
     for _ in range(120):

@@ -11,7 +11,9 @@ check, the envelope sampled, the output checked), with one more
 :class:`~pyicing.jsbsim.recording.Recorder` (:func:`recorder`) sampled by the run's one flight
 loop before every step it is due, the elevator history replayed as
 :meth:`pyicing.flight.inputs.ElevatorTable.each_step` replays it (:func:`replay_each_step`:
-interpolated once per flight).
+interpolated once per flight, written through the property's node).
+The output error's predictions fly the same airplane and inputs without the script, in the trim's
+own model (:func:`fly_trimmed`): no script, reset file, lint, second model or CSV per prediction.
 Python computes no force.
 
 The specific forces (what an accelerometer at the CG senses) are JSBSim's total
@@ -25,21 +27,25 @@ during a 3 deg doublet).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+import warnings
+from collections.abc import Callable, Mapping, Sequence
 from types import MappingProxyType
 
 import numpy as np
 import pandas as pd
 
 from ..core.checks import finite
+from ..core.errors import DivergenceError, EnvelopeWarning
 from ..core.provenance import provenance
 from ..flight.icing import Icing
-from ..flight.inputs import ElevatorTable, PilotInput
+from ..flight.inputs import SHAPES, ElevatorTable, PilotInput
 from ..flight.script_files import fly_trim
 from ..flight.trim import TrimResult
 from ..jsbsim import properties as P
 from ..jsbsim.columns import DT_S, TIME_INDEX
-from ..jsbsim.recording import Recorder
+from ..jsbsim.envelope import SAMPLE_EVERY_STEPS, EnvelopeMonitor
+from ..jsbsim.model import C208B
+from ..jsbsim.recording import Recorder, fly_steps
 
 SIM_RATE_HZ = round(1.0 / DT_S)  # 120 Hz: the rate every recording rate divides
 
@@ -107,7 +113,9 @@ def replay_each_step(elevator: ElevatorTable, duration_sec: float) -> Callable:
     interpolated by ``numpy.interp``), with the values at the times a run from t = 0 asks
     for interpolated at once: JSBSim's clock adds its step to the time before each frame, so
     those times are known before the run. A time not among them (a run whose clock differs)
-    is interpolated as ``each_step`` interpolates it: the same value bit for bit either way.
+    is interpolated as ``each_step`` interpolates it: the same value bit for bit either way,
+    written through the property's node (the double ``fdm[name] = value`` writes, without the
+    name's look-up per step).
 
     Parameters
     ----------
@@ -128,11 +136,16 @@ def replay_each_step(elevator: ElevatorTable, duration_sec: float) -> Callable:
         clock += DT_S
     table = dict(zip(asked, np.interp(np.asarray(asked), times, history).tolist(), strict=True))
     name = P.REPLAY_ELEVATOR.name
+    # The run's id and its node's writer (the double ``fdm[name] = value`` writes, without the name's
+    # look-up per step); not the fdm itself: run_script closes its output by dropping the last reference.
+    bound: list = [None, None]
 
     def replay(fdm) -> None:
         at = fdm.get_sim_time() + fdm.get_delta_t()
         value = table.get(at)
-        fdm[name] = value if value is not None else float(np.interp(at, times, history))
+        if bound[0] != id(fdm):
+            bound[:] = [id(fdm), fdm.get_property_manager().get_node(name).set_double_value]
+        bound[1](value if value is not None else float(np.interp(at, times, history)))
 
     replay.precomputed = table  # the times interpolated before the run (for the tests)
     return replay
@@ -164,29 +177,43 @@ def check_rate(rate_hz: float) -> int:
     return round(every)
 
 
-def recorder(every: int) -> Recorder:
-    """What an identification flight records: ``time_sec``, :data:`SENSED` then :data:`TRUTH`,
-    before every ``every``-th step from t = 0 (a data system's grid: no extra sample at the end).
+def recorder(every: int, captions: Sequence[str] | None = None) -> Recorder:
+    """What an identification flight records: ``time_sec``, :data:`SENSED` then :data:`TRUTH`
+    (or of them the ``captions`` asked, in that order), before every ``every``-th step from t = 0
+    (a data system's grid: no extra sample at the end).
 
     Parameters
     ----------
     every : int
         JSBSim steps between two samples (:func:`check_rate`).
+    captions : sequence of str, optional
+        The columns of :data:`SENSED` and :data:`TRUTH` recorded (default all).
 
     Returns
     -------
     Recorder
         For :func:`pyicing.jsbsim.runs.run_script`'s ``recorders``.
+
+    Raises
+    ------
+    ValueError
+        A caption neither sensed nor a truth column.
     """
+    known = (*SENSED, *TRUTH)
+    wanted = tuple(c for c, _ in known) if captions is None else tuple(captions)
+    unknown = sorted(set(wanted) - {c for c, _ in known})
+    if unknown:
+        raise ValueError(f"an identification flight records no {unknown}")
     columns: dict = {TIME_INDEX: lambda fdm: fdm.get_sim_time()}
-    for caption, prop in SENSED:
+    for caption, prop in known:
+        if caption not in wanted:
+            continue
         if caption == "nx_g":
             columns[caption] = _SpecificForce(FORCE_X, 1.0)
         elif caption == "nz_g":
             columns[caption] = _SpecificForce(FORCE_Z, -1.0)
         else:
             columns[caption] = prop
-    columns.update(TRUTH)
     return Recorder(columns, every=every, final=False)
 
 
@@ -269,3 +296,103 @@ def fly(
         "envelope": data.attrs["envelope"],
     }
     return frame
+
+
+def _script_run_properties(elevator: ElevatorTable) -> dict[str, float]:
+    """The ``<run>`` properties :func:`fly`'s script sets besides the trim's loading, controls, tab
+    and ice (:func:`pyicing.flight.script_files.flight_script_text` for ``caller="identify"``): the
+    fuel burned, the climb pilot off, no input of the pilot system's generator, the replay's
+    first value."""
+    none = PilotInput()
+    return {
+        P.FUEL_BURN_ENABLED.name: 1.0,
+        P.CLIMB_PILOT_ENGAGE.name: 0.0,
+        P.CLIMB_PILOT_START.name: 0.0,
+        P.INPUT_SHAPE.name: float(SHAPES[none.shape]),
+        P.INPUT_AMPLITUDE.name: none.amplitude_deg,
+        P.INPUT_START.name: none.start_time_sec,
+        P.INPUT_DURATION.name: none.duration_sec,
+        P.INPUT_POWER_AMPLITUDE.name: none.power_amplitude_norm,
+        P.REPLAY_ELEVATOR.name: elevator.pilot_elevator_deg[0],
+    }
+
+
+def fly_trimmed(
+    model: C208B,
+    elevator: ElevatorTable,
+    duration_sec: float,
+    *,
+    rate_hz: float = 40.0,
+    properties: Mapping[str, float] | None = None,
+    captions: Sequence[str] | None = None,
+) -> np.ndarray:
+    """Fly ``model`` from the trim it was just left at (:func:`pyicing.flight.trim.trim`: its
+    initial condition, controls, tab and ice) for ``duration_sec`` with ``elevator``, and return
+    :func:`recorder`'s rows at ``rate_hz`` from t = 0 to ``duration_sec`` inclusive: the output
+    error's prediction flight (:class:`pyicing.identify.output_error.OutputError`).
+
+    The flight :func:`fly` flies, without its script: the same ``<run>`` properties
+    (:func:`_script_run_properties`), :data:`INTEGRATORS` and ``properties`` written through the
+    model's one write check, the same recorder, replay and flight loop
+    (:func:`pyicing.jsbsim.recording.fly_steps`), the envelope sampled and a run that leaves it
+    warned of as :func:`pyicing.jsbsim.runs.run_script` warns. No script, reset file, lint, second
+    model, CSV or provenance: the state flown from is the trim's own, unrounded (a script holds it
+    to :data:`pyicing.flight.trim.WRITTEN_DECIMALS` places), with the alpha-dot the trim converged
+    (a script's first frame starts from no previous acceleration). Not bit for bit :func:`fly`'s,
+    then: on the development cases the predictions differ by 1e-4 of each channel's excursion
+    (docs/identify-accuracy.md, "Speed"). JSBSim computes every number; Python none.
+
+    Parameters
+    ----------
+    model : pyicing.jsbsim.model.C208B
+        A model :func:`pyicing.flight.trim.trim` has just trimmed (with its ice applied before);
+        it is flown, so it is left at the flight's end.
+    elevator : ElevatorTable
+        Elevator (deg, trailing edge down positive) added to the trim elevator, through the
+        pilot system's replay input.
+    duration_sec : float
+        Seconds to fly; the last sample is at ``duration_sec`` (a sample of the rate's grid).
+    rate_hz : float
+        Recording rate, a divisor of 120 Hz (default 40 Hz).
+    properties : dict, optional
+        Other model inputs, each through the model's one write check.
+    captions : sequence of str, optional
+        The columns recorded (:func:`recorder`'s; default all).
+
+    Returns
+    -------
+    numpy.ndarray
+        One row per sample: ``time_sec`` (exact multiples of 1/120 s), then the columns recorded
+        (:data:`SENSED_COLUMNS` then :data:`TRUTH`, or of them the ``captions``, in that order).
+
+    Raises
+    ------
+    ValueError
+        A rate that does not divide 120 Hz, a duration off the rate's grid or not positive, a
+        caption not recorded, or a write the model's check refuses.
+    DivergenceError
+        The flight's samples hold NaN or infinite values.
+    """
+    every = check_rate(rate_hz)
+    finite("duration_sec", duration_sec, positive=True)
+    steps = round(duration_sec / DT_S)
+    if steps % every or abs(steps * DT_S - duration_sec) > 1e-9:
+        raise ValueError(f"duration_sec={duration_sec!r} is not on the {rate_hz:g} Hz grid of the simulation's steps")
+    for name, value in {**_script_run_properties(elevator), **INTEGRATORS, **(properties or {})}.items():
+        model.set(name, value)
+    fdm = model.fdm
+    fdm.run_ic()
+    monitor = EnvelopeMonitor(fdm)
+    envelope = Recorder({"in_envelope": lambda _f: monitor.update()}, every=SAMPLE_EVERY_STEPS)
+    sensed = recorder(every, captions)
+    # One step past duration_sec's: the sample at duration_sec is taken before it, as a script
+    # ending at duration_sec samples it (its last frame).
+    fly_steps(fdm, [envelope, sensed], steps=steps + 1, each_step=replay_each_step(elevator, duration_sec))
+    rows = sensed.array()
+    if not np.isfinite(rows).all():
+        at = float(rows[int(np.argmax(~np.isfinite(rows).all(axis=1))), 0])
+        raise DivergenceError(f"the output error's flight diverged: NaN or infinite values from t = {at} s", at)
+    rows[:, 0] = np.round(rows[:, 0] * SIM_RATE_HZ) / SIM_RATE_HZ  # exact multiples of 1/120 s
+    if monitor.status not in ("ok", "stalled"):
+        warnings.warn(f"the output error's flight: {monitor.status}: {monitor.message}", EnvelopeWarning, stacklevel=2)
+    return rows

@@ -14,7 +14,9 @@ bound corrected for colored residuals):
   vane; turbulence does not accumulate, sensor noise in the states biases it slightly;
 * ``auto`` (the default) computes both, the output error started from the equation
   error's estimate, and keeps the one whose larger sigma is the smaller, iterating the output
-  error only where its sigma, predicted at that estimate, can win (:data:`AUTO_MARGIN`).
+  error only where its sigma, predicted at that estimate, can win (:data:`AUTO_MARGIN`), and
+  flying its considered calibration errors only where it still can once iterated (they only
+  widen it).
 
 Python computes no force: JSBSim computes every prediction, through pyicing.
 """
@@ -443,14 +445,23 @@ def identify_maneuver(
                     f"equation error's estimate {probe.larger_sigma:.3g}, over {AUTO_MARGIN:g} x its {ee_sigma:.3g}); "
                 )
             known = probe.predictions  # its first three flights, not flown again
+        # In auto the output error is solved first without its considered calibration errors: they
+        # only widen its covariance (each adds v v'), so an output error whose larger sigma already
+        # exceeds the equation error's loses with them too, and they are not flown (six flights);
+        # otherwise it is solved again with them, its flights kept (the same solution, bit for bit).
         oe_solution = solver.solve(
             oe.predict,
             oe.measured,
             first,
-            consider=oe_considered(),
+            consider=() if method == "auto" else oe_considered(),
             predictions=known,
             confirm=OE_CONFIRM,
         )
+        unconsidered = method == "auto" and _larger_sigma(oe_solution) > _larger_sigma(ee_solution)
+        if method == "auto" and not unconsidered:
+            oe_solution = solver.solve(
+                oe.predict, oe.measured, first, consider=oe_considered(), predictions=known, confirm=OE_CONFIRM
+            )
     except TrimError as exc:
         if method == "output-error":
             raise ValueError(f"the output error cannot fly a candidate ice at this condition: {exc}") from None
@@ -464,9 +475,10 @@ def identify_maneuver(
     oe_result = _result(oe_solution, "output-error", OUTPUT_ERROR_CHANNELS, threshold, oe_solution.message, prov)
     oe_wins = _larger_sigma(oe_solution) <= _larger_sigma(ee_solution)
     chosen, other, kept = (oe_result, ee_result, oe_solution) if oe_wins else (ee_result, oe_result, ee_solution)
+    unflown = ", its considered calibration errors not flown: they only widen it" if unconsidered else ""
     why = (
         f"auto: {chosen.method} kept (larger sigma {_larger_sigma_of(chosen):.3g} against "
-        f"{_larger_sigma_of(other):.3g} of {other.method}); {kept.message}"
+        f"{_larger_sigma_of(other):.3g} of {other.method}{unflown}); {kept.message}"
     )
     summary = {k: v for k, v in other.as_dict().items() if k != "provenance"}
     channels = OUTPUT_ERROR_CHANNELS if oe_wins else EQUATION_ERROR_CHANNELS

@@ -1,7 +1,8 @@
 """The output error of the maneuver estimator: for candidate severities the model is
-trimmed at the flight condition with that ice and flown (:func:`pyicing.identify.flight.fly`)
-with the measured elevator (its departure from the steady value before the input, added
-to the candidate's trim elevator); the pitch rate, the specific forces, alpha, pitch
+trimmed at the flight condition with that ice and flown from that trim, in the trim's own
+model (:func:`pyicing.identify.flight.fly_trimmed`; one model per estimator, reset between its
+flights), with the measured elevator (its departure from the steady value before the input,
+added to the candidate's trim elevator); the pitch rate, the specific forces, alpha, pitch
 attitude and airspeed it flies are compared with the measured ones.
 
 Exact in calm air and unbiased by sensor noise; turbulence, which the model does not fly,
@@ -20,7 +21,7 @@ from ..flight.icing import Icing
 from ..flight.inputs import ElevatorTable
 from ..flight.trim import TrimRequest, trim
 from ..jsbsim.model import C208B
-from .flight import SIM_RATE_HZ, check_rate, fly
+from .flight import SENSED_COLUMNS, SIM_RATE_HZ, check_rate, fly_trimmed
 
 OUTPUT_ERROR_CHANNELS = (
     "q_rad_sec",
@@ -30,6 +31,9 @@ OUTPUT_ERROR_CHANNELS = (
     "theta_deg",
     "calibrated_airspeed_kts",
 )
+
+# The channels' columns in fly_trimmed's rows (time_sec first, then the channels in SENSED's order).
+_CHANNEL_COLUMNS = [1 + sorted(OUTPUT_ERROR_CHANNELS, key=SENSED_COLUMNS.index).index(c) for c in OUTPUT_ERROR_CHANNELS]
 
 
 def _steady(times: np.ndarray, values: np.ndarray, until_sec: float) -> float:
@@ -41,7 +45,8 @@ def _steady(times: np.ndarray, values: np.ndarray, until_sec: float) -> float:
 
 
 def trimmed(condition: TrimRequest, theta, properties: Mapping[str, float] | None = None) -> tuple:
-    """The airplane with the ice ``theta`` = (wing, tail) trimmed at ``condition``, and that ice.
+    """The airplane with the ice ``theta`` = (wing, tail) trimmed at ``condition``, and that ice
+    (:func:`trimmed_model`'s trim and ice, its model left out).
 
     Parameters
     ----------
@@ -60,12 +65,49 @@ def trimmed(condition: TrimRequest, theta, properties: Mapping[str, float] | Non
     icing : pyicing.flight.icing.Icing
         The ice applied.
     """
-    model = C208B()
+    _, start, icing = trimmed_model(condition, theta, properties)
+    return start, icing
+
+
+def trimmed_model(
+    condition: TrimRequest, theta, properties: Mapping[str, float] | None = None, model: C208B | None = None
+) -> tuple:
+    """A model with the ice ``theta`` = (wing, tail) and ``properties``, trimmed at ``condition``:
+    the model (left at the trim, :func:`pyicing.identify.flight.fly_trimmed` flies it from there),
+    the trim and the ice. A new model, or ``model`` reset to its initial conditions first
+    (JSBSim's ``reset_to_initial_conditions(0)``: every model's own reset, the fuel's among them;
+    what the previous flight leaves is round-off, ~2e-12 of a flight's values, measured).
+
+    Parameters
+    ----------
+    condition : pyicing.flight.trim.TrimRequest
+        The flight condition to trim at.
+    theta : sequence of float
+        The (wing, tail) severities, 0 .. 1 (no ramp, no boots).
+    properties : mapping of str to float, optional
+        Model inputs written before the trim (a calibration's ``aero/uncertainty/k-*``);
+        default none: the model as derived.
+    model : pyicing.jsbsim.model.C208B, optional
+        A model flown before, to reset and trim (default: a new one).
+
+    Returns
+    -------
+    model : pyicing.jsbsim.model.C208B
+        The model, at the trimmed state.
+    start : pyicing.flight.trim.TrimResult
+        Its trim.
+    icing : pyicing.flight.icing.Icing
+        The ice applied.
+    """
+    if model is None:
+        model = C208B()
+    else:
+        model.fdm.reset_to_initial_conditions(0)
     icing = Icing(wing=float(theta[0]), tail=float(theta[1]))
     icing.apply(model)
     for name, value in (properties or {}).items():
         model.set(name, value)
-    return trim(model, condition), icing
+    return model, trim(model, condition), icing
 
 
 class OutputError:
@@ -108,13 +150,20 @@ class OutputError:
         self.elevator = ElevatorTable(tuple(times[valid]), tuple(elevator[valid] - reference))
         self.measured = measurements[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)
         self._flown: dict[tuple[float, float], np.ndarray] = {}  # the flights made, by theta (deterministic)
+        # The one JSBSim model this estimator's flights are flown in (loaded at the first, reset before
+        # each next one), shared with the estimators made from it (considered_shifts, a skew's re-timed
+        # record): made with the estimator, never kept beyond it, so a result is its inputs' alone.
+        self._model: list[C208B | None] = [None]
 
     def predict(self, theta) -> np.ndarray:
         """The channels the model flies with the ice ``theta``, at the measured times.
 
-        The model trimmed with that ice (:func:`trimmed`) and flown with the measured elevator's
-        departure from its steady value; a theta flown before is not flown again (a flight is
-        deterministic: the same numbers bit for bit).
+        The model trimmed with that ice (:func:`trimmed_model`) and flown from that trim in the
+        same model (:func:`pyicing.identify.flight.fly_trimmed`) with the measured elevator's
+        departure from its steady value; a theta flown before is not flown again. The model is
+        this estimator's one (loaded for its first flight, reset before each next one), so the
+        same flights in the same order give the same numbers bit for bit: a result is a function
+        of the estimator's inputs; a flight's last bits (~2e-12) may depend on the one before it.
 
         Parameters
         ----------
@@ -133,15 +182,21 @@ class OutputError:
         """
         key = (float(theta[0]), float(theta[1]))
         if key not in self._flown:
-            start, icing = trimmed(self.condition, key, self.properties)
-            flown = fly(
-                start, self.elevator, self.duration_sec, icing, rate_hz=self.rate_hz, properties=self.properties
+            model, _, _ = trimmed_model(self.condition, key, self.properties, self._model[0])
+            self._model[0] = model
+            flown = fly_trimmed(
+                model,
+                self.elevator,
+                self.duration_sec,
+                rate_hz=self.rate_hz,
+                properties=self.properties,
+                captions=OUTPUT_ERROR_CHANNELS,
             )
-            at = np.round(flown.index.to_numpy() * SIM_RATE_HZ).astype(int)
+            at = np.round(flown[:, 0] * SIM_RATE_HZ).astype(int)
             rows = np.minimum(np.searchsorted(at, self.steps), len(at) - 1)
             if not np.array_equal(at[rows], self.steps):
                 raise ValueError("the flight's samples do not include every measured time")
-            self._flown[key] = flown[list(OUTPUT_ERROR_CHANNELS)].to_numpy(dtype=float)[rows]
+            self._flown[key] = flown[np.ix_(rows, _CHANNEL_COLUMNS)]
         return self._flown[key].copy()
 
     def considered(self, airspeed_sigma: float) -> list:
@@ -239,6 +294,7 @@ def considered_by_parameter(calibration, oe: OutputError, record: pd.DataFrame, 
         elif name in skewed:
             retimed = advanced(record, {skewed[name]: float(step)})
             other = OutputError(retimed, oe.condition, input_start_sec, oe.properties)
+            other._model = oe._model  # the call's one model
             change = np.nan_to_num(other.measured - oe.measured)
             moved.append((step, oe.predict if other.elevator == oe.elevator else other.predict, change))
         else:
