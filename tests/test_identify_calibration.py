@@ -107,8 +107,10 @@ def test_main_is_confidently_wrong_where_the_calibrated_model_is_not(calm):
 
 def test_the_estimators_fly_the_factors_as_jsbsim_properties(noise_free):
     # The output error given the truth's factors, at the truth's ice, flies the truth's
-    # noise-free flight (the same XML, trim and integrator): its residual is round-off;
-    # without them it is the 8 % lift slope's.
+    # noise-free flight (the same XML, trim and integrator): its residual is the start's alone,
+    # the prediction from the trim's own state and the truth from its script's first frame
+    # (1.6e-4 g of nz measured, tests/test_identify_speed_trimmed.py; round-off when both flew
+    # the script), held to 5e-4; without them it is the 8 % lift slope's (0.088 g measured).
     from pyicing.identify.output_error import OutputError
 
     m = noise_free.measurements
@@ -119,7 +121,7 @@ def test_the_estimators_fly_the_factors_as_jsbsim_properties(noise_free):
     valid = np.isfinite(nz)
     off_given = np.abs(given.predict(ICE)[:, 1][valid] - nz[valid]).max()
     off_nominal = np.abs(nominal.predict(ICE)[:, 1][valid] - nz[valid]).max()
-    assert off_given < 1e-6 < 1e-3 < off_nominal, (off_given, off_nominal)
+    assert off_given < 5e-4 < 1e-2 < off_nominal, (off_given, off_nominal)
     # The equation error likewise: the model's lift with the factor is the factor's larger.
     ee = EquationError(m, IDENTIFICATION_CONDITION, pitch_gust=False, properties=properties)
     plain = EquationError(m, IDENTIFICATION_CONDITION, pitch_gust=False)
