@@ -339,8 +339,9 @@ def fly_trimmed(
     model, CSV or provenance: the state flown from is the trim's own, unrounded (a script holds it
     to :data:`pyicing.flight.trim.WRITTEN_DECIMALS` places), with the alpha-dot the trim converged
     (a script's first frame starts from no previous acceleration). Not bit for bit :func:`fly`'s,
-    then: on the development cases the predictions differ by 1e-4 of each channel's excursion
-    (docs/identify-accuracy.md, "Speed"). JSBSim computes every number; Python none.
+    then: 2.5e-4 of each rate's, specific force's and alpha's excursion over a maneuver, 1.5e-3 of
+    the airspeed's and altitude's, which integrate the start's difference (measured;
+    tests/test_identify_speed_trimmed.py). JSBSim computes every number; Python none.
 
     Parameters
     ----------

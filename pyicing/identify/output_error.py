@@ -5,8 +5,10 @@ flights), with the measured elevator (its departure from the steady value before
 added to the candidate's trim elevator); the pitch rate, the specific forces, alpha, pitch
 attitude and airspeed it flies are compared with the measured ones.
 
-Exact in calm air and unbiased by sensor noise; turbulence, which the model does not fly,
-accumulates in its response and dominates the residuals (docs/identify-method.md, "Method, and why").
+Nearly exact in calm air (on the model, noise-free, within 6e-4 of the ice: the prediction starts
+from the trim's own state, the truth's flight from its script's) and unbiased by sensor noise;
+turbulence, which the model does not fly, accumulates in its response and dominates the
+residuals (docs/identify-method.md, "Method, and why").
 """
 
 from __future__ import annotations
