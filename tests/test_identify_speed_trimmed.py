@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from pyicing.flight.inputs import ElevatorTable
 from pyicing.flight.trim import TrimRequest
 from pyicing.identify import Maneuver, identify_maneuver, simulate_experiment
 from pyicing.identify import flight as flight_module
@@ -96,6 +97,39 @@ def test_the_recorded_subset_equals_the_full_recorders_columns_bit_for_bit():
     names = ("time_sec", *flight_module.SENSED_COLUMNS, *(c for c, _ in flight_module.TRUTH))
     kept = [0, *(i for i, c in enumerate(names) if c in OUTPUT_ERROR_CHANNELS)]
     assert np.array_equal(some, full[:, kept])
+
+
+def test_the_replay_in_step_order_writes_the_replays_own_values_bit_for_bit(monkeypatch):
+    # The trimmed flight writes the replay's precomputed values in step order instead of looking
+    # each up by the clock: the same doubles, so the same flight to the last bit (a ramp's rows
+    # between table times included: a doublet with ramps off the 1/120 s grid).
+    elevator = ElevatorTable((0.0, 1.0, 1.013, 2.0, 2.021, 3.0, 3.017, 10.0), (0, 0, 2.0, 2.0, -2.0, -2.0, 0, 0))
+    model = trimmed_model(CONDITION, THETA)[0]
+    model.fdm.run_ic()  # as fly_trimmed starts it: at t = 0, the step order's path taken
+    assert not hasattr(flight_module._replay_in_step_order(model.fdm, elevator, 10.0), "precomputed")
+    ordered = flight_module.fly_trimmed(model, elevator, 10.0, rate_hz=120.0)
+    looked_up_replay = flight_module.replay_each_step
+    monkeypatch.setattr(flight_module, "_replay_in_step_order", lambda _fdm, table, sec: looked_up_replay(table, sec))
+    looked_up = flight_module.fly_trimmed(trimmed_model(CONDITION, THETA)[0], elevator, 10.0, rate_hz=120.0)
+    assert np.array_equal(ordered, looked_up)
+    names = ("time_sec", *flight_module.SENSED_COLUMNS)
+    assert np.ptp(ordered[:, names.index("elevator_deg")]) > 3.0  # the doublet was flown
+
+
+def test_the_replay_in_step_order_is_the_replay_itself_off_a_start_at_zero():
+    class Clock:
+        def __init__(self, t):
+            self.t = t
+
+        def get_sim_time(self):
+            return self.t
+
+        def get_delta_t(self):
+            return flight_module.DT_S
+
+    elevator = Maneuver().elevator_table()
+    off = flight_module._replay_in_step_order(Clock(0.5), elevator, 10.0)
+    assert hasattr(off, "precomputed")  # replay_each_step's, the clock read per step
 
 
 def test_bad_input_to_the_trimmed_flight_is_refused_before_it_flies():

@@ -298,6 +298,23 @@ def fly(
     return frame
 
 
+def _replay_in_step_order(fdm, elevator: ElevatorTable, duration_sec: float) -> Callable:
+    """:func:`replay_each_step`'s replay for a run starting now, at t = 0 with JSBSim's 1/120 s
+    step: its values written in step order, each step the next (the times it precomputed are the
+    clock's own sums, so the value at step k is the one it would look up; the same doubles,
+    tested), without the clock read and the look-up per step. Any other start: the replay itself."""
+    replay = replay_each_step(elevator, duration_sec)
+    if fdm.get_sim_time() != 0.0 or fdm.get_delta_t() != DT_S:
+        return replay
+    values = iter(replay.precomputed.values())  # in the order asked: step 0, 1, ...
+    write = fdm.get_property_manager().get_node(P.REPLAY_ELEVATOR.name).set_double_value
+
+    def replay_next(_fdm) -> None:
+        write(next(values))
+
+    return replay_next
+
+
 def _script_run_properties(elevator: ElevatorTable) -> dict[str, float]:
     """The ``<run>`` properties :func:`fly`'s script sets besides the trim's loading, controls, tab
     and ice (:func:`pyicing.flight.script_files.flight_script_text` for ``caller="identify"``): the
@@ -388,7 +405,7 @@ def fly_trimmed(
     sensed = recorder(every, captions)
     # One step past duration_sec's: the sample at duration_sec is taken before it, as a script
     # ending at duration_sec samples it (its last frame).
-    fly_steps(fdm, [envelope, sensed], steps=steps + 1, each_step=replay_each_step(elevator, duration_sec))
+    fly_steps(fdm, [envelope, sensed], steps=steps + 1, each_step=_replay_in_step_order(fdm, elevator, duration_sec))
     rows = sensed.array()
     if not np.isfinite(rows).all():
         at = float(rows[int(np.argmax(~np.isfinite(rows).all(axis=1))), 0])
