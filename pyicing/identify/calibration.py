@@ -20,9 +20,10 @@ Maine & Iliff, "Identification of dynamic systems", NASA RP-1138, 1985, ch. 5 an
 is the sensors' description (zero mean, their bias RMS: the biases are drawn so), a factor's
 is 1 with the stated spread's sigma (a uniform of half-width a has a sigma of a / sqrt(3)).
 With the prior's two moments the draw's, the estimate's error covariance is
-(J' R^-1 J + P0^-1)^-1 (corrected for colored residuals) whatever the shape of the draw, to
-first order; a box (the biases' 5 RMS, the factors' stated half-width) only keeps the fit
-where the model is defined. The icing record is then identified against that baseline
+(J' R^-1 J + P0^-1)^-1 (corrected for colored residuals, the data's share times the measured
+:data:`DATA_VARIANCE_FACTOR`) whatever the shape of the draw, to first order; a box (the
+biases' 5 RMS, the factors' stated half-width) only keeps the fit where the model is defined.
+The icing record is then identified against that baseline
 (:func:`pyicing.identify.maneuver.identify_maneuver`): the biases subtracted from its air data
 (and from the crew's condition), the factors written to the estimator's models, their joint
 covariance considered in the severities' (:meth:`Calibration.shifts`).
@@ -82,6 +83,19 @@ FD_PRIOR_SIGMAS = 0.2
 # gyro): measured on a light-turbulence segment (seed 13), the factors and skews moved by
 # less than their sigma and their sigmas by under 15 % against every sample, in half the
 # time (docs/identify.md, "The calibration baseline").
+# The data's share of the covariance, H^-1 G H^-1 (G the colored-residual information, corrected
+# for the fit's leverage), times this: measured on development seed 7 (light turbulence, research
+# sensors, on the model, cases 0-79 of bench/identify.py's draws; docs/identify-accuracy.md, "The
+# calibration's own intervals"). There each calibration's error is its first-order prediction
+# H^-1 (J' R^-1 e - u) at the true values (to 1-3 % of its spread: not the nonlinearity, the
+# finite differences or the stopping), and the prior's share is as stated; but the data's share
+# H^-1 J' R^-1 e, over the 80 segments, has an RMS 1.07-1.32 times G's (the vane's and the
+# accelerometer's skews 1.32 and 1.24, Cm_alpha 1.21; the elevator's skew 0.90), and 0.98-1.28
+# times G's computed from the true residuals at every lag untapered: the residuals are not the
+# stationary process independent of the sensitivities the formula assumes (the sensitivities'
+# own noise, 2 % of their power, and a variance following the maneuver were measured and are not
+# it). 1.5 is the variance factor at which the mean z^2 of the nine is 1 on those segments.
+DATA_VARIANCE_FACTOR = 1.5
 TOLERANCE_PRIOR_SIGMAS = 1e-3  # converged when no quantity moves more than this
 MAX_ITERATIONS = 20
 MAX_HALVINGS = 12
@@ -777,9 +791,9 @@ class _PriorFit:
         return u
 
     def covariance(self, u: np.ndarray) -> np.ndarray:
-        """The estimate's error covariance at ``u`` (prior sigmas squared): H^-1 (G + I) H^-1,
+        """The estimate's error covariance at ``u`` (prior sigmas squared): H^-1 (f G + I) H^-1,
         H = J' R^-1 J + I, G the residuals' colored information (Morelli & Klein 1997, as the
-        severities' solver), I the prior's."""
+        severities' solver), f :data:`DATA_VARIANCE_FACTOR` (measured), I the prior's."""
         j = self.j if self.j_at is not None and np.array_equal(self.j_at, u) else self.jacobian(u)
         e = self.residuals(u)
         a = j / self.noise(e)
@@ -788,5 +802,5 @@ class _PriorFit:
         colored = solver._colored_information(
             a, e, self.mask, max_lag=max(1, e.shape[0] // 2), leverage=(j, inverse), prior=True
         )
-        out = inverse @ (colored + eye) @ inverse
+        out = inverse @ (DATA_VARIANCE_FACTOR * colored + eye) @ inverse
         return 0.5 * (out + out.T)
