@@ -128,9 +128,12 @@ def test_the_calibration_recovers_the_biases_drawn(calm_baseline):
     calibration = calibrate(calm_baseline.baseline)
     for channel in ("calibrated_airspeed_kts", "alpha_deg"):
         bias, sigma = calibration.biases[calibration.channels.index(channel)], calibration.sigma(channel)
-        # Within 3 sigma of the draw, and the segment informs it: sigma below half the bias RMS.
+        # Within 3 sigma of the draw, and the segment informs it: at least as much as the prior
+        # (the bias RMS), so a posterior variance at most half the prior's, a sigma below 0.71 of
+        # it. (Half the RMS before the calibration's data variance was measured 1.5 times the
+        # formula's, docs/identify-accuracy.md: the airspeed's 0.49 of it then, 0.58 now.)
         assert abs(bias - drawn[channel]) <= 3.0 * sigma, (channel, bias, drawn[channel], sigma)
-        assert sigma < 0.5 * BIASED.by_channel[channel].bias_rms
+        assert sigma < np.sqrt(0.5) * BIASED.by_channel[channel].bias_rms
 
 
 def test_the_ice_is_identified_against_the_baseline(calm_baseline):
