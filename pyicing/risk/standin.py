@@ -39,19 +39,50 @@ WEIGHTS = {
     "pilot_delay_sec": 0.3,
     "event_time_sec": 0.05,
 }
+# A second shape, like the airplane's departures: the brute-force campaign's losses of control
+# (docs/risk.md, "Rare events on the airplane") are pilots of a high gain factor (1.6-2.0),
+# mostly an aft CG and a long delay; here the gain dominates, the CG and delay follow, the
+# rest is small. Arbitrary beyond that ordering; it checks importance sampling's proposal
+# (pyicing.risk.importance) on a failure domain of the airplane's shape, the answer exact.
+DEPARTURE_WEIGHTS = {
+    "wing_severity": 0.05,
+    "tail_severity": 0.05,
+    "wing_asymmetry": 0.02,
+    "vertical_tail_severity": 0.02,
+    "turbulence_w20_kt": 0.1,
+    "turbulence_seed": 0.05,
+    "weight_lb": 0.05,
+    "cg_percent_mac": 0.3,
+    "pilot_gain_factor": 0.9,
+    "pilot_delay_sec": 0.2,
+    "event_time_sec": 0.0,
+}
+SHAPES = {"ice": WEIGHTS, "departure": DEPARTURE_WEIGHTS}
 ENVELOPE_BETAS = (2.0, 2.5, 3.0, 2.2, 2.8)  # each envelope's beta_k: P = Phi(-beta_k)
 BETA_1E3 = float(-norm.ppf(1e-3))  # beta of P(LOC) = 1e-3
 
 
-def weights() -> np.ndarray:
+def weights(shape: str = "ice") -> np.ndarray:
     """The weights ``a`` of the inputs, in catalog order, normalised to unit length.
+
+    Parameters
+    ----------
+    shape : str, optional
+        ``ice`` (default: :data:`WEIGHTS`) or ``departure`` (:data:`DEPARTURE_WEIGHTS`).
 
     Returns
     -------
     numpy.ndarray
         ``a``, ``|a| = 1``.
+
+    Raises
+    ------
+    ValueError
+        An unknown shape.
     """
-    a = np.array([WEIGHTS[n] for n in names()], dtype=float)
+    if shape not in SHAPES:
+        raise ValueError(f"shape must be one of {', '.join(SHAPES)}, got {shape!r}")
+    a = np.array([SHAPES[shape][n] for n in names()], dtype=float)
     return a / np.linalg.norm(a)
 
 
@@ -107,17 +138,21 @@ class AnalyticFlight:
         ``loc_margin = beta - a . z``: P(LOC) = Phi(-beta) (default 1e-3).
     sleep_sec : float, optional
         Seconds to wait per run (a slow run, for the interruption tests); default 0.
+    shape : str, optional
+        The weights ``a``: ``ice`` (default) or ``departure`` (:func:`weights`).
     """
 
-    def __init__(self, phase: str = "climb", root=None, beta: float = BETA_1E3, sleep_sec: float = 0.0):
+    def __init__(
+        self, phase: str = "climb", root=None, beta: float = BETA_1E3, sleep_sec: float = 0.0, shape: str = "ice"
+    ):
         if phase not in PHASES:
             raise ValueError(f"phase must be one of {', '.join(PHASES)}, got {phase!r}")
+        self._a = weights(shape)
         self.phase = phase
         self.beta = float(beta)
         self.sleep_sec = float(sleep_sec)
         self._inputs = catalog()
         self._cdfs = [None if e.kind == "seed" else e.distribution().computeCDF for e in self._inputs]
-        self._a = weights()
 
     def scores(self, sample: dict) -> np.ndarray:
         """The inputs' standard normal scores ``z`` (absent: 0; ``ValueError`` for an unknown key).
