@@ -104,9 +104,27 @@ def register(subparsers) -> None:
     run.set_defaults(func=cmd_run)
     rare = sub.add_parser("rare", help="P(LOC) by subset simulation, importance sampling or Monte Carlo (OpenTURNS)")
     rare.add_argument(
-        "--method", choices=("subset", "importance", "monte-carlo"), default="subset", help="the estimator"
+        "--method",
+        choices=("subset", "importance", "importance-mixture", "monte-carlo"),
+        default="subset",
+        help="the estimator: subset simulation; FORM + importance sampling; importance sampling from a defensive "
+        "mixture (--proposal; docs/risk.md 'Importance sampling'); Monte Carlo",
     )
     rare.add_argument("--samples", type=positive_int_option, default=1000, metavar="N", help="runs per level / in all")
+    rare.add_argument(
+        "--proposal",
+        default="departure",
+        metavar="NAME",
+        help="importance-mixture's instrumental mixture (default departure: the pilot's gain tail, severe turbulence)",
+    )
+    rare.add_argument(
+        "--levels",
+        type=float,
+        nargs="+",
+        default=[],
+        metavar="M",
+        help="importance-mixture: further levels estimated from the same runs",
+    )
     rare.add_argument(
         "--margin-level",
         type=float,
@@ -219,22 +237,32 @@ def cmd_rare(args: argparse.Namespace) -> int:
         0.
     """
     require_extra("pyarrow", "openturns")  # before any work: one line, not a traceback mid-campaign
-    from ..risk import rare
+    from ..risk import importance, rare
 
     rare.check_level(args.margin_level)  # before any work
+    mixture = args.method == importance.METHOD
+    if not mixture and (args.levels or args.proposal != "departure"):
+        raise ValueError("--levels and --proposal are --method importance-mixture's")
+    if mixture:
+        importance.check_levels(args.levels)
+        if args.proposal not in importance.PROPOSALS:
+            raise ValueError(f"--proposal must be one of {', '.join(importance.PROPOSALS)}, got {args.proposal!r}")
     out = check_output_dir(Path(args.out))
-    result = rare.estimate(
-        args.method,
-        samples=args.samples,
-        seed=args.seed,
-        phase=args.phase,
-        duration_sec=args.duration_sec,
-        fixed=dict(args.fix),
-        flight=_flight(args),
-        workers=args.workers or 1,
-        scheduler=args.scheduler,
-        level=args.margin_level,
-    )
+    common = {
+        "samples": args.samples,
+        "seed": args.seed,
+        "phase": args.phase,
+        "duration_sec": args.duration_sec,
+        "fixed": dict(args.fix),
+        "flight": _flight(args),
+        "workers": args.workers or 1,
+        "scheduler": args.scheduler,
+        "level": args.margin_level,
+    }
+    if mixture:
+        result = importance.estimate(proposal=args.proposal, levels=args.levels, **common)
+    else:
+        result = rare.estimate(args.method, **common)
     write_text(out / "rare.json", json.dumps(result.as_dict(), indent=1, sort_keys=True))
     event = "P(LOC)" if args.margin_level == 0 else f"P(loc_margin < {args.margin_level:g})"
     print(
@@ -244,6 +272,20 @@ def cmd_rare(args: argparse.Namespace) -> int:
     if "bound_interval" in result.details:  # subset simulation: the conservative interval too
         low, high = result.details["bound_interval"]
         print(f"  95 % with the levels fully correlated (Au & Beck's bound): [{low:.4g}, {high:.4g}]")
+    if mixture:
+        rows = [(None, result.details["weights"])]
+        rows += [(entry, entry["weights"]) for entry in result.details["levels"]]
+        for entry, w in rows:
+            if entry is not None:
+                print(
+                    f"P(loc_margin < {entry['level']:g}) = {entry['probability']:.4g}"
+                    f"  95 %: [{entry['low']:.4g}, {entry['high']:.4g}]  (the same runs)"
+                )
+            print(
+                f"  events {w['events']}, effective {w['effective_events']:.1f}, largest weight's share "
+                f"{w['largest_event_weight_share']:.3f}, outside the shifted components "
+                f"{w['events_outside_components']}"
+            )
     return 0
 
 
