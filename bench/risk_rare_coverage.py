@@ -99,7 +99,7 @@ def _importance(args, flight, exact: float) -> None:
     se = p.std(ddof=1) / np.sqrt(p.size)
     print(f"  mean estimate {p.mean():.4g} (exact {exact:.4g}; {(p.mean() - exact) / se:+.2f} standard errors)")
     for key in ("events", "effective_events", "largest_event_weight_share", "events_outside_components"):
-        values = [r[key] for r in rows]
+        values = [r[key] for r in rows if r[key] is not None]
         print(f"  {key}: {min(values):.3g} .. {max(values):.3g}")
     print(f"  processor time {time.process_time() - start:.0f} s; {out}")
 

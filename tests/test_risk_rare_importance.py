@@ -126,3 +126,32 @@ def test_a_proposal_outside_an_inputs_bounds_is_refused():
     shares = importance.Proposal("bad", 0.5, ((0.6, (("pilot_gain_factor", 1.5, 2.0),)),), "")
     with pytest.raises(ValueError, match="sum to 1"):
         shares.check(inputs.names())
+
+
+@pytest.fixture(scope="module")
+def airplane_importance():
+    # 2 s of the climb, 20 runs in blocks of 10: the margins lie near 0.7-0.8 so early (the
+    # trimmed airplane's), so the level 0.75 puts runs on each side: JSBSim's path is exercised
+    kwargs = {"samples": 20, "seed": 5, "duration_sec": 2.0, "level": 0.75, "block_size": 10, "levels": [0.72]}
+    return importance.estimate(**kwargs), importance.estimate(**kwargs)
+
+
+def test_importance_sampling_on_the_airplane_runs_and_is_deterministic(airplane_importance):
+    one, two = airplane_importance
+    assert one.details["flight"] == "pyicing.risk.flight.RiskFlight" and one.runs == 20
+    assert 0.0 < one.probability < 1.0 and one.low <= one.probability <= one.high
+    assert 0 < one.details["weights"]["events"] < 20
+    assert one.details["weights"]["mean_weight"] > 0.0
+    assert one.as_dict() == two.as_dict()  # the same seed, the same estimate, bit for bit
+
+
+def test_the_command_refuses_a_bad_proposal_before_any_run(tmp_path, capsys):
+    from pyicing.cli.main import main
+
+    out = tmp_path / "never"
+    code = main(["risk", "rare", "--method", "importance-mixture", "--proposal", "nope", "--out", str(out)])
+    assert code != 0 and not out.exists()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--proposal must be one of departure" in err[0]
+    code = main(["risk", "rare", "--method", "subset", "--levels", "0", "--out", str(out)])
+    assert code != 0 and not out.exists()

@@ -283,7 +283,7 @@ def cmd_rare(args: argparse.Namespace) -> int:
                 )
             print(
                 f"  events {w['events']}, effective {w['effective_events']:.1f}, largest weight's share "
-                f"{w['largest_event_weight_share']:.3f}, outside the shifted components "
+                f"{w['largest_event_weight_share'] or 0:.3f}, outside the shifted components "
                 f"{w['events_outside_components']}"
             )
     return 0

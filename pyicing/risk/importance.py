@@ -187,7 +187,8 @@ def weight_diagnostics(weights, events, nominal_share: float) -> dict:
     -------
     dict
         ``events``; ``effective_events`` (Kish: ``(sum w)^2 / sum w^2`` over the events);
-        ``largest_event_weight_share`` (the largest event weight over their sum);
+        ``largest_event_weight_share`` (the largest event weight over their sum; None
+        without an event);
         ``events_outside_components`` (weight ``1 / alpha``); ``mean_weight`` (over every
         sample: 1 in expectation); ``effective_samples`` (Kish over every sample).
     """
@@ -198,7 +199,7 @@ def weight_diagnostics(weights, events, nominal_share: float) -> dict:
     return {
         "events": int(hit.sum()),
         "effective_events": float(we.sum() ** 2 / np.sum(we**2)) if we.size else 0.0,
-        "largest_event_weight_share": float(we.max() / we.sum()) if we.size else float("nan"),
+        "largest_event_weight_share": float(we.max() / we.sum()) if we.size else None,
         "events_outside_components": int(outside.sum()),
         "mean_weight": float(w.mean()),
         "effective_samples": float(w.sum() ** 2 / np.sum(w**2)),
