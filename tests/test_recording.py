@@ -126,16 +126,18 @@ def test_no_other_module_steps_jsbsim():
     # risk/rare.py runs OpenTURNS algorithms (SubsetSampling, FORM: their own ``run()``); it
     # holds no JSBSim object (checked below: it imports neither jsbsim nor the model), the
     # flights it asks for being stepped by RiskFlight through fly_steps.
-    allowed = {"jsbsim/recording.py", "jsbsim/model.py", "risk/rare.py"}
+    # risk/importance.py likewise (OpenTURNS' ProbabilitySimulationAlgorithm).
+    allowed = {"jsbsim/recording.py", "jsbsim/model.py", "risk/rare.py", "risk/importance.py"}
     package = Path(REPO) / "pyicing"
-    rare = ast.parse((package / "risk" / "rare.py").read_text(encoding="utf-8"))
-    imported = {
-        (node.module or "") if isinstance(node, ast.ImportFrom) else alias.name
-        for node in ast.walk(rare)
-        if isinstance(node, ast.Import | ast.ImportFrom)
-        for alias in node.names
-    }
-    assert not any("jsbsim" in name for name in imported), imported
+    for name in ("rare.py", "importance.py"):
+        tree = ast.parse((package / "risk" / name).read_text(encoding="utf-8"))
+        imported = {
+            (node.module or "") if isinstance(node, ast.ImportFrom) else alias.name
+            for node in ast.walk(tree)
+            if isinstance(node, ast.Import | ast.ImportFrom)
+            for alias in node.names
+        }
+        assert not any("jsbsim" in name for name in imported), imported
     stepping = []
     for path in sorted(package.rglob("*.py")):
         relative = path.relative_to(package).as_posix()
