@@ -115,13 +115,13 @@ def register(subparsers) -> None:
         "--proposal",
         default="departure",
         metavar="NAME",
-        help="importance-mixture's instrumental mixture (default departure: the pilot's gain tail, severe turbulence)",
+        help="importance-mixture's instrumental mixture (departure: the pilot's gain tail and severe turbulence)",
     )
     rare.add_argument(
         "--levels",
         type=float,
         nargs="+",
-        default=[],
+        default=None,
         metavar="M",
         help="importance-mixture: further levels estimated from the same runs",
     )
