@@ -80,6 +80,17 @@ def test_further_levels_equal_a_run_at_that_level_and_the_seed_repeats():
     assert entry["probability"] > both.probability  # loc_margin < 0.5 contains loc_margin < 0
 
 
+def test_no_event_gives_no_upper_bound():
+    # A stand-in at P = Phi(-8) ~ 6e-16: 200 runs hold no event (the probability that any
+    # does is about 1e-13). OpenTURNS' normal interval is then 0 .. 0, a false certainty;
+    # the runs bound nothing from above, so the reported upper end must be infinite.
+    result = importance.estimate(samples=200, seed=3, flight=partial(AnalyticFlight, beta=8.0, shape="departure"))
+    assert result.details["weights"]["events"] == 0
+    assert result.probability == 0.0
+    assert (result.low, result.high) == (0.0, math.inf)
+    assert result.details["interval"].startswith("none: no run was an event")
+
+
 @pytest.mark.parametrize(
     "kwargs, match",
     [

@@ -43,7 +43,7 @@ from ..studies.runner import check_workers
 from . import inputs
 from .campaign import PHASES, default_flight, flight_name
 from .probabilities import CONFIDENCE
-from .rare import RareResult, _Evaluator, check_level
+from .rare import RareResult, _Evaluator, check_level, interval_of_no_event
 
 METHOD = "importance-mixture"
 
@@ -368,4 +368,8 @@ def estimate(
         "runs_without_margin": evaluator.not_ok,
         "level": level,
     }
+    low, high = interval_of_no_event(p, low, high, details)
+    for entry in details["levels"]:
+        if entry["probability"] == 0:
+            entry["high"] = float("inf")
     return RareResult(METHOD, p, low, high, cov, evaluator.runs, seed, details)

@@ -393,10 +393,37 @@ def estimate(
         details["bound_interval"] = list(log_normal_interval(p, float(np.sum(deltas)), CONFIDENCE))
     else:
         details["interval"] = "normal (OpenTURNS), low end clipped at 0"
+    low, high = interval_of_no_event(p, low, high, details)
     details["flight"] = flight_name(flight)
     details["runs_without_margin"] = evaluator.not_ok
     details["level"] = level
     return RareResult(method, p, low, high, cov, evaluator.runs, seed, details)
+
+
+def interval_of_no_event(probability: float, low: float, high: float, details: dict) -> tuple[float, float]:
+    """The interval, opened upward when no run was an event.
+
+    With no event every method's interval is OpenTURNS' zero-width 0 .. 0 (a normal of a
+    zero standard deviation; the log-normal of an estimate of 0), which would read as a
+    certainty. The runs bound nothing from above then: the upper end is made infinite and
+    ``details["interval"]`` says so.
+
+    Parameters
+    ----------
+    probability, low, high : float
+        The estimate and its interval as computed.
+    details : dict
+        The result's details, annotated in place when there is no event.
+
+    Returns
+    -------
+    low, high : float
+        The interval to report.
+    """
+    if probability > 0:
+        return low, high
+    details["interval"] = "none: no run was an event, so the runs give no upper bound"
+    return 0.0, float("inf")
 
 
 def from_campaign(table, level: float = 0.0, seed: int | None = None) -> RareResult:
